@@ -1,0 +1,77 @@
+//! Hertz contact with loss of contact, and its exact solve inside one time step.
+
+/// Hertz law F = k_H δ^{3/2} for δ > 0, F = 0 otherwise [N], δ [m], k_H [N/m^1.5].
+pub fn hertz_force(hertz_constant: f64, deflection: f64) -> f64 {
+    if deflection > 0.0 {
+        hertz_constant * deflection * deflection.sqrt()
+    } else {
+        0.0
+    }
+}
+
+/// Static Hertz compression under a load Q [N]: (Q/k_H)^{2/3} [m].
+pub fn hertz_compression(hertz_constant: f64, load: f64) -> f64 {
+    (load / hertz_constant).powf(2.0 / 3.0)
+}
+
+/// Solves the step's contact exactly: with everything linear condensed to the contact point,
+/// δ = δ_free − s·F and F = k_H max(δ, 0)^{3/2}. Returns (F [N], δ [m]).
+///
+/// `free_deflection` δ_free [m] is the deflection the step would end with at F = 0,
+/// `flexibility` s [m/N] > 0 the step's condensed flexibility of wheel and rail together, and
+/// `guess` a starting deflection (the previous step's). The residual
+/// r(δ) = δ + s k_H δ^{3/2} − δ_free is increasing and convex for δ ≥ 0, so Newton's iterates
+/// from any δ ≥ 0 land at or above the root after one step and then decrease monotonically to
+/// it: the iteration cannot stall or cycle. It stops when an iterate no longer decreases.
+pub fn solve_contact(hertz_constant: f64, free_deflection: f64, flexibility: f64, guess: f64) -> (f64, f64) {
+    if free_deflection <= 0.0 {
+        return (0.0, free_deflection);
+    }
+    let stiffness = flexibility * hertz_constant;
+    let newton = |delta: f64| {
+        let root = delta.sqrt();
+        let residual = delta + stiffness * delta * root - free_deflection;
+        let slope = 1.0 + 1.5 * stiffness * root;
+        (delta - residual / slope).max(0.0)
+    };
+    // One step from anywhere lands at or above the root (convexity) ...
+    let mut delta = newton(guess.clamp(0.0, free_deflection));
+    // ... and from there the iterates decrease to it; stop when they no longer do.
+    for _ in 0..100 {
+        let next = newton(delta);
+        if next >= delta {
+            break;
+        }
+        delta = next;
+    }
+    (hertz_force(hertz_constant, delta), delta)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solve_matches_the_residual_from_any_guess() {
+        let k = 9.0e10;
+        for &(free, s, guess) in &[(1e-4, 1e-8, 0.0), (1e-4, 1e-8, 1e-3), (3e-5, 2e-9, 2e-5), (1e-6, 1e-7, 0.5e-6), (5e-4, 1e-10, 0.0)] {
+            let (f, d) = solve_contact(k, free, s, guess);
+            let residual = d + s * f - free;
+            assert!(residual.abs() <= 1e-14 * free, "free {free} s {s} guess {guess}: residual {residual}");
+            assert!((f - hertz_force(k, d)).abs() <= 1e-12 * f.max(1.0));
+        }
+    }
+
+    #[test]
+    fn no_force_when_the_wheel_is_in_the_air() {
+        assert_eq!(solve_contact(9e10, -1e-6, 1e-8, 1e-5), (0.0, -1e-6));
+    }
+
+    #[test]
+    fn static_compression_inverts_the_law() {
+        let d = hertz_compression(9e10, 61_128.6);
+        assert!((hertz_force(9e10, d) - 61_128.6).abs() < 1e-6);
+        // SPEC §4: 77.3 µm.
+        assert!((d * 1e6 - 77.3).abs() < 0.05, "{d}");
+    }
+}

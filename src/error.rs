@@ -1,0 +1,45 @@
+//! Errors of the physics library (no FMI type in here; the FMI layer translates).
+
+use thiserror::Error;
+
+/// A parameter the model cannot compute with.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ParameterError {
+    /// A value outside its allowed range (or not finite).
+    #[error("parameter {name} = {value} is out of range: allowed {range}")]
+    OutOfRange { name: &'static str, value: f64, range: String },
+    /// A mesh setting that breaks a structural constraint.
+    #[error("parameter {name} = {value} is invalid: {reason}")]
+    Mesh { name: &'static str, value: f64, reason: String },
+    /// A combination of options that is not available.
+    #[error("parameter {name} = {value}: {reason}")]
+    Unsupported { name: &'static str, value: f64, reason: String },
+}
+
+/// An input the model refuses in a step (the state is left unchanged).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum InputError {
+    #[error("input {name} = {value} is out of range: allowed {range}")]
+    OutOfRange { name: &'static str, value: f64, range: &'static str },
+}
+
+/// Anything the model can refuse.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ModelError {
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    #[error(transparent)]
+    Input(#[from] InputError),
+    /// A communication interval that is not a positive finite number of seconds.
+    #[error("step size {interval} s is invalid: it must be finite and > 0")]
+    BadInterval { interval: f64 },
+    /// A communication interval needing more internal steps than the model accepts at once.
+    #[error("step size {interval} s needs {steps} internal steps; at most {max} per call")]
+    TooManySteps { interval: f64, steps: f64, max: u64 },
+    /// The factorisation of the track's effective matrix failed.
+    #[error("the track's effective matrix is not positive definite (time step {time_step} s)")]
+    Factorisation { time_step: f64 },
+    /// A saved state that does not fit this model.
+    #[error("saved state refused: {reason}")]
+    State { reason: String },
+}

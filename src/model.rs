@@ -1,0 +1,427 @@
+//! The whole system: parameters → static equilibrium → steps.
+//!
+//! [`Simulation`] couples the linear track (condensed to the contact point), the wheel on its
+//! primary suspension and the Hertz contact, which is solved exactly in every internal step.
+
+use serde::{Deserialize, Serialize};
+
+use crate::contact::{hertz_compression, solve_contact};
+use crate::error::{ModelError, ParameterError};
+use crate::flat::WheelFlat;
+use crate::io::{Inputs, Outputs};
+use crate::modal::{ModalNewmark, ModalState};
+use crate::newmark::{Newmark, PhysicalState, SparseNewmark};
+use crate::params::{Parameters, TrackModel};
+use crate::track::Track;
+use crate::wheel::{SuspensionInput, Wheel, WheelState};
+
+/// Largest number of internal steps one call to [`Simulation::advance`] may take.
+pub const MAX_STEPS_PER_CALL: u64 = 100_000_000;
+
+/// Which integrator advances the track.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Integrator {
+    /// Modal for average acceleration (γ = ½, β = ¼), sparse otherwise.
+    Auto,
+    /// Sparse-Cholesky Newmark (the reference; any γ, β).
+    Sparse,
+    /// Modal trapezoidal (average acceleration only).
+    Modal,
+}
+
+#[derive(Debug)]
+enum TrackSolver {
+    Sparse(Box<SparseNewmark>),
+    Modal(Box<ModalNewmark>),
+}
+
+/// Time counted in whole steps: t = origin + steps·step, so it never drifts [s].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Clock {
+    /// Time at which the current step size took over [s].
+    pub origin: f64,
+    /// Current internal step size [s] (0 before the first step).
+    pub step: f64,
+    /// Internal steps of this size since `origin`.
+    pub steps: u64,
+    /// Internal steps taken in all.
+    pub total_steps: u64,
+}
+
+impl Clock {
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.origin + self.steps as f64 * self.step
+    }
+
+    fn advance(&mut self, step: f64, steps: u64) {
+        if step.to_bits() != self.step.to_bits() {
+            self.origin = self.time();
+            self.step = step;
+            self.steps = 0;
+        }
+        self.steps += steps;
+        self.total_steps += steps;
+    }
+}
+
+/// The track part of a saved state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum TrackState {
+    Physical(PhysicalState),
+    Modal(ModalState),
+}
+
+/// Everything that changes during a run: enough to continue it bit for bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimulationState {
+    pub clock: Clock,
+    pub wheel: WheelState,
+    /// Contact force F_c [N].
+    pub contact_force: f64,
+    /// Hertz deflection δ [m].
+    pub contact_deflection: f64,
+    /// Rolled distance s [m].
+    pub distance: f64,
+    /// Irregularity at the contact, ε + r [m].
+    pub irregularity: f64,
+    /// Inputs of the last step (or of the start).
+    pub inputs: Inputs,
+    pub track: TrackState,
+}
+
+/// One run of the wheel–rail model.
+#[derive(Debug)]
+pub struct Simulation {
+    params: Parameters,
+    track: Track,
+    solver: TrackSolver,
+    scheme: Newmark,
+    wheel: Wheel,
+    flat: WheelFlat,
+    /// Static flexibility of the track at the contact f₀ [m/N].
+    static_flexibility: f64,
+    /// Support whose block is reported.
+    reported_support: usize,
+    state: SimulationState,
+}
+
+impl Simulation {
+    /// A run in static equilibrium under `inputs.static_load`, with the default integrator.
+    pub fn new(params: &Parameters, inputs: &Inputs) -> Result<Self, ModelError> {
+        Self::with_integrator(params, inputs, Integrator::Auto)
+    }
+
+    /// A run in static equilibrium with a chosen integrator.
+    pub fn with_integrator(params: &Parameters, inputs: &Inputs, integrator: Integrator) -> Result<Self, ModelError> {
+        params.validate()?;
+        inputs.validate()?;
+        if params.track.model == TrackModel::Continuous {
+            return Err(ParameterError::Unsupported {
+                name: "track.model",
+                value: 2.0,
+                reason: "the continuous analytical track is not available in this build".into(),
+            }
+            .into());
+        }
+        if params.contact.moving {
+            return Err(ParameterError::Unsupported {
+                name: "contact.moving",
+                value: 1.0,
+                reason: "the moving contact is not available in this build".into(),
+            }
+            .into());
+        }
+        let scheme = Newmark { gamma: params.solver.newmark_gamma, beta: params.solver.newmark_beta };
+        let track = Track::new(params);
+        let x_contact = track.contact_position(params.contact.position);
+        let contact = track.point_vector(x_contact);
+        let reported_support = track.nearest_support(x_contact);
+        let block_dof = track.block_dof(reported_support);
+        let use_modal = match integrator {
+            Integrator::Auto => scheme.is_average_acceleration(),
+            Integrator::Modal => {
+                if !scheme.is_average_acceleration() {
+                    return Err(ParameterError::Unsupported {
+                        name: "solver.newmarkBeta",
+                        value: params.solver.newmark_beta,
+                        reason: "the modal integrator needs average acceleration (gamma 1/2, beta 1/4)".into(),
+                    }
+                    .into());
+                }
+                true
+            }
+            Integrator::Sparse => false,
+        };
+        let solver = if use_modal {
+            TrackSolver::Modal(Box::new(ModalNewmark::new(&track, &contact, &[block_dof])?))
+        } else {
+            TrackSolver::Sparse(Box::new(SparseNewmark::new(&track, contact, scheme)?))
+        };
+        let static_flexibility = match &solver {
+            TrackSolver::Sparse(s) => s.static_flexibility(),
+            TrackSolver::Modal(m) => m.static_flexibility(),
+        };
+        let wheel = Wheel { mass: params.wheel.mass, stiffness: params.suspension.stiffness, damping: params.suspension.damping };
+        let flat = WheelFlat::new(params);
+        let placeholder = SimulationState {
+            clock: Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 },
+            wheel: WheelState::default(),
+            contact_force: 0.0,
+            contact_deflection: 0.0,
+            distance: 0.0,
+            irregularity: 0.0,
+            inputs: *inputs,
+            track: TrackState::Physical(PhysicalState { displacement: vec![], velocity: vec![], acceleration: vec![] }),
+        };
+        let mut simulation = Self {
+            params: *params,
+            track,
+            solver,
+            scheme,
+            wheel,
+            flat,
+            static_flexibility,
+            reported_support,
+            state: placeholder,
+        };
+        simulation.set_static(inputs);
+        Ok(simulation)
+    }
+
+    /// Static equilibrium under `inputs` at t = 0, s = 0.
+    fn set_static(&mut self, inputs: &Inputs) {
+        let load = inputs.static_load;
+        match &mut self.solver {
+            TrackSolver::Sparse(s) => s.set_static(load),
+            TrackSolver::Modal(m) => m.set_static(load),
+        }
+        let compression = hertz_compression(self.params.contact.hertz_constant, load);
+        let irregularity = self.flat.irregularity(0.0) + inputs.rail_irregularity;
+        let rail = self.rail_displacement();
+        self.state.clock = Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 };
+        self.state.wheel = WheelState {
+            displacement: rail + compression + irregularity + inputs.bogie_displacement * 0.0,
+            velocity: 0.0,
+            acceleration: 0.0,
+        };
+        self.state.contact_force = load;
+        self.state.contact_deflection = compression;
+        self.state.distance = 0.0;
+        self.state.irregularity = irregularity;
+        self.state.inputs = *inputs;
+        self.state.track = self.track_state();
+    }
+
+    /// The parameters of this run.
+    pub fn parameters(&self) -> &Parameters {
+        &self.params
+    }
+
+    /// The assembled track.
+    pub fn track(&self) -> &Track {
+        &self.track
+    }
+
+    /// Static flexibility of the track at the contact f₀ [m/N].
+    pub fn static_flexibility(&self) -> f64 {
+        self.static_flexibility
+    }
+
+    /// Suspension reference z̄(Q) = Q f₀ + (Q/k_H)^{2/3} [m].
+    pub fn suspension_reference(&self, load: f64) -> f64 {
+        load * self.static_flexibility + hertz_compression(self.params.contact.hertz_constant, load)
+    }
+
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.state.clock.time()
+    }
+
+    /// Internal steps taken so far.
+    pub fn total_steps(&self) -> u64 {
+        self.state.clock.total_steps
+    }
+
+    /// Number of track DOFs.
+    pub fn dof_count(&self) -> usize {
+        self.track.dof_count()
+    }
+
+    /// Which integrator runs, and how many modes (modal) or DOFs (sparse) it advances.
+    pub fn integrator(&self) -> (Integrator, usize) {
+        match &self.solver {
+            TrackSolver::Sparse(_) => (Integrator::Sparse, self.track.dof_count()),
+            TrackSolver::Modal(m) => (Integrator::Modal, m.mode_count()),
+        }
+    }
+
+    /// Factorisations made so far (one per distinct internal step size).
+    pub fn factorisations(&self) -> usize {
+        match &self.solver {
+            TrackSolver::Sparse(s) => s.factorisations(),
+            TrackSolver::Modal(m) => m.factorisations(),
+        }
+    }
+
+    /// Number of internal steps and their size for a communication interval H [s]:
+    /// n = ceil(H/Δt), h = H/n.
+    pub fn substeps(&self, interval: f64) -> Result<(u64, f64), ModelError> {
+        if !interval.is_finite() || interval <= 0.0 {
+            return Err(ModelError::BadInterval { interval });
+        }
+        let ratio = interval / self.params.solver.time_step;
+        // A ratio within round-off of an integer is that integer (H = 3Δt is 3 steps).
+        let steps = (ratio * (1.0 - 4.0 * f64::EPSILON)).ceil().max(1.0);
+        if steps > MAX_STEPS_PER_CALL as f64 {
+            return Err(ModelError::TooManySteps { interval, steps, max: MAX_STEPS_PER_CALL });
+        }
+        let steps = steps as u64;
+        Ok((steps, interval / steps as f64))
+    }
+
+    /// Advances the run by the communication interval `interval` [s] with `inputs` held
+    /// constant. A bad input or interval is refused before anything changes.
+    pub fn advance(&mut self, interval: f64, inputs: &Inputs) -> Result<(), ModelError> {
+        inputs.validate()?;
+        let (steps, h) = self.substeps(interval)?;
+        match &mut self.solver {
+            TrackSolver::Sparse(s) => s.prepare(h)?,
+            TrackSolver::Modal(m) => m.prepare(h)?,
+        }
+        let suspension = SuspensionInput {
+            load: inputs.static_load,
+            reference: self.suspension_reference(inputs.static_load),
+            bogie_displacement: inputs.bogie_displacement,
+            bogie_velocity: inputs.bogie_velocity,
+        };
+        let hertz = self.params.contact.hertz_constant;
+        let start_distance = self.state.distance;
+        let mut force = self.state.contact_force;
+        let mut deflection = self.state.contact_deflection;
+        let mut wheel = self.state.wheel;
+        let mut irregularity = self.state.irregularity;
+        for k in 1..=steps {
+            let distance = start_distance + inputs.speed * (h * k as f64);
+            irregularity = self.flat.irregularity(distance) + inputs.rail_irregularity;
+            let prediction = self.wheel.predict(&wheel, &suspension, h, self.scheme);
+            let (rail_free, rail_flexibility) = match &mut self.solver {
+                TrackSolver::Sparse(s) => s.predict(),
+                TrackSolver::Modal(m) => m.predict(force),
+            };
+            let free = prediction.free - rail_free - irregularity;
+            let flexibility = prediction.flexibility + rail_flexibility;
+            (force, deflection) = solve_contact(hertz, free, flexibility, deflection);
+            match &mut self.solver {
+                TrackSolver::Sparse(s) => s.correct(force),
+                TrackSolver::Modal(m) => m.correct(force),
+            }
+            wheel = Wheel::correct(&prediction, force, h, self.scheme);
+        }
+        self.state.clock.advance(h, steps);
+        self.state.distance = start_distance + inputs.speed * (h * steps as f64);
+        self.state.wheel = wheel;
+        self.state.contact_force = force;
+        self.state.contact_deflection = deflection;
+        self.state.irregularity = irregularity;
+        self.state.inputs = *inputs;
+        Ok(())
+    }
+
+    /// Rail displacement under the wheel [m].
+    fn rail_displacement(&self) -> f64 {
+        match &self.solver {
+            TrackSolver::Sparse(s) => {
+                let x = self.track.contact_position(self.params.contact.position);
+                self.track.point_vector(x).dot(&s.state().displacement)
+            }
+            TrackSolver::Modal(m) => m.contact_displacement(),
+        }
+    }
+
+    /// Displacement [m] and velocity [m/s] of the reported block.
+    fn block_motion(&self) -> (f64, f64) {
+        match &self.solver {
+            TrackSolver::Sparse(s) => {
+                let dof = self.track.block_dof(self.reported_support);
+                (s.state().displacement[dof], s.state().velocity[dof])
+            }
+            TrackSolver::Modal(m) => m.observed(0),
+        }
+    }
+
+    /// Every output of SPEC §5 for the current state.
+    pub fn outputs(&self) -> Outputs {
+        let s = &self.state;
+        let inputs = &s.inputs;
+        let suspension = SuspensionInput {
+            load: inputs.static_load,
+            reference: self.suspension_reference(inputs.static_load),
+            bogie_displacement: inputs.bogie_displacement,
+            bogie_velocity: inputs.bogie_velocity,
+        };
+        let (block_displacement, block_velocity) = self.block_motion();
+        Outputs {
+            contact_force: s.contact_force,
+            wheel_displacement: s.wheel.displacement,
+            rail_displacement: self.rail_displacement(),
+            contact_deflection: s.contact_deflection,
+            wheel_velocity: s.wheel.velocity,
+            suspension_force: self.wheel.suspension_force(&s.wheel, &suspension),
+            block_displacement,
+            ballast_force: self.params.ballast.stiffness * block_displacement + self.params.ballast.damping * block_velocity,
+            irregularity: s.irregularity,
+            distance: s.distance,
+            contact_lost: s.contact_deflection <= 0.0,
+        }
+    }
+
+    fn track_state(&self) -> TrackState {
+        match &self.solver {
+            TrackSolver::Sparse(s) => TrackState::Physical(s.state().clone()),
+            TrackSolver::Modal(m) => TrackState::Modal(m.state().clone()),
+        }
+    }
+
+    /// A copy of everything that changes during the run.
+    pub fn save_state(&self) -> SimulationState {
+        let mut state = self.state.clone();
+        state.track = self.track_state();
+        state
+    }
+
+    /// Continues from a saved state of a run with the same parameters and integrator.
+    /// A state that does not fit is refused and nothing changes.
+    pub fn restore_state(&mut self, state: &SimulationState) -> Result<(), ModelError> {
+        let finite = [
+            state.clock.origin,
+            state.clock.step,
+            state.wheel.displacement,
+            state.wheel.velocity,
+            state.wheel.acceleration,
+            state.contact_force,
+            state.contact_deflection,
+            state.distance,
+            state.irregularity,
+        ]
+        .iter()
+        .all(|x| x.is_finite());
+        if !finite || state.inputs.validate().is_err() {
+            return Err(ModelError::State { reason: "non-finite or out-of-range values".into() });
+        }
+        match (&mut self.solver, &state.track) {
+            (TrackSolver::Sparse(s), TrackState::Physical(p)) => s.set_state(p)?,
+            (TrackSolver::Modal(m), TrackState::Modal(q)) => m.set_state(q)?,
+            _ => return Err(ModelError::State { reason: "the state is of another integrator".into() }),
+        }
+        self.state = state.clone();
+        Ok(())
+    }
+
+    /// Back to static equilibrium at t = 0 under `inputs`.
+    pub fn reset(&mut self, inputs: &Inputs) -> Result<(), ModelError> {
+        inputs.validate()?;
+        self.set_static(inputs);
+        Ok(())
+    }
+}

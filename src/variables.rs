@@ -1,0 +1,476 @@
+//! The one table of model variables: name, value reference, type, causality, variability,
+//! unit, start, range and description. The FMI layer generates `modelDescription.xml` from it
+//! and answers get/set through it; the CLI uses it for `--set NAME=VALUE`, the CSV header and
+//! `wheelrail variables`. Value references are written here by hand and never derived from
+//! order, so reordering rows changes nothing a host sees.
+
+use crate::error::ParameterError;
+use crate::io::{Inputs, Outputs};
+use crate::params::{BeamTheory, FlatInput, FlatShape, Parameters, TrackModel};
+
+/// A variable's value, in the FMI 2.0 base types the model uses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl Value {
+    /// The value as a real number (Integer and Boolean widened; true = 1).
+    pub fn as_f64(self) -> f64 {
+        match self {
+            Value::Real(x) => x,
+            Value::Integer(i) => i as f64,
+            Value::Boolean(b) => f64::from(u8::from(b)),
+        }
+    }
+}
+
+/// One item of an enumeration type.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnumItem {
+    pub name: &'static str,
+    pub value: i32,
+    pub description: &'static str,
+}
+
+/// An enumeration type declared in `<TypeDefinitions>`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnumType {
+    pub name: &'static str,
+    pub items: &'static [EnumItem],
+}
+
+/// Base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    Enumeration(&'static EnumType),
+}
+
+/// FMI causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+}
+
+/// FMI variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Discrete,
+    Continuous,
+}
+
+/// How the value is read and written.
+#[derive(Clone, Copy)]
+pub enum Access {
+    Parameter { get: fn(&Parameters) -> Value, set: fn(&mut Parameters, Value) -> Result<(), ParameterError> },
+    Input { get: fn(&Inputs) -> f64, set: fn(&mut Inputs, f64) },
+    Output { get: fn(&Outputs) -> Value },
+}
+
+/// One row of the table.
+#[derive(Clone, Copy)]
+pub struct Variable {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// SI unit as declared in `<UnitDefinitions>` (None for Integer, Boolean and Enumeration).
+    pub unit: Option<&'static str>,
+    pub start: Option<Value>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+    pub access: Access,
+}
+
+impl std::fmt::Debug for Variable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Variable").field("name", &self.name).field("valueReference", &self.value_reference).finish()
+    }
+}
+
+/// A unit declared in `<UnitDefinitions>`, with its SI base-unit exponents.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unit {
+    pub name: &'static str,
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    /// Non-integer metre exponent (only the Hertz constant's m^-1.5 needs it), added to `m`.
+    pub m_half: bool,
+}
+
+/// Every unit the table uses.
+pub const UNITS: &[Unit] = &[
+    Unit { name: "kg", kg: 1, m: 0, s: 0, m_half: false },
+    Unit { name: "m", kg: 0, m: 1, s: 0, m_half: false },
+    Unit { name: "s", kg: 0, m: 0, s: 1, m_half: false },
+    Unit { name: "m/s", kg: 0, m: 1, s: -1, m_half: false },
+    Unit { name: "N", kg: 1, m: 1, s: -2, m_half: false },
+    Unit { name: "N/m", kg: 1, m: 0, s: -2, m_half: false },
+    Unit { name: "N.s/m", kg: 1, m: 0, s: -1, m_half: false },
+    Unit { name: "kg/m", kg: 1, m: -1, s: 0, m_half: false },
+    Unit { name: "kg/m3", kg: 1, m: -3, s: 0, m_half: false },
+    Unit { name: "Pa", kg: 1, m: -1, s: -2, m_half: false },
+    Unit { name: "m4", kg: 0, m: 4, s: 0, m_half: false },
+    // N/m^1.5 = kg·m^-0.5·s^-2: exponent of m is -1 + 1/2.
+    Unit { name: "N/m1.5", kg: 1, m: -1, s: -2, m_half: true },
+    Unit { name: "1", kg: 0, m: 0, s: 0, m_half: false },
+];
+
+pub static TRACK_MODEL: EnumType = EnumType {
+    name: "TrackModel",
+    items: &[
+        EnumItem { name: "discrete", value: 1, description: "finite-element rail on discrete supports" },
+        EnumItem { name: "continuous", value: 2, description: "infinite Euler beam on continuous layers (analytical)" },
+    ],
+};
+pub static BEAM_THEORY: EnumType = EnumType {
+    name: "BeamTheory",
+    items: &[
+        EnumItem { name: "euler", value: 1, description: "Euler-Bernoulli beam" },
+        EnumItem { name: "timoshenko", value: 2, description: "Timoshenko beam (shear and rotary inertia)" },
+    ],
+};
+pub static FLAT_SHAPE: EnumType = EnumType {
+    name: "FlatShape",
+    items: &[
+        EnumItem { name: "rounded", value: 1, description: "rounded flat d/2 (1 - cos 2 pi u / l)" },
+        EnumItem { name: "new", value: 2, description: "new flat: straight chord of length l" },
+    ],
+};
+pub static FLAT_INPUT: EnumType = EnumType {
+    name: "FlatInput",
+    items: &[
+        EnumItem { name: "profile", value: 1, description: "the flat's profile in the Hertz spring" },
+        EnumItem { name: "trajectory", value: 2, description: "wheel-centre trajectory over the flat on a rigid rail" },
+    ],
+};
+
+/// Every enumeration type the table uses.
+pub const ENUM_TYPES: &[&EnumType] = &[&TRACK_MODEL, &BEAM_THEORY, &FLAT_SHAPE, &FLAT_INPUT];
+
+fn real(v: Value) -> f64 {
+    v.as_f64()
+}
+
+fn integer(name: &'static str, v: Value) -> Result<i32, ParameterError> {
+    match v {
+        Value::Integer(i) => Ok(i),
+        Value::Real(x) if x.fract() == 0.0 && x.abs() < 1e9 => Ok(x as i32),
+        other => Err(ParameterError::OutOfRange { name, value: other.as_f64(), range: "an integer".into() }),
+    }
+}
+
+fn boolean(name: &'static str, v: Value) -> Result<bool, ParameterError> {
+    match v {
+        Value::Boolean(b) => Ok(b),
+        Value::Integer(0) => Ok(false),
+        Value::Integer(1) => Ok(true),
+        Value::Real(x) if x == 0.0 || x == 1.0 => Ok(x == 1.0),
+        other => Err(ParameterError::OutOfRange { name, value: other.as_f64(), range: "0 or 1".into() }),
+    }
+}
+
+fn enum_item(name: &'static str, ty: &EnumType, v: Value) -> Result<i32, ParameterError> {
+    let i = integer(name, v)?;
+    if ty.items.iter().any(|item| item.value == i) {
+        Ok(i)
+    } else {
+        let allowed: Vec<String> = ty.items.iter().map(|it| format!("{} ({})", it.value, it.name)).collect();
+        Err(ParameterError::OutOfRange { name, value: i as f64, range: allowed.join(", ") })
+    }
+}
+
+macro_rules! real_parameter {
+    ($name:literal, $vr:literal, $unit:literal, $default:expr, $min:expr, $max:expr, $desc:literal, $($field:ident).+) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            ty: VarType::Real,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            unit: Some($unit),
+            start: Some(Value::Real($default)),
+            min: $min,
+            max: $max,
+            description: $desc,
+            access: Access::Parameter {
+                get: |p| Value::Real(p.$($field).+),
+                set: |p, v| {
+                    p.$($field).+ = real(v);
+                    Ok(())
+                },
+            },
+        }
+    };
+}
+
+macro_rules! real_output {
+    ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            ty: VarType::Real,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            unit: Some($unit),
+            start: None,
+            min: None,
+            max: None,
+            description: $desc,
+            access: Access::Output { get: |o| Value::Real(o.$field) },
+        }
+    };
+}
+
+macro_rules! real_input {
+    ($name:literal, $vr:literal, $unit:literal, $start:expr, $min:expr, $max:expr, $desc:literal, $field:ident) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            ty: VarType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            unit: Some($unit),
+            start: Some(Value::Real($start)),
+            min: Some($min),
+            max: Some($max),
+            description: $desc,
+            access: Access::Input { get: |i| i.$field, set: |i, v| i.$field = v },
+        }
+    };
+}
+
+const POS: Option<f64> = Some(0.0);
+
+/// The table. Value references: parameters 1–99, inputs 100–199, outputs 200–299.
+pub static VARIABLES: &[Variable] = &[
+    // --- parameters -------------------------------------------------------------------
+    real_parameter!("wheel.mass", 1, "kg", 311.0, POS, None, "Unsprung wheel mass m_w [kg]", wheel.mass),
+    real_parameter!("wheel.radius", 2, "m", 0.39, POS, None,
+        "Wheel rolling radius R_w [m]; sets the flat's recurrence 2 pi R_w. Changing it does not change contact.hertzConstant", wheel.radius),
+    real_parameter!("suspension.stiffness", 3, "N/m", 2.21e6, POS, None, "Primary suspension stiffness k_r [N/m]", suspension.stiffness),
+    real_parameter!("suspension.damping", 4, "N.s/m", 165.96e3, POS, None, "Primary suspension damping c_r [N.s/m]", suspension.damping),
+    real_parameter!("rail.massPerLength", 5, "kg/m", 54.4, POS, None, "Rail mass per length m (UIC 54) [kg/m]", rail.mass_per_length),
+    real_parameter!("rail.youngsModulus", 6, "Pa", 210e9, POS, None, "Rail Young's modulus E [Pa]", rail.youngs_modulus),
+    real_parameter!("rail.poissonRatio", 7, "1", 0.3, Some(-1.0), Some(0.5), "Rail Poisson's ratio nu [1] (Timoshenko shear modulus G = E/(2(1+nu)))", rail.poisson_ratio),
+    real_parameter!("rail.secondMomentOfArea", 8, "m4", 2.346e-5, POS, None, "Rail second moment of area, vertical bending, I [m4]", rail.second_moment_of_area),
+    real_parameter!("pad.stiffness", 9, "N/m", 115.2e6, POS, None, "Rail pad stiffness k_p [N/m]", pad.stiffness),
+    real_parameter!("pad.damping", 10, "N.s/m", 9e3, POS, None, "Rail pad damping c_p [N.s/m]", pad.damping),
+    real_parameter!("block.mass", 11, "kg", 94.8, POS, None, "Concrete block mass m_b (one block of the bi-block sleeper) [kg]", block.mass),
+    real_parameter!("ballast.stiffness", 12, "N/m", 17.58e6, POS, None, "Under-block layer stiffness k_b [N/m]", ballast.stiffness),
+    real_parameter!("ballast.damping", 13, "N.s/m", 8e3, POS, None, "Under-block layer damping c_b [N.s/m]", ballast.damping),
+    real_parameter!("track.supportSpacing", 14, "m", 0.6, Some(0.05), Some(5.0), "Support (sleeper) spacing a [m]", track.support_spacing),
+    Variable {
+        name: "track.supportCount",
+        value_reference: 15,
+        ty: VarType::Integer,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        start: Some(Value::Integer(20)),
+        min: Some(4.0),
+        max: Some(2000.0),
+        description: "Number of supports N; the rail is N a long with half a bay beyond each end support [1]",
+        access: Access::Parameter {
+            get: |p| Value::Integer(p.track.support_count),
+            set: |p, v| {
+                p.track.support_count = integer("track.supportCount", v)?;
+                Ok(())
+            },
+        },
+    },
+    Variable {
+        name: "track.elementsPerBay",
+        value_reference: 16,
+        ty: VarType::Integer,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        start: Some(Value::Integer(4)),
+        min: Some(2.0),
+        max: Some(64.0),
+        description: "Rail beam elements per bay; even, so each support sits on a node [1]",
+        access: Access::Parameter {
+            get: |p| Value::Integer(p.track.elements_per_bay),
+            set: |p, v| {
+                p.track.elements_per_bay = integer("track.elementsPerBay", v)?;
+                Ok(())
+            },
+        },
+    },
+    real_parameter!("contact.hertzConstant", 17, "N/m1.5", 9.0e10, POS, None,
+        "Hertz constant k_H in F = k_H delta^1.5 [N/m1.5]; default from Hertz theory for R_w = 0.39 m on a 0.30 m rail head, not recomputed when wheel.radius changes", contact.hertz_constant),
+    real_parameter!("contact.position", 18, "1", 0.5, Some(0.0), Some(1.0),
+        "Contact point in the central bay as a fraction of the bay from its support: 0 above a support, 0.5 mid-span [1]", contact.position),
+    real_parameter!("flat.depth", 19, "m", 0.2e-3, POS, None, "Rounded flat depth d [m] (0 = no flat; unused for the new flat, whose depth follows from its length)", flat.depth),
+    real_parameter!("flat.length", 20, "m", 25e-3, POS, None, "Flat length l along the tread [m]", flat.length),
+    real_parameter!("flat.startDistance", 21, "m", 0.1, POS, None, "Rolled distance s0 at which the flat's leading edge first reaches the contact [m]", flat.start_distance),
+    real_parameter!("solver.timeStep", 22, "s", 1e-4, Some(1e-8), Some(1e-2), "Largest internal Newmark time step dt [s]", solver.time_step),
+    real_parameter!("solver.newmarkGamma", 23, "1", 0.5, Some(0.5), Some(1.0), "Newmark gamma [1] (1/2: no numerical damping)", solver.newmark_gamma),
+    real_parameter!("solver.newmarkBeta", 24, "1", 0.25, Some(0.25), Some(0.5), "Newmark beta [1] (1/4 with gamma 1/2: average acceleration)", solver.newmark_beta),
+    real_parameter!("rail.density", 25, "kg/m3", 7850.0, POS, None, "Rail steel density [kg/m3] (Timoshenko shear area A = massPerLength / density)", rail.density),
+    real_parameter!("rail.shearFactor", 26, "1", 0.4, POS, Some(1.0), "Timoshenko shear factor kappa [1]", rail.shear_factor),
+    Variable {
+        name: "rail.beam",
+        value_reference: 27,
+        ty: VarType::Enumeration(&BEAM_THEORY),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        start: Some(Value::Integer(1)),
+        min: None,
+        max: None,
+        description: "Rail beam theory: 1 Euler-Bernoulli, 2 Timoshenko",
+        access: Access::Parameter {
+            get: |p| Value::Integer(p.rail.beam as i32),
+            set: |p, v| {
+                p.rail.beam = match enum_item("rail.beam", &BEAM_THEORY, v)? {
+                    1 => BeamTheory::Euler,
+                    _ => BeamTheory::Timoshenko,
+                };
+                Ok(())
+            },
+        },
+    },
+    Variable {
+        name: "track.model",
+        value_reference: 28,
+        ty: VarType::Enumeration(&TRACK_MODEL),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        start: Some(Value::Integer(1)),
+        min: None,
+        max: None,
+        description: "Track model: 1 discrete FE, 2 continuous analytical",
+        access: Access::Parameter {
+            get: |p| Value::Integer(p.track.model as i32),
+            set: |p, v| {
+                p.track.model = match enum_item("track.model", &TRACK_MODEL, v)? {
+                    1 => TrackModel::Discrete,
+                    _ => TrackModel::Continuous,
+                };
+                Ok(())
+            },
+        },
+    },
+    Variable {
+        name: "contact.moving",
+        value_reference: 29,
+        ty: VarType::Boolean,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        start: Some(Value::Boolean(false)),
+        min: None,
+        max: None,
+        description: "Whether the contact point travels along the rail at the wheel's speed (endless track)",
+        access: Access::Parameter {
+            get: |p| Value::Boolean(p.contact.moving),
+            set: |p, v| {
+                p.contact.moving = boolean("contact.moving", v)?;
+                Ok(())
+            },
+        },
+    },
+    Variable {
+        name: "flat.shape",
+        value_reference: 30,
+        ty: VarType::Enumeration(&FLAT_SHAPE),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        start: Some(Value::Integer(1)),
+        min: None,
+        max: None,
+        description: "Flat shape: 1 rounded, 2 new (chord; flat.depth unused)",
+        access: Access::Parameter {
+            get: |p| Value::Integer(p.flat.shape as i32),
+            set: |p, v| {
+                p.flat.shape = match enum_item("flat.shape", &FLAT_SHAPE, v)? {
+                    1 => FlatShape::Rounded,
+                    _ => FlatShape::New,
+                };
+                Ok(())
+            },
+        },
+    },
+    Variable {
+        name: "flat.input",
+        value_reference: 31,
+        ty: VarType::Enumeration(&FLAT_INPUT),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        start: Some(Value::Integer(1)),
+        min: None,
+        max: None,
+        description: "How the flat enters the contact: 1 profile, 2 wheel-centre trajectory",
+        access: Access::Parameter {
+            get: |p| Value::Integer(p.flat.input as i32),
+            set: |p, v| {
+                p.flat.input = match enum_item("flat.input", &FLAT_INPUT, v)? {
+                    1 => FlatInput::Profile,
+                    _ => FlatInput::Trajectory,
+                };
+                Ok(())
+            },
+        },
+    },
+    // --- inputs ----------------------------------------------------------------------
+    real_input!("speed", 100, "m/s", 18.0, 0.0, 150.0, "Train speed v [m/s]", speed),
+    real_input!("staticLoad", 101, "N", 61128.6, 0.0, 1.0e7, "Static wheel load Q on the rail, wheel weight included [N]", static_load),
+    real_input!("bogieDisplacement", 102, "m", 0.0, -1.0, 1.0, "Bogie vertical displacement z_b, downward positive [m]", bogie_displacement),
+    real_input!("bogieVelocity", 103, "m/s", 0.0, -100.0, 100.0, "Bogie vertical velocity, downward positive [m/s]", bogie_velocity),
+    real_input!("railIrregularity", 104, "m", 0.0, -1.0, 1.0, "External irregularity r at the contact, positive = dip [m]", rail_irregularity),
+    // --- outputs ---------------------------------------------------------------------
+    real_output!("contactForce", 200, "N", "Vertical wheel-rail contact force F_c, compression positive [N]", contact_force),
+    real_output!("wheelDisplacement", 201, "m", "Wheel displacement z_w, downward positive from the unloaded touching position [m]", wheel_displacement),
+    real_output!("railDisplacement", 202, "m", "Rail displacement under the wheel, downward positive [m]", rail_displacement),
+    real_output!("contactDeflection", 203, "m", "Hertz deflection delta, negative while separated [m]", contact_deflection),
+    real_output!("wheelVelocity", 204, "m/s", "Wheel vertical velocity, downward positive [m/s]", wheel_velocity),
+    real_output!("suspensionForce", 205, "N", "Force P of static load and primary suspension on the wheel, downward positive [N]", suspension_force),
+    real_output!("blockDisplacement", 206, "m", "Displacement of the block nearest the contact, downward positive [m]", block_displacement),
+    real_output!("ballastForce", 207, "N", "Force from the block nearest the contact into the ground, compression positive [N]", ballast_force),
+    real_output!("irregularity", 208, "m", "Irregularity seen at the contact now, flat plus railIrregularity [m]", irregularity),
+    real_output!("distance", 209, "m", "Rolled distance s [m]", distance),
+    Variable {
+        name: "contactLost",
+        value_reference: 210,
+        ty: VarType::Boolean,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        unit: None,
+        start: None,
+        min: None,
+        max: None,
+        description: "True while the wheel is in the air (contact force zero)",
+        access: Access::Output { get: |o| Value::Boolean(o.contact_lost) },
+    },
+];
+
+/// The row with this name.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.name == name)
+}
+
+/// The row with this value reference.
+pub fn by_value_reference(value_reference: u32) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.value_reference == value_reference)
+}
+
+/// The outputs, in table order (the CSV column order).
+pub fn outputs() -> impl Iterator<Item = &'static Variable> {
+    VARIABLES.iter().filter(|v| v.causality == Causality::Output)
+}
