@@ -21,9 +21,9 @@ fn main() {
     println!("static rail {:.4} mm, f0 {:.4e} m/N, stiffness {:.3} MN/m, integrator {:?}", o.rail_displacement * 1e3, sim.static_flexibility(), 1e-6 / sim.static_flexibility(), sim.integrator());
     let (mut peak, mut min, mut tpeak) = (0.0f64, f64::MAX, 0.0);
     let t1 = std::time::Instant::now();
-    let steps = (0.02 / 1e-4) as usize;
+    let steps = (0.02 / dt).round() as usize;
     for _ in 0..steps {
-        sim.advance(1e-4, &inputs).unwrap();
+        sim.advance(dt, &inputs).unwrap();
         let o = sim.outputs();
         if o.contact_force > peak { peak = o.contact_force; tpeak = sim.time(); }
         min = min.min(o.contact_force);
