@@ -9,6 +9,7 @@
 //! 2.0 Co-Simulation layer lives in [`fmi`] and translates.
 
 pub mod contact;
+pub mod docs;
 pub mod error;
 pub mod flat;
 pub mod io;

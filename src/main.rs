@@ -1,1 +1,404 @@
-fn main() {}
+//! `wheelrail`: run the wheel–rail model from the command line.
+//!
+//! `wheelrail simulate` writes the outputs as CSV; `wheelrail variables` lists every variable
+//! of the table. Every name comes from [`wheelrail::variables::VARIABLES`]. Usage errors and
+//! refused values exit with code 2 after one line on stderr, and never leave a partial file.
+
+use std::fs;
+use std::io::{self, BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use wheelrail::docs::{format_value, variables_markdown, variables_text};
+use wheelrail::variables::{self, Access, Value, VarType, Variable};
+use wheelrail::{Inputs, Parameters, Simulation};
+
+const USAGE: &str = "\
+wheelrail — vertical wheel-rail contact force under a wheel flat (FE track, Hertz contact, Newmark)
+
+Usage:
+  wheelrail simulate [--set NAME=VALUE]... [--stop-time T] [--output-interval H] [--output FILE]
+  wheelrail variables [--markdown]
+  wheelrail --help | --version
+
+simulate
+  Runs the model from static equilibrium and writes CSV: a header `time,` followed by every
+  output name, a first row at t = 0 (the static state), then one row per output interval H
+  (the model advances by H, split internally into ceil(H / solver.timeStep) Newmark steps);
+  the last row is at the stop time (a shorter last interval if T is not a multiple of H).
+  Booleans are written as 0/1; reals in shortest round-trip form (exact when parsed back).
+    --set NAME=VALUE       set a parameter or input (repeatable; see `wheelrail variables`);
+                           Integer as an integer, Boolean as true/false/1/0, Enumeration as
+                           its number or item name; inputs are held constant for the run
+    --stop-time T          stop time [s], > 0 (default 0.02)
+    --output-interval H    output (communication) interval [s], > 0 (default 1e-4)
+    --output FILE          write to FILE (created with its parent directory; written whole or
+                           not at all); default stdout
+
+variables
+  Lists every variable: name, causality, type, unit, start (default), range, description.
+    --markdown             as the README's markdown table
+
+Exit codes: 0 success, 1 an I/O error, 2 a bad command line or a refused value.";
+
+/// Default stop time [s] (SPEC §5 DefaultExperiment).
+const DEFAULT_STOP_TIME: f64 = 0.02;
+/// Default output interval [s].
+const DEFAULT_OUTPUT_INTERVAL: f64 = 1e-4;
+
+/// Why the command failed: a usage error (exit 2) or an I/O error (exit 1).
+enum Failure {
+    Usage(String),
+    Io(String),
+}
+
+impl Failure {
+    fn usage(message: impl Into<String>) -> Self {
+        Failure::Usage(message.into())
+    }
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Usage(message)) => {
+            eprintln!("wheelrail: error: {message}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Io(message)) => {
+            eprintln!("wheelrail: error: {message}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn run(args: &[String]) -> Result<(), Failure> {
+    let Some(command) = args.first() else {
+        return Err(Failure::usage("no command given; try `wheelrail --help`"));
+    };
+    let rest = &args[1..];
+    match command.as_str() {
+        "-h" | "--help" | "help" => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        "-V" | "--version" => {
+            println!("wheelrail {}", env!("CARGO_PKG_VERSION"));
+            Ok(())
+        }
+        "simulate" => simulate(rest),
+        "variables" => list_variables(rest),
+        other => Err(Failure::usage(format!("unknown command '{other}'; try `wheelrail --help`"))),
+    }
+}
+
+/// Splits `--name=value` or `--name value` into the option's value.
+fn option_value(option: &str, inline: Option<&str>, args: &mut std::slice::Iter<'_, String>) -> Result<String, Failure> {
+    match inline {
+        Some(value) => Ok(value.to_string()),
+        None => args.next().cloned().ok_or_else(|| Failure::usage(format!("option {option} needs a value"))),
+    }
+}
+
+fn list_variables(args: &[String]) -> Result<(), Failure> {
+    let mut markdown = false;
+    for arg in args {
+        match arg.as_str() {
+            "--markdown" => markdown = true,
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                return Ok(());
+            }
+            other => return Err(Failure::usage(format!("unknown option '{other}' for `variables`"))),
+        }
+    }
+    let text = if markdown { variables_markdown() } else { variables_text() };
+    write_stdout(text.as_bytes())
+}
+
+/// What `simulate` was asked to do.
+struct SimulateRequest {
+    parameters: Parameters,
+    inputs: Inputs,
+    stop_time: f64,
+    output_interval: f64,
+    output: Option<PathBuf>,
+}
+
+fn parse_simulate(args: &[String]) -> Result<Option<SimulateRequest>, Failure> {
+    let mut request = SimulateRequest {
+        parameters: Parameters::default(),
+        inputs: Inputs::default(),
+        stop_time: DEFAULT_STOP_TIME,
+        output_interval: DEFAULT_OUTPUT_INTERVAL,
+        output: None,
+    };
+    let mut iter = args.iter();
+    while let Some(arg) = iter.next() {
+        if arg == "-h" || arg == "--help" {
+            println!("{USAGE}");
+            return Ok(None);
+        }
+        let (option, inline) = match arg.split_once('=') {
+            Some((o, v)) if o.starts_with("--") => (o, Some(v)),
+            _ => (arg.as_str(), None),
+        };
+        match option {
+            "--set" => {
+                let assignment = option_value(option, inline, &mut iter)?;
+                set_variable(&mut request.parameters, &mut request.inputs, &assignment)?;
+            }
+            "--stop-time" => {
+                let text = option_value(option, inline, &mut iter)?;
+                request.stop_time = parse_positive_time("--stop-time", &text)?;
+            }
+            "--output-interval" => {
+                let text = option_value(option, inline, &mut iter)?;
+                request.output_interval = parse_positive_time("--output-interval", &text)?;
+            }
+            "--output" | "-o" => {
+                let path = option_value(option, inline, &mut iter)?;
+                if path.is_empty() {
+                    return Err(Failure::usage("--output needs a file name"));
+                }
+                request.output = Some(PathBuf::from(path));
+            }
+            other => return Err(Failure::usage(format!("unknown option '{other}' for `simulate`; try `wheelrail --help`"))),
+        }
+    }
+    Ok(Some(request))
+}
+
+fn parse_positive_time(option: &str, text: &str) -> Result<f64, Failure> {
+    let value: f64 = text.trim().parse().map_err(|_| Failure::usage(format!("{option} '{text}' is not a number")))?;
+    if !value.is_finite() || value <= 0.0 {
+        return Err(Failure::usage(format!("{option} {text} is invalid: it must be a finite time > 0 s")));
+    }
+    Ok(value)
+}
+
+/// Applies `NAME=VALUE` to the parameters or inputs through the table's access functions.
+fn set_variable(parameters: &mut Parameters, inputs: &mut Inputs, assignment: &str) -> Result<(), Failure> {
+    let Some((name, text)) = assignment.split_once('=') else {
+        return Err(Failure::usage(format!("--set '{assignment}' is not of the form NAME=VALUE")));
+    };
+    let name = name.trim();
+    let Some(variable) = variables::by_name(name) else {
+        return Err(Failure::usage(format!("unknown variable '{name}' in --set (see `wheelrail variables`)")));
+    };
+    let value = parse_value(variable, text.trim())?;
+    match variable.access {
+        Access::Parameter { set, .. } => set(parameters, value).map_err(|e| Failure::usage(e.to_string())),
+        Access::Input { set, .. } => {
+            set(inputs, value.as_f64());
+            Ok(())
+        }
+        Access::Output { .. } => Err(Failure::usage(format!("'{name}' is an output and cannot be set"))),
+    }
+}
+
+/// Parses `text` as a value of the variable's type.
+fn parse_value(variable: &Variable, text: &str) -> Result<Value, Failure> {
+    let name = variable.name;
+    let bad = |what: &str| Failure::usage(format!("value '{text}' for {name} is not {what}"));
+    match variable.ty {
+        VarType::Real => {
+            let x: f64 = text.parse().map_err(|_| bad("a number"))?;
+            if !x.is_finite() {
+                return Err(bad("a finite number"));
+            }
+            Ok(Value::Real(x))
+        }
+        VarType::Integer => text.parse::<i32>().map(Value::Integer).map_err(|_| bad("an integer")),
+        VarType::Boolean => match text.to_ascii_lowercase().as_str() {
+            "true" | "1" => Ok(Value::Boolean(true)),
+            "false" | "0" => Ok(Value::Boolean(false)),
+            _ => Err(bad("a Boolean (true, false, 1 or 0)")),
+        },
+        VarType::Enumeration(e) => {
+            if let Some(item) = e.items.iter().find(|it| it.name.eq_ignore_ascii_case(text)) {
+                return Ok(Value::Integer(item.value));
+            }
+            let items: Vec<String> = e.items.iter().map(|it| format!("{} ({})", it.value, it.name)).collect();
+            text.parse::<i32>().map(Value::Integer).map_err(|_| bad(&format!("one of {}", items.join(", "))))
+        }
+    }
+}
+
+/// The communication intervals of a run to `stop_time` at `interval`: full intervals, and the
+/// shorter last one if `stop_time` is not a whole multiple (within round-off) of `interval`.
+fn intervals(stop_time: f64, interval: f64) -> (u64, Option<f64>) {
+    let ratio = stop_time / interval;
+    let nearest = ratio.round();
+    if nearest >= 1.0 && (ratio - nearest).abs() <= 1e-9 * nearest {
+        return (nearest as u64, None);
+    }
+    let full = ratio.floor();
+    let remainder = stop_time - full * interval;
+    (full as u64, (remainder > 0.0).then_some(remainder))
+}
+
+/// Largest number of CSV rows one run writes (a guard against a typo such as `--output-interval 1e-12`).
+const MAX_ROWS: f64 = 1e8;
+
+fn simulate(args: &[String]) -> Result<(), Failure> {
+    let Some(request) = parse_simulate(args)? else {
+        return Ok(());
+    };
+    let mut simulation = Simulation::new(&request.parameters, &request.inputs).map_err(|e| Failure::usage(e.to_string()))?;
+    let (full, last) = intervals(request.stop_time, request.output_interval);
+    if full as f64 + 1.0 > MAX_ROWS {
+        return Err(Failure::usage(format!(
+            "--stop-time {} at --output-interval {} would write more than {MAX_ROWS:e} rows",
+            request.stop_time, request.output_interval
+        )));
+    }
+    // Refuse an interval the model cannot take before anything is written.
+    if full > 0 {
+        simulation.substeps(request.output_interval).map_err(|e| Failure::usage(format!("--output-interval: {e}")))?;
+    }
+    if let Some(last) = last {
+        simulation.substeps(last).map_err(|e| Failure::usage(format!("--stop-time: last interval: {e}")))?;
+    }
+
+    let outputs: Vec<&Variable> = variables::outputs().collect();
+    let mut run = |out: &mut dyn Write| -> Result<(), RunError> {
+        let names: Vec<&str> = outputs.iter().map(|v| v.name).collect();
+        writeln!(out, "time,{}", names.join(","))?;
+        write_row(out, &simulation, &outputs)?;
+        for _ in 0..full {
+            simulation.advance(request.output_interval, &request.inputs)?;
+            write_row(out, &simulation, &outputs)?;
+        }
+        if let Some(last) = last {
+            simulation.advance(last, &request.inputs)?;
+            write_row(out, &simulation, &outputs)?;
+        }
+        out.flush()?;
+        Ok(())
+    };
+
+    match &request.output {
+        None => {
+            let stdout = io::stdout();
+            let mut out = BufWriter::new(stdout.lock());
+            match run(&mut out) {
+                Ok(()) => Ok(()),
+                Err(RunError::Io(e)) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
+                Err(e) => Err(e.into_failure("stdout")),
+            }
+        }
+        Some(path) => write_file_atomically(path, |out| run(out)),
+    }
+}
+
+/// Something that stopped a run after it had started.
+enum RunError {
+    Io(io::Error),
+    Model(wheelrail::ModelError),
+}
+
+impl From<io::Error> for RunError {
+    fn from(e: io::Error) -> Self {
+        RunError::Io(e)
+    }
+}
+
+impl From<wheelrail::ModelError> for RunError {
+    fn from(e: wheelrail::ModelError) -> Self {
+        RunError::Model(e)
+    }
+}
+
+impl RunError {
+    fn into_failure(self, target: &str) -> Failure {
+        match self {
+            RunError::Io(e) => Failure::Io(format!("cannot write {target}: {e}")),
+            RunError::Model(e) => Failure::usage(format!("the run stopped at an error: {e}")),
+        }
+    }
+}
+
+fn write_row(out: &mut dyn Write, simulation: &Simulation, outputs: &[&Variable]) -> io::Result<()> {
+    let values = simulation.outputs();
+    let mut line = format_value(Value::Real(simulation.time()));
+    for variable in outputs {
+        let Access::Output { get } = variable.access else { unreachable!("outputs() yields outputs only") };
+        line.push(',');
+        line.push_str(&format_value(get(&values)));
+    }
+    line.push('\n');
+    out.write_all(line.as_bytes())
+}
+
+/// Writes `path` through a temporary file in the same directory, renamed over `path` only
+/// when `write` succeeded; on failure the temporary file is removed and `path` is untouched.
+fn write_file_atomically(path: &Path, write: impl FnOnce(&mut dyn Write) -> Result<(), RunError>) -> Result<(), Failure> {
+    let shown = path.display().to_string();
+    let directory = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    fs::create_dir_all(&directory).map_err(|e| Failure::Io(format!("cannot create directory {}: {e}", directory.display())))?;
+    let file_name = path.file_name().ok_or_else(|| Failure::usage(format!("--output '{shown}' is not a file name")))?;
+    let temporary = directory.join(format!(".{}.{}.tmp", file_name.to_string_lossy(), std::process::id()));
+    let result = (|| -> Result<(), RunError> {
+        let file = fs::File::create(&temporary).map_err(RunError::Io)?;
+        let mut out = BufWriter::new(file);
+        write(&mut out)?;
+        out.into_inner().map_err(|e| RunError::Io(e.into_error()))?.sync_all()?;
+        fs::rename(&temporary, path)?;
+        Ok(())
+    })();
+    if let Err(e) = result {
+        let _ = fs::remove_file(&temporary);
+        return Err(e.into_failure(&shown));
+    }
+    Ok(())
+}
+
+fn write_stdout(bytes: &[u8]) -> Result<(), Failure> {
+    let mut out = io::stdout().lock();
+    match out.write_all(bytes).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(Failure::Io(format!("cannot write stdout: {e}"))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use wheelrail::variables::Causality;
+
+    #[test]
+    fn whole_multiples_need_no_short_last_interval() {
+        assert_eq!(intervals(0.02, 1e-4), (200, None));
+        assert_eq!(intervals(0.3, 0.1), (3, None));
+        assert_eq!(intervals(1.0, 1.0), (1, None));
+    }
+
+    #[test]
+    fn a_remainder_becomes_a_last_interval() {
+        let (full, last) = intervals(0.025, 0.01);
+        assert_eq!(full, 2);
+        assert!((last.unwrap() - 0.005).abs() < 1e-15);
+        assert_eq!(intervals(0.5, 1.0), (0, Some(0.5)));
+    }
+
+    #[test]
+    fn every_parameter_and_input_can_be_set_from_its_start_value() {
+        for v in variables::VARIABLES.iter().filter(|v| v.causality != Causality::Output) {
+            let start = v.start.expect("parameters and inputs have a start value");
+            let text = match start {
+                Value::Boolean(b) => b.to_string(),
+                other => format_value(other),
+            };
+            let (mut p, mut i) = (Parameters::default(), Inputs::default());
+            set_variable(&mut p, &mut i, &format!("{}={text}", v.name)).unwrap_or_else(|_| panic!("{}", v.name));
+            assert_eq!(p, Parameters::default(), "{}", v.name);
+            assert_eq!(i, Inputs::default(), "{}", v.name);
+        }
+    }
+}

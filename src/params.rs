@@ -257,7 +257,8 @@ fn check(name: &'static str, value: f64, min: f64, max: f64, open_min: bool) -> 
     let below = if open_min { value <= min } else { value < min };
     if !value.is_finite() || below || value > max {
         let lo = if open_min { "(" } else { "[" };
-        return Err(ParameterError::OutOfRange { name, value, range: format!("{lo}{min}, {max}]") });
+        let range = if max == f64::MAX { format!("{lo}{min}, ∞)") } else { format!("{lo}{min}, {max}]") };
+        return Err(ParameterError::OutOfRange { name, value, range });
     }
     Ok(())
 }

@@ -1,0 +1,270 @@
+//! The `wheelrail` command line as a user drives it.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use wheelrail::variables::{self, VARIABLES};
+
+fn wheelrail(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_wheelrail")).args(args).output().expect("the wheelrail binary runs")
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8(output.stdout.clone()).expect("UTF-8 stdout")
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8(output.stderr.clone()).expect("UTF-8 stderr")
+}
+
+/// A fresh, empty directory of this test's own.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("wheelrail-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn entries(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect()
+}
+
+/// Header and rows of a CSV as numbers.
+fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = text.lines();
+    let header = lines.next().expect("a header").split(',').map(String::from).collect::<Vec<_>>();
+    let rows = lines
+        .map(|line| line.split(',').map(|x| x.parse::<f64>().unwrap_or_else(|_| panic!("'{x}' is not a number"))).collect::<Vec<_>>())
+        .collect();
+    (header, rows)
+}
+
+fn column(header: &[String], name: &str) -> usize {
+    header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name}"))
+}
+
+fn expected_header() -> String {
+    let names: Vec<&str> = variables::outputs().map(|v| v.name).collect();
+    format!("time,{}", names.join(","))
+}
+
+fn assert_refused(output: &Output, needle: &str) {
+    assert_eq!(output.status.code(), Some(2), "exit code; stderr: {}", stderr(output));
+    let message = stderr(output);
+    assert_eq!(message.trim_end().lines().count(), 1, "one line on stderr: {message}");
+    assert!(message.contains(needle), "stderr should name '{needle}': {message}");
+    assert!(output.stdout.is_empty(), "nothing on stdout: {}", stdout(output));
+}
+
+#[test]
+fn header_is_time_and_every_output_in_table_order() {
+    let out = wheelrail(&["simulate", "--stop-time", "0.001"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert_eq!(text.lines().next().unwrap(), expected_header());
+    assert_eq!(text.lines().next().unwrap().split(',').count(), 1 + variables::outputs().count());
+}
+
+#[test]
+fn first_row_is_the_static_state() {
+    let out = wheelrail(&["simulate", "--stop-time", "0.001"]);
+    let (header, rows) = parse_csv(&stdout(&out));
+    let first = &rows[0];
+    assert_eq!(first[column(&header, "time")], 0.0);
+    let load = wheelrail::Inputs::default().static_load;
+    let force = first[column(&header, "contactForce")];
+    assert!((force - load).abs() <= 1e-9 * load, "static contact force {force} vs load {load}");
+    assert!((first[column(&header, "suspensionForce")] - load).abs() <= 1e-9 * load);
+    assert_eq!(first[column(&header, "contactLost")], 0.0);
+    assert_eq!(first[column(&header, "wheelVelocity")], 0.0);
+    assert_eq!(first[column(&header, "distance")], 0.0);
+    // 1.285 mm at mid-span (SPEC §4).
+    let rail = first[column(&header, "railDisplacement")];
+    assert!((rail - 1.285e-3).abs() < 0.005e-3, "static rail deflection {rail}");
+}
+
+#[test]
+fn default_run_has_a_row_per_interval_ending_at_the_stop_time() {
+    let out = wheelrail(&["simulate"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let (header, rows) = parse_csv(&stdout(&out));
+    assert_eq!(rows.len(), 201, "t = 0 and 200 intervals of 0.1 ms");
+    let t = column(&header, "time");
+    for (k, row) in rows.iter().enumerate() {
+        assert_eq!(row.len(), header.len());
+        assert!((row[t] - k as f64 * 1e-4).abs() < 1e-15, "row {k} at t = {}", row[t]);
+    }
+    assert!((rows[200][t] - 0.02).abs() < 1e-15);
+    // Booleans are 0/1.
+    let lost = column(&header, "contactLost");
+    assert!(rows.iter().all(|r| r[lost] == 0.0 || r[lost] == 1.0));
+    // The flat hits: the peak is the paper case's (SPEC §4: ≈ 147.4 kN at Δt = 0.1 ms).
+    let force = column(&header, "contactForce");
+    let peak = rows.iter().map(|r| r[force]).fold(f64::MIN, f64::max);
+    assert!((peak - 147.4e3).abs() < 0.01 * 147.4e3, "peak {peak}");
+}
+
+#[test]
+fn a_stop_time_off_the_grid_ends_with_a_shorter_interval() {
+    let out = wheelrail(&["simulate", "--stop-time", "0.00125", "--output-interval", "5e-4"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let (header, rows) = parse_csv(&stdout(&out));
+    let t = column(&header, "time");
+    let times: Vec<f64> = rows.iter().map(|r| r[t]).collect();
+    assert_eq!(times.len(), 4);
+    assert!((times[3] - 0.00125).abs() < 1e-15, "{times:?}");
+}
+
+#[test]
+fn static_load_changes_the_first_row() {
+    let out = wheelrail(&["simulate", "--stop-time", "0.001", "--set", "staticLoad=50000"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let (header, rows) = parse_csv(&stdout(&out));
+    let force = rows[0][column(&header, "contactForce")];
+    assert!((force - 50_000.0).abs() <= 1e-9 * 50_000.0, "{force}");
+}
+
+#[test]
+fn parameters_of_every_type_can_be_set() {
+    let out = wheelrail(&[
+        "simulate",
+        "--stop-time=0.001",
+        "--set=track.supportCount=30",
+        "--set",
+        "contact.moving=false",
+        "--set",
+        "rail.beam=euler",
+        "--set",
+        "flat.shape=1",
+        "--set",
+        "contact.position=0",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let (header, rows) = parse_csv(&stdout(&out));
+    // Above a support the static rail deflection is 1.280 mm (SPEC §4).
+    let rail = rows[0][column(&header, "railDisplacement")];
+    assert!((rail - 1.280e-3).abs() < 0.005e-3, "static rail deflection above a support {rail}");
+}
+
+#[test]
+fn unknown_name_is_refused_and_no_file_is_written() {
+    let dir = scratch("unknown");
+    let file = dir.join("out.csv");
+    let out = wheelrail(&["simulate", "--set", "wheel.massPerLength=3", "--output", file.to_str().unwrap()]);
+    assert_refused(&out, "wheel.massPerLength");
+    assert!(entries(&dir).is_empty(), "no file, no temporary: {:?}", entries(&dir));
+    // A file in a directory that does not exist yet: the directory is not created either.
+    let nested = dir.join("results").join("out.csv");
+    let out = wheelrail(&["simulate", "--set", "nonsense=1", "--output", nested.to_str().unwrap()]);
+    assert_refused(&out, "nonsense");
+    assert!(entries(&dir).is_empty());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn invalid_values_are_refused_with_their_name() {
+    let dir = scratch("invalid");
+    let file = dir.join("out.csv");
+    let path = file.to_str().unwrap();
+    let cases: &[(&[&str], &str)] = &[
+        (&["--set", "wheel.mass=-1"], "wheel.mass"),
+        (&["--set", "wheel.mass=heavy"], "wheel.mass"),
+        (&["--set", "speed=nan"], "speed"),
+        (&["--set", "speed=200"], "speed"),
+        (&["--set", "staticLoad=-5"], "staticLoad"),
+        (&["--set", "track.elementsPerBay=3"], "track.elementsPerBay"),
+        (&["--set", "track.supportCount=2.5"], "track.supportCount"),
+        (&["--set", "contact.moving=maybe"], "contact.moving"),
+        (&["--set", "rail.beam=7"], "rail.beam"),
+        (&["--set", "contact.position=1.5"], "contact.position"),
+        (&["--set", "contactForce=1"], "contactForce"),
+        (&["--set", "speed"], "speed"),
+        (&["--output-interval", "0"], "--output-interval"),
+        (&["--output-interval", "-1e-4"], "--output-interval"),
+        (&["--output-interval", "fast"], "--output-interval"),
+        (&["--stop-time", "inf"], "--stop-time"),
+        (&["--stop-time", "-1"], "--stop-time"),
+        (&["--stop-time"], "--stop-time"),
+        (&["--frobnicate"], "--frobnicate"),
+    ];
+    for (extra, needle) in cases {
+        let mut args = vec!["simulate", "--output", path];
+        args.extend_from_slice(extra);
+        let out = wheelrail(&args);
+        assert_refused(&out, needle);
+        assert!(entries(&dir).is_empty(), "{extra:?} left {:?}", entries(&dir));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn output_file_holds_what_stdout_would() {
+    let dir = scratch("output");
+    let file = dir.join("sub").join("run.csv");
+    let args = ["simulate", "--stop-time", "0.002", "--set", "speed=20"];
+    let out = wheelrail(&[&args[..], &["--output", file.to_str().unwrap()]].concat());
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(out.stdout.is_empty());
+    let written = std::fs::read_to_string(&file).unwrap();
+    assert_eq!(written, stdout(&wheelrail(&args)));
+    assert_eq!(entries(&file.parent().unwrap().to_path_buf()), vec!["run.csv".to_string()], "no temporary left");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn numbers_are_written_exactly() {
+    // Every value the library computes appears bit for bit in the CSV.
+    let out = wheelrail(&["simulate", "--stop-time", "0.0161", "--output-interval", "0.0161"]);
+    let (header, rows) = parse_csv(&stdout(&out));
+    let inputs = wheelrail::Inputs::default();
+    let mut sim = wheelrail::Simulation::new(&wheelrail::Parameters::default(), &inputs).unwrap();
+    sim.advance(0.0161, &inputs).unwrap();
+    let o = sim.outputs();
+    assert_eq!(rows[1][column(&header, "contactForce")].to_bits(), o.contact_force.to_bits());
+    assert_eq!(rows[1][column(&header, "wheelVelocity")].to_bits(), o.wheel_velocity.to_bits());
+    assert_eq!(rows[1][column(&header, "irregularity")].to_bits(), o.irregularity.to_bits());
+    assert_eq!(rows[1][column(&header, "time")].to_bits(), sim.time().to_bits());
+}
+
+#[test]
+fn variables_lists_every_variable() {
+    let out = wheelrail(&["variables"]);
+    assert!(out.status.success());
+    let text = stdout(&out);
+    assert_eq!(text.lines().count(), VARIABLES.len() + 1);
+    for (line, v) in text.lines().skip(1).zip(VARIABLES) {
+        assert!(line.starts_with(&format!("{} ", v.name)), "{line}");
+        if let Some(unit) = v.unit {
+            assert!(line.contains(&format!(" {unit} ")), "{line}");
+        }
+        assert!(line.ends_with(v.description), "{line}");
+    }
+}
+
+#[test]
+fn readme_variables_table_is_what_the_cli_prints() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).expect("README.md");
+    let begin = "<!-- variables:begin (generated by `wheelrail variables --markdown`; tests/cli.rs checks it) -->\n";
+    let end = "<!-- variables:end -->";
+    let start = readme.find(begin).expect("the README marks its variables table") + begin.len();
+    let stop = start + readme[start..].find(end).expect("the table's end marker");
+    let out = wheelrail(&["variables", "--markdown"]);
+    assert!(out.status.success());
+    assert_eq!(
+        &readme[start..stop],
+        stdout(&out),
+        "README's variables table is stale: paste `cargo run --release -- variables --markdown` between the markers"
+    );
+}
+
+#[test]
+fn help_and_bad_commands() {
+    let out = wheelrail(&["--help"]);
+    assert!(out.status.success());
+    assert!(stdout(&out).contains("wheelrail simulate [--set NAME=VALUE]"));
+    let out = wheelrail(&["simulate", "--help"]);
+    assert!(out.status.success());
+    assert_refused(&wheelrail(&["simulat"]), "simulat");
+    assert_refused(&wheelrail(&[]), "no command");
+    assert_refused(&wheelrail(&["variables", "--json"]), "--json");
+}
