@@ -1,0 +1,97 @@
+"""Shared fixtures for the fmpy tests of WheelRail.fmu.
+
+The FMU and the `wheelrail` CLI are built by scripts/test.sh before pytest runs
+(`cargo run --release -p fmu-build`, `cargo build --release`). A missing FMU fails the tests;
+it never skips them.
+"""
+
+import csv
+import os
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+HERE = Path(__file__).resolve().parent
+TARGET = Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
+if not TARGET.is_absolute():
+    TARGET = REPO / TARGET
+FMU = Path(os.environ.get("WHEELRAIL_FMU", TARGET / "fmu" / "WheelRail.fmu"))
+CLI = TARGET / "release" / "wheelrail"
+SCENARIOS = HERE / "fmu_scenarios.py"
+
+
+@pytest.fixture(scope="session")
+def fmu_path() -> str:
+    assert FMU.is_file(), f"{FMU} does not exist: build it with `cargo run --release -p fmu-build`"
+    return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def model_description(fmu_path):
+    from fmpy import read_model_description
+
+    return read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def unzip_dir(fmu_path, tmp_path_factory) -> str:
+    """The FMU extracted once for the session (the low-level scenarios load it from here)."""
+    directory = tmp_path_factory.mktemp("WheelRail.fmu")
+    with zipfile.ZipFile(fmu_path) as archive:
+        archive.extractall(directory)
+    return str(directory)
+
+
+@pytest.fixture(scope="session")
+def cli() -> str:
+    if not CLI.is_file():
+        subprocess.run(["cargo", "build", "--release", "--bin", "wheelrail"], cwd=REPO, check=True)
+    return str(CLI)
+
+
+def read_csv(text: str) -> np.ndarray:
+    """The CLI's CSV as a structured array (the same layout as fmpy's results)."""
+    rows = list(csv.reader(text.splitlines()))
+    header, body = rows[0], rows[1:]
+    data = np.array([[float(x) for x in row] for row in body], dtype=np.float64)
+    return np.rec.fromarrays([data[:, i] for i in range(len(header))], names=header)
+
+
+@pytest.fixture(scope="session")
+def run_cli(cli):
+    """Runs `wheelrail simulate` with --set NAME=VALUE for each item and returns the CSV."""
+
+    def run(settings=None, stop_time=0.02, output_interval=1e-4) -> np.ndarray:
+        args = [cli, "simulate", "--stop-time", repr(stop_time), "--output-interval", repr(output_interval)]
+        for name, value in (settings or {}).items():
+            args += ["--set", f"{name}={value!r}"]
+        done = subprocess.run(args, capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        return read_csv(done.stdout)
+
+    return run
+
+
+@pytest.fixture(scope="session")
+def run_scenario(unzip_dir):
+    """Runs one scenario of fmu_scenarios.py in a fresh Python process, so that a crash of the
+    FMU (a segfault, an abort) fails that test instead of ending the whole run."""
+
+    def run(name: str, timeout: float = 300.0):
+        done = subprocess.run(
+            [sys.executable, str(SCENARIOS), unzip_dir, name],
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+        )
+        report = f"scenario {name} exited with {done.returncode}\n--- stdout\n{done.stdout}\n--- stderr\n{done.stderr}"
+        assert done.returncode == 0, report
+        assert f"scenario {name}: passed" in done.stdout, report
+        return done.stdout
+
+    return run

@@ -1,0 +1,28 @@
+"""Low-level FMU2Slave tests. Each scenario of fmu_scenarios.py runs in its own process, so
+that a crash of the FMU fails the test instead of ending the pytest run."""
+
+import pytest
+
+SCENARIOS = [
+    "get_set_state",
+    "serialize",
+    "corrupted_blobs",
+    "reset",
+    "interleaved",
+    "varying_steps",
+    "illegal_calls",
+    "bad_inputs",
+    "bad_parameters",
+]
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_scenario(run_scenario, scenario):
+    run_scenario(scenario)
+
+
+def test_every_scenario_is_run():
+    import fmu_scenarios
+
+    defined = sorted(name[len("scenario_"):] for name in dir(fmu_scenarios) if name.startswith("scenario_"))
+    assert defined == sorted(SCENARIOS)
