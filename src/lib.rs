@@ -9,6 +9,7 @@
 //! 2.0 Co-Simulation layer lives in [`fmi`] and translates.
 
 pub mod contact;
+pub mod continuous;
 pub mod docs;
 pub mod error;
 pub mod flat;
@@ -17,6 +18,7 @@ pub mod modal;
 pub mod model;
 pub mod newmark;
 pub mod params;
+pub mod receptance;
 pub mod track;
 pub mod variables;
 pub mod wheel;
