@@ -12,6 +12,7 @@ pub mod contact;
 pub mod continuous;
 pub mod docs;
 pub mod error;
+pub mod fmi;
 pub mod flat;
 pub mod io;
 pub mod modal;

@@ -1,1 +1,142 @@
-fn main() {}
+//! Builds `target/fmu/WheelRail.fmu`.
+//!
+//! ```text
+//! cargo run --release -p fmu-build                                  # build the FMU
+//! cargo run --release -p fmu-build -- --write-model-description     # regenerate modelDescription/
+//! cargo run --release -p fmu-build -- --check-model-description     # exit 1 if it is stale
+//! ```
+//!
+//! Building the FMU: (1) `cargo build --release -p wheelrail --lib` (its JSON messages name the
+//! cdylib); (2) modelDescription.xml and documentation/index.html from the variables table
+//! (through the wheelrail library itself, so they cannot drift from the binary); (3) a zip
+//! with deflate, `/` separators, entries in a fixed order and a fixed timestamp
+//! (1980-01-01 00:00), so two builds of the same source give the same bytes.
+
+use std::io::{BufRead, BufReader, Write};
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode, Stdio};
+
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+const COMMITTED: &str = "modelDescription/modelDescription.xml";
+
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("fmu-build sits in the workspace").to_path_buf()
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| workspace_root().join("target"))
+}
+
+/// Builds the cdylib in release and returns its path.
+fn build_library() -> Result<PathBuf, String> {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let mut child = Command::new(cargo)
+        .current_dir(workspace_root())
+        .args(["build", "--release", "-p", "wheelrail", "--lib", "--message-format=json-render-diagnostics"])
+        .stdout(Stdio::piped())
+        .spawn()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    let mut cdylib = None;
+    for line in BufReader::new(child.stdout.take().expect("piped")).lines() {
+        let line = line.map_err(|e| e.to_string())?;
+        let Ok(message) = serde_json::from_str::<serde_json::Value>(&line) else { continue };
+        if message["reason"] != "compiler-artifact" || message["target"]["name"] != "wheelrail" {
+            continue;
+        }
+        let kinds = message["target"]["kind"].as_array().cloned().unwrap_or_default();
+        if !kinds.iter().any(|k| k == "cdylib") {
+            continue;
+        }
+        for file in message["filenames"].as_array().cloned().unwrap_or_default() {
+            if let Some(file) = file.as_str() {
+                if file.ends_with(".so") {
+                    cdylib = Some(PathBuf::from(file));
+                }
+            }
+        }
+    }
+    let status = child.wait().map_err(|e| e.to_string())?;
+    if !status.success() {
+        return Err(format!("cargo build failed ({status})"));
+    }
+    cdylib.ok_or_else(|| "cargo build did not report the wheelrail cdylib (.so)".into())
+}
+
+fn write_fmu(path: &Path, library: &[u8]) -> Result<(), String> {
+    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut zip = ZipWriter::new(file);
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::default())
+        .unix_permissions(0o644);
+    let entries: [(&str, Vec<u8>, u32); 3] = [
+        ("modelDescription.xml", wheelrail::fmi::model_description_xml().into_bytes(), 0o644),
+        ("binaries/linux64/WheelRail.so", library.to_vec(), 0o755),
+        ("documentation/index.html", wheelrail::fmi::model_description::documentation_html().into_bytes(), 0o644),
+    ];
+    for (name, bytes, mode) in entries {
+        zip.start_file(name, options.unix_permissions(mode)).map_err(|e| e.to_string())?;
+        zip.write_all(&bytes).map_err(|e| e.to_string())?;
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(())
+}
+
+fn committed_is_current() -> Result<bool, String> {
+    let path = workspace_root().join(COMMITTED);
+    let committed = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(committed == wheelrail::fmi::model_description_xml())
+}
+
+fn run() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        Some("--write-model-description") => {
+            let path = workspace_root().join(COMMITTED);
+            std::fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| e.to_string())?;
+            std::fs::write(&path, wheelrail::fmi::model_description_xml()).map_err(|e| e.to_string())?;
+            println!("wrote {} (GUID {})", path.display(), wheelrail::fmi::guid());
+            Ok(())
+        }
+        Some("--check-model-description") => {
+            if committed_is_current()? {
+                println!("{COMMITTED} is up to date");
+                Ok(())
+            } else {
+                Err(format!("{COMMITTED} differs from the variables table; run `cargo run -p fmu-build -- --write-model-description`"))
+            }
+        }
+        None => {
+            let library = build_library()?;
+            let bytes = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+            let out_dir = target_dir().join("fmu");
+            std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+            let fmu = out_dir.join("WheelRail.fmu");
+            write_fmu(&fmu, &bytes)?;
+            println!("wrote {} (GUID {}, library {})", fmu.display(), wheelrail::fmi::guid(), library.display());
+            match committed_is_current() {
+                Ok(true) => {}
+                Ok(false) => eprintln!(
+                    "warning: {COMMITTED} is stale; run `cargo run -p fmu-build -- --write-model-description` and commit it"
+                ),
+                Err(e) => eprintln!("warning: {e}"),
+            }
+            Ok(())
+        }
+        Some(other) => Err(format!(
+            "unknown argument {other}; usage: fmu-build [--write-model-description | --check-model-description]"
+        )),
+    }
+}
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("fmu-build: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,249 @@
+//! The FMU state behind `fmi2FMUstate` and its serialized byte format.
+//!
+//! An [`FmuState`] is a copy of everything about an instance that a host may want back: the
+//! machine state, the parameters, the stored inputs, the experiment's start time and the
+//! physics state (when the instance is past initialization).
+//!
+//! ## Byte format (version 1), all integers little-endian
+//! | offset | size | content |
+//! |---|---|---|
+//! | 0 | 8 | magic `WRFMUST\0` |
+//! | 8 | 4 | format version (1) |
+//! | 12 | 16 | FNV-1a-128 of this FMU's GUID (refuses a blob of another FMU or build) |
+//! | 28 | 16 | FNV-1a-128 of the parameter set (refuses a blob saved with other parameters) |
+//! | 44 | 8 | payload length n |
+//! | 52 | 4 | CRC-32 of bytes 0..52 followed by the payload |
+//! | 56 | n | payload: `bincode` 2 (standard config) of [`FmuState`] through serde |
+//!
+//! Reading checks, in this order: length ≥ header, magic, version, exact total length, CRC,
+//! GUID, parameter hash, payload decoding (with a size limit), and that the decoded
+//! parameters hash to the header's value. Any failure is a typed [`StateBlobError`]; nothing
+//! is changed by reading.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use super::machine::MachineState;
+use super::model_description::{fnv1a_128, guid};
+use crate::io::Inputs;
+use crate::model::SimulationState;
+use crate::params::Parameters;
+use crate::variables::{Access, Value, VARIABLES};
+
+/// Everything an `fmi2FMUstate` holds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FmuState {
+    pub machine: MachineState,
+    pub parameters: Parameters,
+    pub inputs: Inputs,
+    /// Start time of the experiment (fmi2SetupExperiment) [s].
+    pub start_time: f64,
+    /// The physics state, once fmi2ExitInitializationMode has built the simulation.
+    pub simulation: Option<SimulationState>,
+    /// Whether the wheel was in the air at the last communication point (for event logging).
+    pub contact_lost: bool,
+}
+
+pub const MAGIC: [u8; 8] = *b"WRFMUST\0";
+pub const FORMAT_VERSION: u32 = 1;
+pub const HEADER_LEN: usize = 56;
+/// Largest payload accepted when reading [bytes] (a track of 2000 supports × 64 elements needs
+/// about 6 MB; this leaves a wide margin and stops a crafted length from exhausting memory).
+pub const MAX_PAYLOAD: usize = 1 << 28;
+
+/// Why a serialized state was refused.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum StateBlobError {
+    #[error("serialized state is truncated: {len} bytes, the header alone needs {HEADER_LEN}")]
+    TooShort { len: usize },
+    #[error("not a serialized WheelRail FMU state (bad magic bytes)")]
+    BadMagic,
+    #[error("serialized state has format version {found}; this FMU reads version {FORMAT_VERSION}")]
+    Version { found: u32 },
+    #[error("serialized state is {len} bytes but its header announces {expected} (truncated or padded)")]
+    Length { len: usize, expected: u64 },
+    #[error("serialized state is corrupted: CRC-32 {found:08x} does not match {expected:08x}")]
+    Checksum { found: u32, expected: u32 },
+    #[error("serialized state comes from another FMU or another build of it (GUID fingerprint differs)")]
+    ForeignFmu,
+    #[error("serialized state was saved with a different parameter set; set the same parameters first")]
+    Parameters,
+    #[error("serialized state payload cannot be decoded: {reason}")]
+    Payload { reason: String },
+    #[error("serialized state is inconsistent: {reason}")]
+    Inconsistent { reason: String },
+}
+
+/// Fingerprint of a parameter set: every parameter of the table, by name, type and bits.
+pub fn parameter_hash(parameters: &Parameters) -> u128 {
+    let mut bytes = Vec::with_capacity(VARIABLES.len() * 32);
+    for v in VARIABLES {
+        if let Access::Parameter { get, .. } = v.access {
+            bytes.extend_from_slice(v.name.as_bytes());
+            bytes.push(0);
+            match get(parameters) {
+                Value::Real(x) => {
+                    bytes.push(b'R');
+                    bytes.extend_from_slice(&x.to_bits().to_le_bytes());
+                }
+                Value::Integer(i) => {
+                    bytes.push(b'I');
+                    bytes.extend_from_slice(&i.to_le_bytes());
+                }
+                Value::Boolean(b) => {
+                    bytes.push(b'B');
+                    bytes.push(u8::from(b));
+                }
+            }
+        }
+    }
+    fnv1a_128(&bytes)
+}
+
+fn guid_hash() -> u128 {
+    fnv1a_128(guid().as_bytes())
+}
+
+fn crc(header: &[u8], payload: &[u8]) -> u32 {
+    let mut hasher = crc32fast::Hasher::new();
+    hasher.update(header);
+    hasher.update(payload);
+    hasher.finalize()
+}
+
+fn config() -> impl bincode::config::Config {
+    bincode::config::standard().with_limit::<MAX_PAYLOAD>()
+}
+
+/// Serializes a state to the version-1 byte format.
+pub fn serialize(state: &FmuState) -> Vec<u8> {
+    let payload = bincode::serde::encode_to_vec(state, config()).expect("an FmuState always encodes");
+    let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
+    out.extend_from_slice(&MAGIC);
+    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    out.extend_from_slice(&guid_hash().to_le_bytes());
+    out.extend_from_slice(&parameter_hash(&state.parameters).to_le_bytes());
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    let checksum = crc(&out[..52], &payload);
+    out.extend_from_slice(&checksum.to_le_bytes());
+    out.extend_from_slice(&payload);
+    out
+}
+
+/// Reads a state written by [`serialize`], for an instance whose parameters are `parameters`.
+pub fn deserialize(bytes: &[u8], parameters: &Parameters) -> Result<FmuState, StateBlobError> {
+    if bytes.len() < HEADER_LEN {
+        return Err(StateBlobError::TooShort { len: bytes.len() });
+    }
+    if bytes[0..8] != MAGIC {
+        return Err(StateBlobError::BadMagic);
+    }
+    let u32_at = |i: usize| u32::from_le_bytes(bytes[i..i + 4].try_into().unwrap());
+    let u64_at = |i: usize| u64::from_le_bytes(bytes[i..i + 8].try_into().unwrap());
+    let u128_at = |i: usize| u128::from_le_bytes(bytes[i..i + 16].try_into().unwrap());
+    let version = u32_at(8);
+    if version != FORMAT_VERSION {
+        return Err(StateBlobError::Version { found: version });
+    }
+    let payload_len = u64_at(44);
+    if (bytes.len() - HEADER_LEN) as u64 != payload_len {
+        return Err(StateBlobError::Length { len: bytes.len(), expected: HEADER_LEN as u64 + payload_len });
+    }
+    let payload = &bytes[HEADER_LEN..];
+    let found = u32_at(52);
+    let expected = crc(&bytes[..52], payload);
+    if found != expected {
+        return Err(StateBlobError::Checksum { found, expected });
+    }
+    if u128_at(12) != guid_hash() {
+        return Err(StateBlobError::ForeignFmu);
+    }
+    let parameters_hash = u128_at(28);
+    if parameters_hash != parameter_hash(parameters) {
+        return Err(StateBlobError::Parameters);
+    }
+    if payload.len() > MAX_PAYLOAD {
+        return Err(StateBlobError::Payload { reason: format!("{} bytes exceed the limit of {MAX_PAYLOAD}", payload.len()) });
+    }
+    let (state, used): (FmuState, usize) = bincode::serde::decode_from_slice(payload, config())
+        .map_err(|e| StateBlobError::Payload { reason: e.to_string() })?;
+    if used != payload.len() {
+        return Err(StateBlobError::Payload { reason: format!("{} trailing bytes", payload.len() - used) });
+    }
+    if parameter_hash(&state.parameters) != parameters_hash {
+        return Err(StateBlobError::Inconsistent { reason: "parameters do not match the header".into() });
+    }
+    if state.machine == MachineState::Fatal {
+        return Err(StateBlobError::Inconsistent { reason: "a state saved in Fatal cannot be restored".into() });
+    }
+    let needs_simulation = !matches!(state.machine, MachineState::Instantiated | MachineState::InitializationMode);
+    if state.simulation.is_none() && needs_simulation && state.machine != MachineState::Error {
+        return Err(StateBlobError::Inconsistent { reason: format!("state {} without a simulation", state.machine) });
+    }
+    if !state.start_time.is_finite() || state.inputs.validate().is_err() {
+        return Err(StateBlobError::Inconsistent { reason: "non-finite start time or out-of-range inputs".into() });
+    }
+    Ok(state)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn state() -> FmuState {
+        FmuState {
+            machine: MachineState::Instantiated,
+            parameters: Parameters::default(),
+            inputs: Inputs::default(),
+            start_time: 0.0,
+            simulation: None,
+            contact_lost: false,
+        }
+    }
+
+    #[test]
+    fn round_trip() {
+        let s = state();
+        let bytes = serialize(&s);
+        assert_eq!(&bytes[0..8], b"WRFMUST\0");
+        assert_eq!(deserialize(&bytes, &s.parameters).unwrap(), s);
+    }
+
+    #[test]
+    fn every_truncation_and_every_flipped_byte_is_refused() {
+        let s = state();
+        let bytes = serialize(&s);
+        for n in 0..bytes.len() {
+            assert!(deserialize(&bytes[..n], &s.parameters).is_err(), "truncated to {n}");
+        }
+        for i in 0..bytes.len() {
+            let mut b = bytes.clone();
+            b[i] ^= 0x5a;
+            assert!(deserialize(&b, &s.parameters).is_err(), "byte {i} flipped");
+        }
+        let mut longer = bytes.clone();
+        longer.push(0);
+        assert!(matches!(deserialize(&longer, &s.parameters), Err(StateBlobError::Length { .. })));
+    }
+
+    #[test]
+    fn other_parameters_are_refused() {
+        let s = state();
+        let bytes = serialize(&s);
+        let mut other = Parameters::default();
+        other.wheel.mass = 400.0;
+        assert_eq!(deserialize(&bytes, &other), Err(StateBlobError::Parameters));
+        assert_ne!(parameter_hash(&other), parameter_hash(&Parameters::default()));
+    }
+
+    #[test]
+    fn a_foreign_fmu_is_refused_even_with_a_valid_checksum() {
+        let s = state();
+        let mut bytes = serialize(&s);
+        bytes[12] ^= 1;
+        let payload = bytes[HEADER_LEN..].to_vec();
+        let checksum = crc(&bytes[..52], &payload);
+        bytes[52..56].copy_from_slice(&checksum.to_le_bytes());
+        assert_eq!(deserialize(&bytes, &s.parameters), Err(StateBlobError::ForeignFmu));
+    }
+}
