@@ -253,7 +253,7 @@ fn readme_variables_table_is_what_the_cli_prints() {
     assert_eq!(
         &readme[start..stop],
         stdout(&out),
-        "README's variables table is stale: paste `cargo run --release -- variables --markdown` between the markers"
+        "README.md variables table is stale: run scripts/readme-variables.sh"
     );
 }
 

@@ -261,7 +261,7 @@ def scenario_serialize():
     except FMICallException as e:
         assert e.status in ERROR_STATUSES, f"foreign blob: status {e.status}"
     else:
-        raise AssertionError("a state of a 20-support track was accepted by a 30-support instance")
+        raise AssertionError("a state of the default track was accepted by a 30-support instance")
     assert errors_logged(), "foreign blob: a reason is logged"
     assert c.outputs() == before
     c.free()
