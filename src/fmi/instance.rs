@@ -534,15 +534,15 @@ impl Instance {
     // ---- stepping --------------------------------------------------------------------------
 
     fn fail_step(&mut self, reason: impl std::fmt::Display) -> fmi2Status {
-        self.transition(MachineState::Error);
         self.refuse(Function::DoStep, reason)
     }
 
     /// fmi2DoStep: advances the simulation by `step` [s] with the stored inputs held constant.
     /// `current_communication_point` must match the FMU's time (see [`TIME_TOLERANCE`]); a step
-    /// that is not > 0, a mismatching time or an input the physics refuses returns fmi2Error,
-    /// leaves the simulation exactly as it was and moves the instance to Error, from which
-    /// fmi2SetFMUstate (or fmi2Reset) goes on. `noSetFMUStatePriorToCurrentPoint` is ignored.
+    /// that is not > 0, a mismatching time or an input the physics refuses returns fmi2Error
+    /// and leaves the instance exactly as it was (still StepComplete: the host may correct the
+    /// call, or restore a saved FMU state, and go on). `noSetFMUStatePriorToCurrentPoint` is
+    /// ignored.
     pub fn do_step(&mut self, current_communication_point: f64, step: f64) -> fmi2Status {
         if let Err(s) = self.enter(Function::DoStep) {
             return s;

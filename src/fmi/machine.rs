@@ -11,9 +11,12 @@
 //!
 //! Departures from the standard's table, each on purpose:
 //! - `fmi2FreeInstance` is also legal in `Fatal`, so a host can always release the memory.
-//! - An illegal call, a bad argument or a refused value leaves the instance as it was (state
-//!   included); only a failed fmi2ExitInitializationMode or fmi2DoStep moves it to `Error`,
-//!   from which fmi2SetFMUstate (or fmi2Reset) lets the host go on (FMI 2.0 §2.1.3).
+//! - A refused call (illegal in the current state, a bad argument, a refused value, a
+//!   refused fmi2DoStep) returns fmi2Error and leaves the instance exactly as it was, state
+//!   included, so the host may fix the call and go on (or, as FMI 2.0 §2.1.3 has it, restore
+//!   a saved FMU state with fmi2SetFMUstate). The one exception is a failed
+//!   fmi2ExitInitializationMode: it leaves no simulation to step, so the instance goes to
+//!   `Error`, from which fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance go on.
 
 use serde::{Deserialize, Serialize};
 

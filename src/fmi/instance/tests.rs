@@ -51,8 +51,10 @@ fn in_state(state: MachineState) -> (Instance, Log) {
             (inst, log)
         }
         MachineState::Error => {
-            let (mut inst, log) = initialized();
-            assert_eq!(inst.do_step(1.0, 1e-4), fmi2Error);
+            let (mut inst, log) = instance();
+            assert_eq!(inst.set_integer(&[vr("track.elementsPerBay")], &[3]), fmi2OK);
+            assert_eq!(inst.enter_initialization_mode(), fmi2OK);
+            assert_eq!(inst.exit_initialization_mode(), fmi2Error);
             (inst, log)
         }
         MachineState::StepFailed | MachineState::StepCanceled | MachineState::Fatal => {
@@ -240,16 +242,18 @@ fn step_checks_refuse_and_set_state_recovers_bit_for_bit() {
     let mut reference = [0.0];
     let force = [vr("contactForce")];
 
+    let after_one = inst.save();
     assert_eq!(inst.do_step(0.0, 1e-4), fmi2Error, "communication point is 1e-4 now");
     assert!(last_message(&log).contains("does not match the FMU's time"));
-    assert_eq!(inst.machine_state(), MachineState::Error);
+    assert_eq!(inst.save(), after_one, "a refused step changes nothing");
+    for bad in [0.0, -1e-4, f64::NAN, f64::INFINITY] {
+        assert_eq!(inst.do_step(1e-4, bad), fmi2Error);
+        assert_eq!(inst.save(), after_one);
+    }
+    assert_eq!(inst.do_step(f64::NAN, 1e-4), fmi2Error);
     assert_eq!(inst.restore(&saved), fmi2OK);
     assert_eq!(inst.machine_state(), MachineState::StepComplete);
     assert_eq!(inst.time(), 0.0);
-    for bad in [0.0, -1e-4, f64::NAN] {
-        assert_eq!(inst.do_step(0.0, bad), fmi2Error);
-        assert_eq!(inst.restore(&saved), fmi2OK);
-    }
     assert_eq!(inst.do_step(0.0, 1e-4), fmi2OK);
     assert_eq!(inst.do_step(1e-4, 2.5e-4), fmi2OK);
     assert_eq!(inst.get_real(&force, &mut reference), fmi2OK);
