@@ -315,11 +315,16 @@ def scenario_reset():
     a = Instance(parameters=parameters)
     same([a.outputs()] + a.run(STEPS), expected, "first run")
     a.fmu.reset()
-    # Reset returns to the just-instantiated state: parameters back at their start values.
+    # Reset returns to the just-instantiated state: parameters back at their start values
+    # (readable from initialization mode on: FMI 2.0 allows no fmi2Get* in Instantiated).
+    a.fmu.setupExperiment(startTime=0.0)
+    a.fmu.enterInitializationMode()
     for name in parameters:
         start = float(VARIABLES[name].start)
         assert a.get(name) == start, f"{name} after reset: {a.get(name)} (start {start})"
-    a.initialize(parameters)
+    a.set(parameters)
+    a.fmu.exitInitializationMode()
+    a.time = 0.0
     same([a.outputs()] + a.run(STEPS), expected, "run after reset")
     # Reset from the middle of a run, then run with the default parameters.
     a.run(33)
@@ -355,7 +360,7 @@ def scenario_interleaved():
 def scenario_varying_steps():
     uniform = reference()
     # (a) Steps that are whole multiples of the internal step: the same run.
-    multiples = [1, 2, 3, 5, 1, 4, 7, 2, 10, 1, 1, 3, 20, 6, 9, 1, 2, 2, 8, 12, 50, 3, 4, 33]
+    multiples = [1, 2, 3, 5, 1, 4, 7, 2, 10, 1, 1, 3, 20, 6, 9, 1, 2, 2, 8, 12, 50, 3, 4, 43]
     assert sum(multiples) == STEPS
     a = Instance()
     done = 0
@@ -375,12 +380,13 @@ def scenario_varying_steps():
     close([b.outputs()], [uniform[-1]], 1e-9, "one step of 0.02 s")
     b.free()
 
-    # (c) Irregular sizes, the host accumulating its own time.
+    # (c) Irregular sizes up to the internal step (so every step is one Newmark step of its
+    # own size and every step is sampled), the host accumulating its own time.
     rng = random.Random(7)
     c = Instance()
     forces = []
     while c.time < 0.02:
-        h = min(rng.uniform(1e-5, 6e-4), 0.02 - c.time)
+        h = min(rng.uniform(2e-5, 1e-4), 0.02 - c.time)
         if h <= 1e-9:
             break
         c.step(h)
