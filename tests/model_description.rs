@@ -1,0 +1,164 @@
+//! The committed `modelDescription/modelDescription.xml` is what the variables table
+//! generates, it reads back through `fmi-schema`'s typed FMI 2.0 model, and it is consistent
+//! with the table (indices, units, enumerations, ModelStructure).
+
+use std::collections::HashSet;
+use std::str::FromStr;
+
+use fmi_schema::fmi2::{Causality as XmlCausality, Fmi2ModelDescription, Initial, ScalarVariableElement, Variability as XmlVariability};
+use wheelrail::fmi::model_description::{documentation_html, format_real, variable_index, LOG_CATEGORIES};
+use wheelrail::fmi::{guid, model_description_xml};
+use wheelrail::variables::{Causality, VarType, Variability, ENUM_TYPES, UNITS, VARIABLES};
+
+const COMMITTED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml");
+
+#[test]
+fn committed_model_description_is_what_the_table_generates() {
+    let committed = std::fs::read_to_string(COMMITTED).expect("modelDescription/modelDescription.xml is committed");
+    let generated = model_description_xml();
+    if committed != generated {
+        let line = committed.lines().zip(generated.lines()).position(|(a, b)| a != b).map_or(0, |i| i + 1);
+        panic!(
+            "modelDescription/modelDescription.xml differs from what src/variables.rs generates (first at line {line}).\n\
+             Regenerate it with\n    cargo run -p fmu-build -- --write-model-description\nand commit it."
+        );
+    }
+}
+
+#[test]
+fn guid_is_deterministic_and_well_formed() {
+    let g = guid();
+    assert_eq!(g.len(), 38, "{g}");
+    let parts: Vec<&str> = g.trim_start_matches('{').trim_end_matches('}').split('-').collect();
+    assert_eq!(parts.iter().map(|p| p.len()).collect::<Vec<_>>(), vec![8, 4, 4, 4, 12]);
+    assert!(parts.iter().all(|p| p.chars().all(|c| c.is_ascii_hexdigit())));
+    assert_eq!(model_description_xml(), model_description_xml());
+    assert!(model_description_xml().contains(&format!("guid=\"{g}\"")));
+}
+
+#[test]
+fn model_description_reads_back_through_fmi_schema() {
+    let xml = model_description_xml();
+    let md = Fmi2ModelDescription::from_str(&xml).expect("fmi-schema parses the generated file");
+    assert_eq!(md.fmi_version, "2.0");
+    assert_eq!(md.model_name, "WheelRail");
+    assert_eq!(md.guid, guid());
+    assert_eq!(md.variable_naming_convention.as_deref(), Some("structured"));
+    let cs = md.co_simulation.as_ref().expect("CoSimulation");
+    assert_eq!(cs.model_identifier, "WheelRail");
+    assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
+    assert_eq!(cs.can_get_and_set_fmu_state, Some(true));
+    assert_eq!(cs.can_serialize_fmu_state, Some(true));
+    assert_eq!(cs.can_not_use_memory_management_functions, Some(true));
+    assert_eq!(cs.can_be_instantiated_only_once_per_process, Some(false));
+    assert!(md.model_exchange.is_none());
+    let de = md.default_experiment.as_ref().expect("DefaultExperiment");
+    assert_eq!((de.start_time, de.stop_time, de.step_size), (Some(0.0), Some(0.02), Some(1e-4)));
+    let categories: Vec<&str> = md.log_categories.as_ref().unwrap().categories.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(categories, LOG_CATEGORIES.iter().map(|(n, _)| *n).collect::<Vec<_>>());
+
+    let units = md.unit_definitions.as_ref().expect("UnitDefinitions");
+    assert_eq!(units.units.len(), UNITS.len());
+
+    assert_eq!(md.model_variables.variables.len(), VARIABLES.len());
+    for (sv, v) in md.model_variables.variables.iter().zip(VARIABLES) {
+        assert_eq!(sv.name, v.name);
+        assert_eq!(sv.value_reference, v.value_reference);
+        assert_eq!(sv.description.as_deref(), Some(v.description), "{}: every variable has a description", v.name);
+        assert!(!v.description.is_empty());
+        let (causality, initial) = match v.causality {
+            Causality::Parameter => (XmlCausality::Parameter, Some(Initial::Exact)),
+            Causality::Input => (XmlCausality::Input, None),
+            Causality::Output => (XmlCausality::Output, Some(Initial::Calculated)),
+        };
+        assert_eq!(sv.causality, causality, "{}", v.name);
+        assert_eq!(sv.initial, initial, "{}", v.name);
+        let variability = match v.variability {
+            Variability::Fixed => XmlVariability::Fixed,
+            Variability::Discrete => XmlVariability::Discrete,
+            Variability::Continuous => XmlVariability::Continuous,
+        };
+        assert_eq!(sv.variability, Some(variability), "{}", v.name);
+        match (&sv.elem, v.ty) {
+            (ScalarVariableElement::Real(real), VarType::Real) => {
+                let start = if v.causality == Causality::Output { None } else { v.start.map(|s| s.as_f64()) };
+                assert_eq!(real.start, start, "{}: start read back exactly", v.name);
+            }
+            (ScalarVariableElement::Integer(int), VarType::Integer) => {
+                assert_eq!(int.start.map(f64::from), v.start.map(|s| s.as_f64()), "{}", v.name);
+            }
+            (ScalarVariableElement::Boolean(b), VarType::Boolean) => {
+                let start = if v.causality == Causality::Output { None } else { v.start.map(|s| s.as_f64() != 0.0) };
+                assert_eq!(b.start, start, "{}", v.name);
+            }
+            (ScalarVariableElement::Enumeration, VarType::Enumeration(_)) => {}
+            (elem, ty) => panic!("{}: element {elem:?} for type {ty:?}", v.name),
+        }
+    }
+
+    let outputs: Vec<u32> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| variable_index(v.value_reference).unwrap() as u32)
+        .collect();
+    let listed: Vec<u32> = md.model_structure.outputs.unknowns.iter().map(|u| u.index).collect();
+    assert_eq!(listed, outputs, "ModelStructure/Outputs: every output, 1-based, in order");
+    assert!(md.model_structure.outputs.unknowns.iter().all(|u| u.dependencies.is_empty()));
+    let initial: Vec<u32> = md.model_structure.initial_unknowns.unknowns.iter().map(|u| u.index).collect();
+    assert_eq!(initial, outputs, "InitialUnknowns: the outputs (initial=calculated)");
+    assert!(md.model_structure.derivatives.unknowns.is_empty());
+    assert!(outputs.iter().all(|&i| i >= 1 && i as usize <= VARIABLES.len()));
+}
+
+#[test]
+fn the_table_is_consistent_with_what_the_xml_declares() {
+    let names: HashSet<&str> = VARIABLES.iter().map(|v| v.name).collect();
+    assert_eq!(names.len(), VARIABLES.len(), "unique names");
+    let vrs: HashSet<u32> = VARIABLES.iter().map(|v| v.value_reference).collect();
+    assert_eq!(vrs.len(), VARIABLES.len(), "unique value references");
+    let units: HashSet<&str> = UNITS.iter().map(|u| u.name).collect();
+    let xml = model_description_xml();
+    for v in VARIABLES {
+        match v.ty {
+            VarType::Real => {
+                let unit = v.unit.unwrap_or_else(|| panic!("{}: every Real has a unit", v.name));
+                assert!(units.contains(unit), "{}: unit {unit} is declared in UnitDefinitions", v.name);
+            }
+            VarType::Enumeration(e) => {
+                assert!(ENUM_TYPES.iter().any(|t| t.name == e.name), "{}: type {} declared", v.name, e.name);
+                assert!(xml.contains(&format!("<Enumeration declaredType=\"{}\"", e.name)));
+            }
+            _ => {}
+        }
+        if let (Some(min), Some(max)) = (v.min, v.max) {
+            assert!(min <= max, "{}", v.name);
+        }
+        if v.causality != Causality::Output {
+            let start = v.start.unwrap_or_else(|| panic!("{}: parameters and inputs have a start", v.name)).as_f64();
+            assert!(v.min.is_none_or(|m| start >= m) && v.max.is_none_or(|m| start <= m), "{}: start within range", v.name);
+        }
+    }
+    for ty in ENUM_TYPES {
+        assert!(xml.contains(&format!("<SimpleType name=\"{}\">", ty.name)));
+        for item in ty.items {
+            assert!(xml.contains(&format!("<Item name=\"{}\" value=\"{}\"", item.name, item.value)));
+        }
+    }
+    assert!(xml.contains(r#"<DefaultExperiment startTime="0" stopTime="0.02" stepSize="0.0001"/>"#));
+}
+
+#[test]
+fn reals_are_written_so_they_read_back_to_the_same_bits() {
+    for x in [0.0, 1e-4, 2.346e-5, 9.0e10, 115.2e6, 0.39, 61128.6, -1.0, 1e-8, 165.96e3, 0.1 + 0.2] {
+        assert_eq!(format_real(x).parse::<f64>().unwrap().to_bits(), x.to_bits(), "{x}");
+    }
+}
+
+#[test]
+fn documentation_lists_every_variable() {
+    let html = documentation_html();
+    for v in VARIABLES {
+        assert!(html.contains(&format!("<code>{}</code>", v.name)), "{}", v.name);
+    }
+    assert!(html.contains(guid()));
+}
