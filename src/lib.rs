@@ -26,5 +26,5 @@ pub mod wheel;
 
 pub use error::{InputError, ModelError, ParameterError};
 pub use io::{Inputs, Outputs};
-pub use model::{Integrator, Simulation, SimulationState};
+pub use model::{Integrator, Options, Simulation, SimulationState};
 pub use params::Parameters;

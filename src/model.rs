@@ -6,17 +6,30 @@
 use serde::{Deserialize, Serialize};
 
 use crate::contact::{hertz_compression, solve_contact};
+use crate::continuous::{ContinuousState, ContinuousTrack};
 use crate::error::{ModelError, ParameterError};
 use crate::flat::WheelFlat;
 use crate::io::{Inputs, Outputs};
 use crate::modal::{ModalNewmark, ModalState};
-use crate::newmark::{Newmark, PhysicalState, SparseNewmark};
+use crate::newmark::{ContactBay, Newmark, PhysicalState, SparseNewmark};
 use crate::params::{Parameters, TrackModel};
 use crate::track::Track;
 use crate::wheel::{SuspensionInput, Wheel, WheelState};
 
 /// Largest number of internal steps one call to [`Simulation::advance`] may take.
 pub const MAX_STEPS_PER_CALL: u64 = 100_000_000;
+
+/// How a run is computed (not physics: every choice gives the same results to round-off
+/// or truncation level, which the tests measure).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Options {
+    /// Which integrator advances the track.
+    pub integrator: Integrator,
+    /// Moving contact: number of bays, from the central one on, the contact crosses before
+    /// the track window shifts back by one bay (1 in normal use; more lets a test run a long
+    /// track with no shifting at all).
+    pub contact_bays: usize,
+}
 
 /// Which integrator advances the track.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -27,12 +40,16 @@ pub enum Integrator {
     Sparse,
     /// Modal trapezoidal (average acceleration only).
     Modal,
+    /// Convolution with the impulse response: the continuous track's (`track.model` = 2), which
+    /// uses it whatever integrator is asked for.
+    Convolution,
 }
 
 #[derive(Debug)]
 enum TrackSolver {
     Sparse(Box<SparseNewmark>),
     Modal(Box<ModalNewmark>),
+    Continuous(Box<ContinuousTrack>),
 }
 
 /// Time counted in whole steps: t = origin + steps·step, so it never drifts [s].
@@ -70,6 +87,7 @@ impl Clock {
 pub enum TrackState {
     Physical(PhysicalState),
     Modal(ModalState),
+    Continuous(ContinuousState),
 }
 
 /// Everything that changes during a run: enough to continue it bit for bit.
@@ -87,6 +105,8 @@ pub struct SimulationState {
     pub irregularity: f64,
     /// Inputs of the last step (or of the start).
     pub inputs: Inputs,
+    /// Moving contact: bays the track window has shifted by so far.
+    pub shifts: u64,
     pub track: TrackState,
 }
 
@@ -103,6 +123,8 @@ pub struct Simulation {
     static_flexibility: f64,
     /// Support whose block is reported.
     reported_support: usize,
+    /// Moving contact: the window shifts when the contact reaches this position [m].
+    contact_range_end: f64,
     state: SimulationState,
 }
 
@@ -114,32 +136,31 @@ impl Simulation {
 
     /// A run in static equilibrium with a chosen integrator.
     pub fn with_integrator(params: &Parameters, inputs: &Inputs, integrator: Integrator) -> Result<Self, ModelError> {
+        Self::with_options(params, inputs, Options { integrator, contact_bays: 1 })
+    }
+
+    /// A run in static equilibrium with chosen [`Options`].
+    pub fn with_options(params: &Parameters, inputs: &Inputs, options: Options) -> Result<Self, ModelError> {
+        let Options { integrator, contact_bays } = options;
         params.validate()?;
         inputs.validate()?;
-        if params.track.model == TrackModel::Continuous {
-            return Err(ParameterError::Unsupported {
-                name: "track.model",
-                value: 2.0,
-                reason: "the continuous analytical track is not available in this build".into(),
-            }
-            .into());
-        }
-        if params.contact.moving {
-            return Err(ParameterError::Unsupported {
-                name: "contact.moving",
-                value: 1.0,
-                reason: "the moving contact is not available in this build".into(),
-            }
-            .into());
-        }
         let scheme = Newmark { gamma: params.solver.newmark_gamma, beta: params.solver.newmark_beta };
         let track = Track::new(params);
         let x_contact = track.contact_position(params.contact.position);
         let contact = track.point_vector(x_contact);
         let reported_support = track.nearest_support(x_contact);
         let block_dof = track.block_dof(reported_support);
+        let moving = params.contact.moving;
         let use_modal = match integrator {
-            Integrator::Auto => scheme.is_average_acceleration(),
+            Integrator::Auto => scheme.is_average_acceleration() && !moving,
+            Integrator::Modal if moving => {
+                return Err(ParameterError::Unsupported {
+                    name: "contact.moving",
+                    value: 1.0,
+                    reason: "the modal integrator is for a stationary contact; the moving contact uses the sparse one".into(),
+                }
+                .into());
+            }
             Integrator::Modal => {
                 if !scheme.is_average_acceleration() {
                     return Err(ParameterError::Unsupported {
@@ -152,15 +173,38 @@ impl Simulation {
                 true
             }
             Integrator::Sparse => false,
+            Integrator::Convolution if params.track.model == TrackModel::Discrete => {
+                return Err(ParameterError::Unsupported {
+                    name: "track.model",
+                    value: 1.0,
+                    reason: "the convolution integrator is the continuous track's (track.model = 2)".into(),
+                }
+                .into());
+            }
+            Integrator::Convolution => false,
         };
-        let solver = if use_modal {
+        let solver = if params.track.model == TrackModel::Continuous {
+            TrackSolver::Continuous(Box::new(ContinuousTrack::new(params)?))
+        } else if use_modal {
             TrackSolver::Modal(Box::new(ModalNewmark::new(&track, &contact, &[block_dof])?))
         } else {
-            TrackSolver::Sparse(Box::new(SparseNewmark::new(&track, contact, scheme)?))
+            let mut sparse = SparseNewmark::new(&track, contact, scheme)?;
+            if moving {
+                let left = track.support_node(track.central_support());
+                let bays = contact_bays.clamp(1, track.support_count - 1 - track.central_support());
+                sparse.allow_moving_contact(ContactBay {
+                    first_dof: 2 * left,
+                    count: 2 * (bays * track.elements_per_bay + 1),
+                    shift_dofs: 2 * track.elements_per_bay,
+                    first_block: track.block_dof(0),
+                })?;
+            }
+            TrackSolver::Sparse(Box::new(sparse))
         };
         let static_flexibility = match &solver {
             TrackSolver::Sparse(s) => s.static_flexibility(),
             TrackSolver::Modal(m) => m.static_flexibility(),
+            TrackSolver::Continuous(c) => c.static_flexibility(),
         };
         let wheel = Wheel { mass: params.wheel.mass, stiffness: params.suspension.stiffness, damping: params.suspension.damping };
         let flat = WheelFlat::new(params);
@@ -172,6 +216,7 @@ impl Simulation {
             distance: 0.0,
             irregularity: 0.0,
             inputs: *inputs,
+            shifts: 0,
             track: TrackState::Physical(PhysicalState { displacement: vec![], velocity: vec![], acceleration: vec![] }),
         };
         let mut simulation = Self {
@@ -183,8 +228,11 @@ impl Simulation {
             flat,
             static_flexibility,
             reported_support,
+            contact_range_end: 0.0,
             state: placeholder,
         };
+        let bays = contact_bays.clamp(1, simulation.track.support_count - 1 - simulation.track.central_support());
+        simulation.contact_range_end = simulation.track.support_position(simulation.track.central_support() + bays);
         simulation.set_static(inputs);
         Ok(simulation)
     }
@@ -195,6 +243,7 @@ impl Simulation {
         match &mut self.solver {
             TrackSolver::Sparse(s) => s.set_static(load),
             TrackSolver::Modal(m) => m.set_static(load),
+            TrackSolver::Continuous(c) => c.set_static(load),
         }
         let compression = hertz_compression(self.params.contact.hertz_constant, load);
         let irregularity = self.flat.irregularity(0.0) + inputs.rail_irregularity;
@@ -210,7 +259,30 @@ impl Simulation {
         self.state.distance = 0.0;
         self.state.irregularity = irregularity;
         self.state.inputs = *inputs;
+        self.state.shifts = 0;
+        let start = self.track.point_vector(self.contact_origin());
+        if let TrackSolver::Sparse(s) = &mut self.solver {
+            if self.params.contact.moving {
+                s.set_contact(start);
+            }
+        }
         self.state.track = self.track_state();
+    }
+
+    /// Contact position at the start, x_c(0) [m] along the track window.
+    fn contact_origin(&self) -> f64 {
+        self.track.contact_position(self.params.contact.position)
+    }
+
+    /// Contact position now [m] along the track window: x_c(0) + s − shifts·a for a moving
+    /// contact, x_c(0) for a stationary one.
+    pub fn contact_position(&self) -> f64 {
+        let origin = self.contact_origin();
+        if self.params.contact.moving {
+            origin + self.state.distance - self.state.shifts as f64 * self.track.support_spacing
+        } else {
+            origin
+        }
     }
 
     /// The parameters of this run.
@@ -253,6 +325,7 @@ impl Simulation {
         match &self.solver {
             TrackSolver::Sparse(_) => (Integrator::Sparse, self.track.dof_count()),
             TrackSolver::Modal(m) => (Integrator::Modal, m.mode_count()),
+            TrackSolver::Continuous(c) => (Integrator::Convolution, c.tap_count()),
         }
     }
 
@@ -261,6 +334,7 @@ impl Simulation {
         match &self.solver {
             TrackSolver::Sparse(s) => s.factorisations(),
             TrackSolver::Modal(m) => m.factorisations(),
+            TrackSolver::Continuous(c) => c.factorisations(),
         }
     }
 
@@ -288,6 +362,7 @@ impl Simulation {
         match &mut self.solver {
             TrackSolver::Sparse(s) => s.prepare(h)?,
             TrackSolver::Modal(m) => m.prepare(h)?,
+            TrackSolver::Continuous(c) => c.prepare(h)?,
         }
         let suspension = SuspensionInput {
             load: inputs.static_load,
@@ -301,13 +376,34 @@ impl Simulation {
         let mut deflection = self.state.contact_deflection;
         let mut wheel = self.state.wheel;
         let mut irregularity = self.state.irregularity;
+        let moving = self.params.contact.moving;
+        let origin = self.contact_origin();
+        let spacing = self.track.support_spacing;
+        let bay_end = self.contact_range_end;
+        let mut shifts = self.state.shifts;
         for k in 1..=steps {
             let distance = start_distance + inputs.speed * (h * k as f64);
             irregularity = self.flat.irregularity(distance) + inputs.rail_irregularity;
+            if moving {
+                if let TrackSolver::Sparse(s) = &mut self.solver {
+                    let mut x = origin + distance - shifts as f64 * spacing;
+                    while x >= bay_end {
+                        // The state is at the start of this step: its load sits at the previous
+                        // position, which moves one bay back with the window.
+                        let previous = distance - inputs.speed * h;
+                        let back = origin + previous - (shifts + 1) as f64 * spacing;
+                        s.shift_one_bay(force, &self.track.point_vector(back));
+                        shifts += 1;
+                        x = origin + distance - shifts as f64 * spacing;
+                    }
+                    s.set_contact(self.track.point_vector(x));
+                }
+            }
             let prediction = self.wheel.predict(&wheel, &suspension, h, self.scheme);
             let (rail_free, rail_flexibility) = match &mut self.solver {
                 TrackSolver::Sparse(s) => s.predict(),
                 TrackSolver::Modal(m) => m.predict(force),
+                TrackSolver::Continuous(c) => c.predict(force),
             };
             let free = prediction.free - rail_free - irregularity;
             let flexibility = prediction.flexibility + rail_flexibility;
@@ -315,6 +411,7 @@ impl Simulation {
             match &mut self.solver {
                 TrackSolver::Sparse(s) => s.correct(force),
                 TrackSolver::Modal(m) => m.correct(force),
+                TrackSolver::Continuous(c) => c.correct(force),
             }
             wheel = Wheel::correct(&prediction, force, h, self.scheme);
         }
@@ -325,17 +422,16 @@ impl Simulation {
         self.state.contact_deflection = deflection;
         self.state.irregularity = irregularity;
         self.state.inputs = *inputs;
+        self.state.shifts = shifts;
         Ok(())
     }
 
     /// Rail displacement under the wheel [m].
     fn rail_displacement(&self) -> f64 {
         match &self.solver {
-            TrackSolver::Sparse(s) => {
-                let x = self.track.contact_position(self.params.contact.position);
-                self.track.point_vector(x).dot(&s.state().displacement)
-            }
+            TrackSolver::Sparse(s) => s.contact().dot(&s.state().displacement),
             TrackSolver::Modal(m) => m.contact_displacement(),
+            TrackSolver::Continuous(c) => c.contact_displacement(),
         }
     }
 
@@ -343,10 +439,17 @@ impl Simulation {
     fn block_motion(&self) -> (f64, f64) {
         match &self.solver {
             TrackSolver::Sparse(s) => {
-                let dof = self.track.block_dof(self.reported_support);
+                let support = if self.params.contact.moving {
+                    self.track.nearest_support(self.contact_position())
+                } else {
+                    self.reported_support
+                };
+                let dof = self.track.block_dof(support);
                 (s.state().displacement[dof], s.state().velocity[dof])
             }
             TrackSolver::Modal(m) => m.observed(0),
+            // The block layer directly under the wheel (see crate::continuous).
+            TrackSolver::Continuous(c) => c.block_motion(),
         }
     }
 
@@ -380,6 +483,7 @@ impl Simulation {
         match &self.solver {
             TrackSolver::Sparse(s) => TrackState::Physical(s.state().clone()),
             TrackSolver::Modal(m) => TrackState::Modal(m.state().clone()),
+            TrackSolver::Continuous(c) => TrackState::Continuous(c.state()),
         }
     }
 
@@ -409,9 +513,20 @@ impl Simulation {
         if !finite || state.inputs.validate().is_err() {
             return Err(ModelError::State { reason: "non-finite or out-of-range values".into() });
         }
+        let x = self.contact_origin() + state.distance - state.shifts as f64 * self.track.support_spacing;
+        if self.params.contact.moving && !(self.track.support_position(self.track.central_support()) <= x && x <= self.contact_range_end) {
+            return Err(ModelError::State { reason: "the moving contact lies outside its bay".into() });
+        }
+        let moved = self.track.point_vector(x);
         match (&mut self.solver, &state.track) {
-            (TrackSolver::Sparse(s), TrackState::Physical(p)) => s.set_state(p)?,
+            (TrackSolver::Sparse(s), TrackState::Physical(p)) => {
+                s.set_state(p)?;
+                if self.params.contact.moving {
+                    s.set_contact(moved);
+                }
+            }
             (TrackSolver::Modal(m), TrackState::Modal(q)) => m.set_state(q)?,
+            (TrackSolver::Continuous(c), TrackState::Continuous(q)) => c.set_state(q)?,
             _ => return Err(ModelError::State { reason: "the state is of another integrator".into() }),
         }
         self.state = state.clone();

@@ -94,6 +94,33 @@ pub struct SparseStep {
     psi: Vec<f64>,
     /// g = φᵀψ [m/N].
     flexibility: f64,
+    /// Moving contact: K_eff⁻¹ e_i for every rail DOF i of the contact bay (column-major,
+    /// `window.count` columns of length n) [m/N].
+    columns: Vec<f64>,
+    /// Moving contact: e_iᵀ K_eff⁻¹ e_j for the bay's DOFs [m/N].
+    coupling: Vec<f64>,
+}
+
+/// The rail DOFs a moving contact can touch while it crosses the central bay.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ContactBay {
+    /// First DOF (deflection of the bay's left node).
+    pub first_dof: usize,
+    /// Number of DOFs (2 per node of the bay).
+    pub count: usize,
+    /// Rail DOFs one bay shifts by.
+    pub shift_dofs: usize,
+    /// First block DOF.
+    pub first_block: usize,
+}
+
+/// What a window shift needs, built once: static shapes of a unit load at the end of the
+/// contact range and one bay before it [m/N], and the mass matrix's factor.
+struct ShiftData {
+    static_at_end: Vec<f64>,
+    static_one_bay_back: Vec<f64>,
+    mass_factor: Vec<f64>,
+    scratch: Vec<f64>,
 }
 
 /// Sparse-Cholesky Newmark integrator of the track.
@@ -107,6 +134,8 @@ pub struct SparseNewmark {
     pattern: Vec<(usize, usize, [f64; 3])>,
     symbolic: SymbolicCholesky<usize>,
     contact: PointVector,
+    bay: Option<ContactBay>,
+    shift: Option<ShiftData>,
     steps: StepCache<SparseStep>,
     current: usize,
     solve_buffer: MemBuffer,
@@ -150,6 +179,8 @@ impl SparseNewmark {
             pattern,
             symbolic,
             contact,
+            bay: None,
+            shift: None,
             steps: StepCache::default(),
             current: usize::MAX,
             solve_buffer,
@@ -168,6 +199,77 @@ impl SparseNewmark {
         this.static_flexibility = this.contact.dot(&shape);
         this.static_shape = shape;
         Ok(this)
+    }
+
+    /// Lets the contact move within `bay` (see [`SparseNewmark::set_contact`]); call before
+    /// the first [`SparseNewmark::prepare`].
+    pub fn allow_moving_contact(&mut self, bay: ContactBay) -> Result<(), ModelError> {
+        self.bay = Some(bay);
+        let stiffness = self.factorise([1.0, 0.0, 0.0], 0.0)?;
+        let unit_static = |this: &mut Self, dof: usize| {
+            let mut x = vec![0.0; this.n];
+            x[dof] = 1.0;
+            this.solve(&stiffness, &mut x);
+            x
+        };
+        let end = bay.first_dof + bay.count - 2;
+        let static_at_end = unit_static(self, end);
+        let static_one_bay_back = unit_static(self, end - bay.shift_dofs);
+        let mass_factor = self.factorise([0.0, 0.0, 1.0], 0.0)?;
+        self.shift = Some(ShiftData { static_at_end, static_one_bay_back, mass_factor, scratch: vec![0.0; self.n] });
+        Ok(())
+    }
+
+    /// Moves the contact to a new shape-function vector inside the contact bay.
+    pub fn set_contact(&mut self, contact: PointVector) {
+        debug_assert!(self.bay.is_some_and(|b| contact.entries.iter().all(|&(i, _)| i >= b.first_dof && i < b.first_dof + b.count)));
+        self.contact = contact;
+    }
+
+    /// The current contact vector.
+    pub fn contact(&self) -> &PointVector {
+        &self.contact
+    }
+
+    /// Shifts the whole track state one bay back (towards the rear of the wheel): what was
+    /// under bay k + 1 is now under bay k, and the bay leaving at the rear is dropped. The
+    /// matrices do not change (the track is periodic), so neither does any factorisation.
+    ///
+    /// The displacement is split into the quasi-static field of the contact force `force` [N]
+    /// and the rest: the rest is shifted (the entering bay starts with none of it), the
+    /// quasi-static field is laid anew for the load one bay back, so the entering bay continues
+    /// the rail's deflection instead of starting from a step (which would ring the whole rail).
+    /// The acceleration is then recomputed from the equation of motion with the load at
+    /// `contact` (its new position), keeping Newmark's state consistent at the window's ends.
+    pub fn shift_one_bay(&mut self, force: f64, contact: &PointVector) {
+        let (Some(bay), Some(mut shift)) = (self.bay, self.shift.take()) else { return };
+        let blocks = bay.first_block;
+        let d = bay.shift_dofs;
+        let shift_vector = |v: &mut [f64]| {
+            v.copy_within(d..blocks, 0);
+            v[blocks - d..blocks].iter_mut().for_each(|x| *x = 0.0);
+            v.copy_within(blocks + 1.., blocks);
+            let last = v.len() - 1;
+            v[last] = 0.0;
+        };
+        let u = &mut self.state.displacement;
+        for (u, s) in u.iter_mut().zip(&shift.static_at_end) {
+            *u -= force * s;
+        }
+        shift_vector(u);
+        for (u, s) in u.iter_mut().zip(&shift.static_one_bay_back) {
+            *u += force * s;
+        }
+        shift_vector(&mut self.state.velocity);
+        // M a = φF − C v − K u.
+        let rhs = &mut shift.scratch;
+        rhs.iter_mut().for_each(|r| *r = 0.0);
+        contact.add_to(rhs, force);
+        sparse_multiply_add_scaled(&self.damping, &self.state.velocity, rhs, -1.0);
+        sparse_multiply_add_scaled(&self.stiffness, &self.state.displacement, rhs, -1.0);
+        self.solve(&shift.mass_factor, rhs);
+        self.state.acceleration.copy_from_slice(rhs);
+        self.shift = Some(shift);
     }
 
     /// Static flexibility of the track at the contact, f₀ = φᵀK⁻¹φ [m/N].
@@ -232,7 +334,18 @@ impl SparseNewmark {
             self.solve(&values_copy, &mut psi);
             values = std::mem::take(&mut values_copy);
             let flexibility = self.contact.dot(&psi);
-            Ok(SparseStep { h, values, psi, flexibility })
+            let (mut columns, mut coupling) = (Vec::new(), Vec::new());
+            if let Some(bay) = self.bay {
+                columns = vec![0.0; bay.count * self.n];
+                for (i, column) in columns.chunks_exact_mut(self.n).enumerate() {
+                    column[bay.first_dof + i] = 1.0;
+                    self.solve(&values, column);
+                }
+                coupling = (0..bay.count * bay.count)
+                    .map(|ij| columns[(ij / bay.count) * self.n + bay.first_dof + ij % bay.count])
+                    .collect();
+            }
+            Ok(SparseStep { h, values, psi, flexibility, columns, coupling })
         });
         self.steps = steps;
         self.current = index?;
@@ -269,7 +382,19 @@ impl SparseNewmark {
         self.steps.entries[self.current].1.values = values;
         self.predicted = rhs;
         let step = self.steps.get(self.current);
-        (self.contact.dot(&self.predicted), step.flexibility)
+        let flexibility = match self.bay {
+            None => step.flexibility,
+            Some(bay) => {
+                let mut g = 0.0;
+                for &(i, wi) in &self.contact.entries {
+                    for &(j, wj) in &self.contact.entries {
+                        g += wi * wj * step.coupling[(i - bay.first_dof) * bay.count + (j - bay.first_dof)];
+                    }
+                }
+                g
+            }
+        };
+        (self.contact.dot(&self.predicted), flexibility)
     }
 
     /// Second half of the step: completes it with the solved contact force `force` [N].
@@ -280,6 +405,20 @@ impl SparseNewmark {
         let a0 = 1.0 / (beta * h * h);
         let a2 = 1.0 / (beta * h);
         let a3 = 1.0 / (2.0 * beta) - 1.0;
+        if let Some(bay) = self.bay {
+            // ψ(x) = Σ φ_a K_eff⁻¹ e_a, formed in place of the stationary ψ.
+            let mut psi = std::mem::take(&mut self.steps.entries[self.current].1.psi);
+            let step = &self.steps.entries[self.current].1;
+            psi.iter_mut().for_each(|p| *p = 0.0);
+            for &(dof, w) in &self.contact.entries {
+                let column = &step.columns[(dof - bay.first_dof) * self.n..][..self.n];
+                for (p, c) in psi.iter_mut().zip(column) {
+                    *p += w * c;
+                }
+            }
+            self.steps.entries[self.current].1.psi = psi;
+        }
+        let step = &self.steps.entries[self.current].1;
         let s = &mut self.state;
         for i in 0..self.n {
             let u_new = self.predicted[i] + step.psi[i] * force;
@@ -319,6 +458,11 @@ impl SparseNewmark {
 
 /// y ← y + A x for a faer sparse matrix A.
 fn sparse_multiply_add(a: &SparseColMat<usize, f64>, x: &[f64], y: &mut [f64]) {
+    sparse_multiply_add_scaled(a, x, y, 1.0);
+}
+
+/// y ← y + c·A x for a faer sparse matrix A.
+fn sparse_multiply_add_scaled(a: &SparseColMat<usize, f64>, x: &[f64], y: &mut [f64], c: f64) {
     let a = a.rb();
     let col_ptr = a.col_ptr();
     let row_idx = a.row_idx();
@@ -327,6 +471,7 @@ fn sparse_multiply_add(a: &SparseColMat<usize, f64>, x: &[f64], y: &mut [f64]) {
         if xj == 0.0 {
             continue;
         }
+        let xj = c * xj;
         for k in col_ptr[j]..col_ptr[j + 1] {
             y[row_idx[k]] += values[k] * xj;
         }
