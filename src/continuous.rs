@@ -662,6 +662,43 @@ mod tests {
         }
     }
 
+    /// The whole time-domain chain against the closed form: a sampled harmonic force gives, once
+    /// the start has died out, the response Σ_m α(ω + 2πm/h)·sinc²((ω + 2πm/h)h/2): the hat
+    /// interpolation's own factor and its aliases (5·10⁻⁴ of α at 1 kHz, h = 0.1 ms). Measured to
+    /// a few 10⁻⁶: the cut tail and what is left of the start.
+    #[test]
+    fn continuous_convolution_reproduces_the_receptance_of_a_harmonic_force() {
+        let p = paper();
+        let h = 1e-4;
+        // Whole numbers of samples per period (500, 200, 160, 50, 10), so the projection is exact.
+        for f in [20.0, 50.0, 62.5, 200.0, 1000.0] {
+            let mut track = ContinuousTrack::new(&p).unwrap();
+            track.set_static(0.0);
+            track.prepare(h).unwrap();
+            let omega = 2.0 * PI * f;
+            let steps = 8000;
+            let (mut re, mut im) = (0.0, 0.0);
+            let window = 2000; // 0.2 s: a whole number of periods for every f above
+            for n in 1..=steps {
+                let t = n as f64 * h;
+                track.predict(0.0);
+                track.correct((omega * t).sin());
+                if n > steps - window {
+                    // w = |α| sin(ωt + φ) = Im(α e^{iωt}): project on sin and cos.
+                    re += track.contact_displacement() * (omega * t).sin();
+                    im += track.contact_displacement() * (omega * t).cos();
+                }
+            }
+            let measured = c64::new(re, im) * (2.0 / window as f64);
+            let expected = (-5..=5).fold(c64::new(0.0, 0.0), |sum, m| {
+                let w = omega + 2.0 * PI * m as f64 / h;
+                let x = 0.5 * w * h;
+                sum + track.layers().receptance(w) * (x.sin() / x).powi(2)
+            });
+            assert!((measured - expected).norm() < 2e-5 * expected.norm(), "{f} Hz: {measured} vs {expected}");
+        }
+    }
+
     #[test]
     fn continuous_track_starts_static_and_keeps_constant_force() {
         let p = paper();
