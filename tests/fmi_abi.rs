@@ -350,7 +350,9 @@ fn a_null_or_freed_component_is_refused_by_every_function() {
         let h = Host::new("freed");
         h.c
     }; // dropped: freed
-    for c in [ptr::null_mut(), freed, (&mut x as *mut f64).cast::<c_void>()] {
+    let foreign = (&mut x as *mut f64).cast::<c_void>();
+    for c in [ptr::null_mut(), freed, foreign] {
+        vr += 1;
         unsafe {
             fmi2FreeInstance(c); // no-op, no crash
             assert_eq!(fmi2SetDebugLogging(c, 1, 0, ptr::null()), fmi2Error);
@@ -384,7 +386,6 @@ fn a_null_or_freed_component_is_refused_by_every_function() {
             assert_eq!(fmi2GetBooleanStatus(c, fmi2Terminated, &mut i), fmi2Error);
             assert_eq!(fmi2GetStringStatus(c, fmi2PendingStatus, &mut s), fmi2Error);
         }
-        vr += 1;
     }
 }
 

@@ -13,6 +13,7 @@
 //! - `SimpleType/Enumeration` cannot hold its `<Item>`s;
 //! - `Unknown` drops an empty `dependencies` list, but `dependencies=""` ("depends on no
 //!   input": no direct feedthrough) is what the outputs of this FMU must say.
+//!
 //! A test parses the generated file back with `fmi-schema`'s `Fmi2ModelDescription`, so the
 //! hand-written part is still checked against the typed schema.
 //!
