@@ -11,8 +11,11 @@ pub struct WheelFlat {
     shape: FlatShape,
     /// Depth d [m] (for the new flat, R(1 − cos α) with sin α = l/(2R)).
     depth: f64,
-    /// Length l along the tread [m].
+    /// Arc length of tread the flat takes [m]: l for the rounded flat, 2Rα (a little more
+    /// than its chord l) for the new flat.
     length: f64,
+    /// Chord length l of the flat (its `flat.length`) [m].
+    chord: f64,
     /// Wheel radius R [m].
     radius: f64,
     /// Rolled distance s₀ of the first passage [m].
@@ -41,8 +44,19 @@ impl WheelFlat {
                 radius * (1.0 - alpha.cos())
             }
         };
-        let mut flat =
-            Self { shape: p.flat.shape, depth, length, radius, start_distance: p.flat.start_distance, trajectory: None };
+        let extent = match p.flat.shape {
+            FlatShape::Rounded => length,
+            FlatShape::New => 2.0 * radius * (length / (2.0 * radius)).asin(),
+        };
+        let mut flat = Self {
+            shape: p.flat.shape,
+            depth,
+            length: extent,
+            chord: length,
+            radius,
+            start_distance: p.flat.start_distance,
+            trajectory: None,
+        };
         if p.flat.input == FlatInput::Trajectory && depth > 0.0 {
             flat.trajectory = Some(flat.build_trajectory());
         }
@@ -59,7 +73,13 @@ impl WheelFlat {
         2.0 * PI * self.radius
     }
 
-    /// Profile depth ε(u) [m] at arc length u ∈ [0, l] past the leading edge; 0 outside.
+    /// Arc length of tread the flat takes [m].
+    pub fn extent(&self) -> f64 {
+        self.length
+    }
+
+    /// Profile depth ε(u) [m] at arc length u past the leading edge, inside the flat's extent;
+    /// 0 outside.
     pub fn profile(&self, u: f64) -> f64 {
         if !(0.0..=self.length).contains(&u) || self.depth == 0.0 {
             return 0.0;
@@ -69,7 +89,7 @@ impl WheelFlat {
             FlatShape::New => {
                 // Chord across the circle: the tread point at angle θ from the flat's middle
                 // lies at radius R cos α / cos θ on the chord; depth is R minus that.
-                let alpha = (self.length / (2.0 * self.radius)).asin();
+                let alpha = (self.chord / (2.0 * self.radius)).asin();
                 let theta = (u - 0.5 * self.length) / self.radius;
                 let theta = theta.clamp(-alpha, alpha);
                 self.radius - self.radius * alpha.cos() / theta.cos()
