@@ -140,3 +140,38 @@ fn main() -> ExitCode {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Read;
+
+    #[test]
+    fn the_fmu_is_deterministic_and_laid_out_as_fmi_requires() {
+        let dir = std::env::temp_dir().join(format!("fmu-build-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (a, b) = (dir.join("a.fmu"), dir.join("b.fmu"));
+        let library = b"\x7fELF not really a library".to_vec();
+        write_fmu(&a, &library).unwrap();
+        write_fmu(&b, &library).unwrap();
+        let bytes = std::fs::read(&a).unwrap();
+        assert_eq!(bytes, std::fs::read(&b).unwrap(), "two builds of the same table are identical");
+
+        let mut zip = zip::ZipArchive::new(std::io::Cursor::new(bytes)).unwrap();
+        let names: Vec<String> = zip.file_names().map(str::to_owned).collect();
+        assert_eq!(names.len(), 3);
+        for name in ["modelDescription.xml", "binaries/linux64/WheelRail.so", "documentation/index.html"] {
+            assert!(names.iter().any(|n| n == name), "{name} in {names:?}");
+        }
+        let mut xml = String::new();
+        let mut entry = zip.by_name("modelDescription.xml").unwrap();
+        assert_eq!(entry.compression(), CompressionMethod::Deflated);
+        entry.read_to_string(&mut xml).unwrap();
+        assert_eq!(xml, wheelrail::fmi::model_description_xml());
+        drop(entry);
+        let mut so = Vec::new();
+        zip.by_name("binaries/linux64/WheelRail.so").unwrap().read_to_end(&mut so).unwrap();
+        assert_eq!(so, library);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
