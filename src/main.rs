@@ -19,6 +19,7 @@ wheelrail — vertical wheel-rail contact force under a wheel flat (FE track, He
 Usage:
   wheelrail simulate [--set NAME=VALUE]... [--stop-time T] [--output-interval H] [--output FILE]
   wheelrail variables [--markdown]
+  wheelrail receptance [--set NAME=VALUE]... [--from F1] [--to F2] [--points N] [--output FILE]
   wheelrail --help | --version
 
 simulate
@@ -34,6 +35,18 @@ simulate
     --output-interval H    output (communication) interval [s], > 0 (default 1e-4)
     --output FILE          write to FILE (created with its parent directory; written whole or
                            not at all); default stdout
+
+receptance
+  Writes CSV `frequency,magnitude,phase` (Hz, m/N, deg) of the track's point receptance at the
+  contact (rail displacement per unit harmonic contact force, time dependence e^{iωt}: a
+  negative phase is a lag) for the chosen track.model: the FE track's from the harmonic solve
+  (K + iωC − ω²M)u = φ of the same matrices the time stepping uses, the continuous track's from
+  its closed form. N frequencies evenly spaced from F1 to F2, both included.
+    --set NAME=VALUE       as for simulate (parameters; inputs have no effect here)
+    --from F1              first frequency [Hz], ≥ 0 (default 0)
+    --to F2                last frequency [Hz], ≥ F1 (default 2000)
+    --points N             number of frequencies, 1 … 1000000 (default 2001)
+    --output FILE          as for simulate
 
 variables
   Lists every variable: name, causality, type, unit, start (default), range, description.
@@ -89,6 +102,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
         }
         "simulate" => simulate(rest),
         "variables" => list_variables(rest),
+        "receptance" => receptance(rest),
         other => Err(Failure::usage(format!("unknown command '{other}'; try `wheelrail --help`"))),
     }
 }
@@ -195,6 +209,65 @@ fn set_variable(parameters: &mut Parameters, inputs: &mut Inputs, assignment: &s
             Ok(())
         }
         Access::Output { .. } => Err(Failure::usage(format!("'{name}' is an output and cannot be set"))),
+    }
+}
+
+fn receptance(args: &[String]) -> Result<(), Failure> {
+    let (mut parameters, mut inputs) = (Parameters::default(), Inputs::default());
+    let (mut from, mut to, mut points) = (0.0, 2000.0, 2001usize);
+    let mut output: Option<PathBuf> = None;
+    let mut iter = args.iter();
+    while let Some(arg) = iter.next() {
+        if arg == "-h" || arg == "--help" {
+            println!("{USAGE}");
+            return Ok(());
+        }
+        let (option, inline) = match arg.split_once('=') {
+            Some((o, v)) if o.starts_with("--") => (o, Some(v)),
+            _ => (arg.as_str(), None),
+        };
+        let frequency = |text: String| -> Result<f64, Failure> {
+            match text.trim().parse::<f64>() {
+                Ok(x) if x.is_finite() && x >= 0.0 => Ok(x),
+                _ => Err(Failure::usage(format!("{option} '{text}' is not a frequency ≥ 0 Hz"))),
+            }
+        };
+        match option {
+            "--set" => set_variable(&mut parameters, &mut inputs, &option_value(option, inline, &mut iter)?)?,
+            "--from" => from = frequency(option_value(option, inline, &mut iter)?)?,
+            "--to" => to = frequency(option_value(option, inline, &mut iter)?)?,
+            "--points" => {
+                let text = option_value(option, inline, &mut iter)?;
+                points = text.trim().parse().map_err(|_| Failure::usage(format!("--points '{text}' is not a whole number")))?;
+            }
+            "--output" | "-o" => {
+                let path = option_value(option, inline, &mut iter)?;
+                if path.is_empty() {
+                    return Err(Failure::usage("--output needs a file name"));
+                }
+                output = Some(PathBuf::from(path));
+            }
+            other => return Err(Failure::usage(format!("unknown option '{other}' for `receptance`; try `wheelrail --help`"))),
+        }
+    }
+    let rows = wheelrail::receptance::receptance_rows(&parameters, from, to, points).map_err(|e| Failure::usage(e.to_string()))?;
+    let write = |out: &mut dyn Write| -> Result<(), RunError> {
+        let mut out = out;
+        wheelrail::receptance::write_csv(&rows, &mut out)?;
+        out.flush()?;
+        Ok(())
+    };
+    match &output {
+        None => {
+            let stdout = io::stdout();
+            let mut out = BufWriter::new(stdout.lock());
+            match write(&mut out) {
+                Ok(()) => Ok(()),
+                Err(RunError::Io(e)) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
+                Err(e) => Err(e.into_failure("stdout")),
+            }
+        }
+        Some(path) => write_file_atomically(path, write),
     }
 }
 

@@ -292,3 +292,29 @@ fn continuous_step_change_mid_run_resamples_the_history() {
     }
     assert!(worst > 0.0 && worst < 0.05 * Q, "largest difference {worst} N");
 }
+
+#[test]
+fn receptance_command_writes_the_chosen_track_model() {
+    let run = |args: &[&str]| std::process::Command::new(env!("CARGO_BIN_EXE_wheelrail")).args(args).output().unwrap();
+    let out = run(&["receptance", "--set", "track.model=2", "--from", "20", "--to", "58", "--points", "2"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "frequency,magnitude,phase");
+    assert_eq!(lines.len(), 3);
+    let row: Vec<f64> = lines[2].split(',').map(|x| x.parse().unwrap()).collect();
+    let expected = continuous_receptance(&continuous(), 2.0 * PI * 58.0);
+    assert_eq!(row[0], 58.0);
+    assert!((row[1] - expected.norm()).abs() < 1e-15 * expected.norm() && (row[2] - expected.arg().to_degrees()).abs() < 1e-9);
+    // The FE track's, from the harmonic solve of the same matrices.
+    let out = run(&["receptance", "--set", "track.supportCount=20", "--from", "200", "--to", "200", "--points", "1"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    let row: Vec<f64> = text.lines().nth(1).unwrap().split(',').map(|x| x.parse().unwrap()).collect();
+    let p = spec_mesh();
+    let (fe, _) = both(&p, &Track::new(&p), 200.0);
+    assert!((row[1] - fe.norm()).abs() < 1e-15 * fe.norm());
+    // A reversed range is refused with exit code 2 and one line on stderr.
+    let out = run(&["receptance", "--from", "10", "--to", "5"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty() && String::from_utf8_lossy(&out.stderr).lines().count() == 1);
+}
