@@ -4,7 +4,8 @@
 #
 # Needs Rust and Python 3.11 on a Debian machine; installs what else it needs: the Debian
 # packages below (only when missing) and a local virtual environment .venv with the pinned
-# tests/python/requirements.txt (re-installed only when that file changes). Extra arguments go
+# tests/python/requirements.txt and examples/requirements.txt (scripts/venv.sh; re-installed
+# only when those files change). Extra arguments go
 # to pytest, e.g. `scripts/test.sh -k slave`.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -29,22 +30,21 @@ if ((${#missing[@]})); then
   python=$(command -v python3.11 || command -v python3)
 fi
 
-# --- Python environment --------------------------------------------------------------------
-venv=$root/.venv
-requirements=tests/python/requirements.txt
-stamp=$venv/.requirements.sha256
-wanted=$(sha256sum "$requirements" | cut -d' ' -f1)
-if ! "$venv/bin/python" -c 'import sys' >/dev/null 2>&1; then
-  rm -rf "$venv"
-  "$python" -m venv "$venv"
-fi
-if [ "$(cat "$stamp" 2>/dev/null || true)" != "$wanted" ]; then
-  "$venv/bin/python" -m pip install --disable-pip-version-check -q -r "$requirements"
-  echo "$wanted" >"$stamp"
-fi
+# --- Python environment (.venv, shared with scripts/paper-case.sh) ---------------------------
+# shellcheck source=scripts/venv.sh
+source scripts/venv.sh
 
 # --- build and test ------------------------------------------------------------------------
+# Both suites run even when the first fails, so one run shows every failure; the script
+# fails if either does (pytest's exit 5, "no tests collected", is a failure too).
 cargo run --release -p fmu-build
-cargo test --release --workspace
-cargo build --release --bin wheelrail   # the CLI the fmpy tests compare against (built by cargo test too)
-"$venv/bin/python" -m pytest tests/python -q "$@"
+cargo build --release --bin wheelrail   # the CLI the fmpy tests compare against
+rust=0
+cargo test --release --workspace --no-fail-fast || rust=$?
+python=0
+"$venv/bin/python" -m pytest tests/python -q "$@" || python=$?
+if [ "$rust" != 0 ] || [ "$python" != 0 ]; then
+  echo "test.sh: FAILED (cargo test exit $rust, pytest exit $python)" >&2
+  exit 1
+fi
+echo "test.sh: all tests passed"
