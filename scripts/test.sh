@@ -17,6 +17,9 @@ missing=()
 command -v cc >/dev/null || missing+=(gcc)                      # the linker cargo uses
 command -v nm >/dev/null || missing+=(binutils)                 # nm -D on the FMU's library
 command -v ldd >/dev/null || missing+=(libc-bin)                # the library's dependencies
+deb_installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'ok installed'; }
+deb_installed libtbb12 || missing+=(libtbb12)                   # ecospy's libecosc.so (test_importers.py)
+deb_installed libclang-dev || missing+=(libclang-dev)           # bindgen in the fmi crate (tests/fmi_importer.rs)
 [ -n "$python" ] || missing+=(python3)
 if [ -n "$python" ] && ! "$python" -c 'import venv, ensurepip' 2>/dev/null; then
   missing+=(python3-venv)
