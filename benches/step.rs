@@ -30,6 +30,24 @@ fn one_step(c: &mut Criterion) {
     group.finish();
 }
 
+fn moving_step(c: &mut Criterion) {
+    let mut group = c.benchmark_group("moving");
+    let inputs = Inputs::default();
+    // The moving window adds 2 × 8 absorbing supports: compare with a stationary track of the
+    // same size too (30 supports).
+    for (moving, supports) in [(false, 14), (false, 30), (true, 14)] {
+        let mut p = Parameters::default();
+        p.contact.moving = moving;
+        p.track.support_count = supports;
+        let mut sim = Simulation::with_integrator(&p, &inputs, Integrator::Sparse).unwrap();
+        let dofs = sim.dof_count();
+        sim.advance(6e-3, &inputs).unwrap();
+        let name = if moving { "sparse-moving" } else { "sparse-stationary" };
+        group.bench_function(format!("{name} ({dofs} DOF)"), |b| b.iter(|| sim.advance(1e-4, &inputs).unwrap()));
+    }
+    group.finish();
+}
+
 fn whole_run(c: &mut Criterion) {
     let mut group = c.benchmark_group("paper_case_1s");
     group.sample_size(20);
@@ -55,5 +73,5 @@ fn whole_run(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, one_step, whole_run);
+criterion_group!(benches, one_step, moving_step, whole_run);
 criterion_main!(benches);

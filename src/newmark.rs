@@ -405,27 +405,31 @@ impl SparseNewmark {
         let a0 = 1.0 / (beta * h * h);
         let a2 = 1.0 / (beta * h);
         let a3 = 1.0 / (2.0 * beta) - 1.0;
-        if let Some(bay) = self.bay {
-            // ψ(x) = Σ φ_a K_eff⁻¹ e_a, formed in place of the stationary ψ.
-            let mut psi = std::mem::take(&mut self.steps.entries[self.current].1.psi);
-            let step = &self.steps.entries[self.current].1;
-            psi.iter_mut().for_each(|p| *p = 0.0);
-            for &(dof, w) in &self.contact.entries {
-                let column = &step.columns[(dof - bay.first_dof) * self.n..][..self.n];
-                for (p, c) in psi.iter_mut().zip(column) {
-                    *p += w * c;
-                }
-            }
-            self.steps.entries[self.current].1.psi = psi;
-        }
-        let step = &self.steps.entries[self.current].1;
+        let predicted = &self.predicted;
         let s = &mut self.state;
-        for i in 0..self.n {
-            let u_new = self.predicted[i] + step.psi[i] * force;
+        let update = |i: usize, psi: f64, s: &mut PhysicalState| {
+            let u_new = predicted[i] + psi * force;
             let a_new = a0 * (u_new - s.displacement[i]) - a2 * s.velocity[i] - a3 * s.acceleration[i];
             s.velocity[i] += h * ((1.0 - gamma) * s.acceleration[i] + gamma * a_new);
             s.acceleration[i] = a_new;
             s.displacement[i] = u_new;
+        };
+        match self.bay {
+            None => {
+                for i in 0..self.n {
+                    update(i, step.psi[i], s);
+                }
+            }
+            Some(bay) => {
+                // ψ(x) = Σ_a φ_a K_eff⁻¹ e_a over the contact element's four DOFs.
+                let n = self.n;
+                let [(d0, w0), (d1, w1), (d2, w2), (d3, w3)] = self.contact.entries;
+                let column = |d: usize| &step.columns[(d - bay.first_dof) * n..][..n];
+                let (c0, c1, c2, c3) = (column(d0), column(d1), column(d2), column(d3));
+                for i in 0..n {
+                    update(i, w0 * c0[i] + w1 * c1[i] + w2 * c2[i] + w3 * c3[i], s);
+                }
+            }
         }
     }
 
