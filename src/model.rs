@@ -339,19 +339,33 @@ impl Simulation {
     }
 
     /// Number of internal steps and their size for a communication interval H [s]:
-    /// n = ceil(H/Δt), h = H/n.
+    /// n = ceil(H/Δt), h = H/n; an H within round-off of a whole number n of steps is n steps
+    /// of exactly Δt.
+    ///
+    /// The round-off allowed is that of the current time t as well as of H: a host computes H
+    /// as a difference of communication points, t_{k+1} − t_k (fmpy: (k+1)·H − k·H), which is
+    /// off from its nominal value by about ε·|t|, not ε·H. Without that allowance fmpy's
+    /// `output_interval = Δt` would be split into two half steps whenever the difference came
+    /// out one ulp long, and each distinct h would be a new factorisation.
     pub fn substeps(&self, interval: f64) -> Result<(u64, f64), ModelError> {
         if !interval.is_finite() || interval <= 0.0 {
             return Err(ModelError::BadInterval { interval });
         }
-        let ratio = interval / self.params.solver.time_step;
-        // A ratio within round-off of an integer is that integer (H = 3Δt is 3 steps).
-        let steps = (ratio * (1.0 - 4.0 * f64::EPSILON)).ceil().max(1.0);
+        let time_step = self.params.solver.time_step;
+        let ratio = interval / time_step;
+        let nearest = ratio.round().max(1.0);
+        let slack = 8.0 * f64::EPSILON * (self.time().abs() + interval);
+        let (steps, snapped) = if (interval - nearest * time_step).abs() <= slack {
+            (nearest, true)
+        } else {
+            // A ratio within round-off of an integer is that integer (H = 3Δt is 3 steps).
+            ((ratio * (1.0 - 4.0 * f64::EPSILON)).ceil().max(1.0), false)
+        };
         if steps > MAX_STEPS_PER_CALL as f64 {
             return Err(ModelError::TooManySteps { interval, steps, max: MAX_STEPS_PER_CALL });
         }
         let steps = steps as u64;
-        Ok((steps, interval / steps as f64))
+        Ok((steps, if snapped { time_step } else { interval / steps as f64 }))
     }
 
     /// Advances the run by the communication interval `interval` [s] with `inputs` held
