@@ -42,12 +42,12 @@ source scripts/venv.sh
 # fails if either does (pytest's exit 5, "no tests collected", is a failure too).
 cargo run --release -p fmu-build
 cargo build --release --bin wheelrail   # the CLI the fmpy tests compare against
-rust=0
-cargo test --release --workspace --no-fail-fast || rust=$?
-python=0
-"$venv/bin/python" -m pytest tests/python -q "$@" || python=$?
-if [ "$rust" != 0 ] || [ "$python" != 0 ]; then
-  echo "test.sh: FAILED (cargo test exit $rust, pytest exit $python)" >&2
+cargo_status=0
+cargo test --release --workspace --no-fail-fast || cargo_status=$?
+pytest_status=0
+"$venv/bin/python" -m pytest tests/python -q "$@" || pytest_status=$?
+if [ "$cargo_status" != 0 ] || [ "$pytest_status" != 0 ]; then
+  echo "test.sh: FAILED (cargo test exit $cargo_status, pytest exit $pytest_status)" >&2
   exit 1
 fi
 echo "test.sh: all tests passed"
