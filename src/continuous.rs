@@ -93,6 +93,9 @@ pub const TAIL_TOLERANCE: f64 = 1e-6;
 pub const INITIAL_WINDOW: f64 = 1.0;
 /// Largest DFT window, in samples (2²³: 134 MB of complex workspace).
 pub const MAX_WINDOW_SAMPLES: usize = 1 << 23;
+/// Largest DFT window [s]: a track whose impulse response has not decayed in this time (an
+/// undamped one) is refused rather than convolved.
+pub const MAX_WINDOW: f64 = 40.0;
 /// Fewest DFT samples used.
 const MIN_WINDOW_SAMPLES: usize = 1 << 10;
 /// Fold terms on each side at most.
@@ -219,8 +222,8 @@ impl ConvolutionStep {
                 name: "solver.timeStep",
                 value: h,
                 reason: format!(
-                    "the continuous track's impulse response needs a DFT window of more than {samples} samples at this internal step \
-                     (too lightly damped, or the step is too small)"
+                    "the continuous track's impulse response has not decayed within a DFT window of {samples} samples \
+                     ({MAX_WINDOW} s at most) at this internal step: the track is too lightly damped, or the step too small"
                 ),
             }
             .into()
@@ -243,8 +246,8 @@ impl ConvolutionStep {
                 let (block_velocity, _) = truncate(&block_velocity);
                 return Ok(Self { h, rail, block_displacement, block_velocity, window: n as f64 * h, alias, tail });
             }
-            if 2 * n > MAX_WINDOW_SAMPLES {
-                return Err(too_long(MAX_WINDOW_SAMPLES));
+            if 2 * n > MAX_WINDOW_SAMPLES || 2.0 * n as f64 * h > MAX_WINDOW {
+                return Err(too_long(n));
             }
             n *= 2;
         }
@@ -697,6 +700,24 @@ mod tests {
             });
             assert!((measured - expected).norm() < 2e-5 * expected.norm(), "{f} Hz: {measured} vs {expected}");
         }
+    }
+
+    /// A lightly damped track needs a longer window, and gets it; an undamped one never decays
+    /// (waves at the cut-on frequency stand still) and is refused with a reason.
+    #[test]
+    fn continuous_window_grows_for_light_damping_and_undamped_is_refused() {
+        let mut p = paper();
+        p.pad.damping *= 0.2;
+        p.ballast.damping *= 0.2;
+        let light = ConvolutionStep::build(&ContinuousLayers::new(&p), 1e-4).unwrap();
+        let normal = ConvolutionStep::build(&ContinuousLayers::new(&paper()), 1e-4).unwrap();
+        assert!(light.window > normal.window && light.rail.len() > normal.rail.len());
+        let f0 = ContinuousLayers::new(&p).static_flexibility();
+        assert!((light.rail.iter().sum::<f64>() - f0).abs() < 1e-12 * f0);
+        p.pad.damping = 0.0;
+        p.ballast.damping = 0.0;
+        let error = ContinuousTrack::new(&p).unwrap_err();
+        assert!(error.to_string().contains("too lightly damped"), "{error}");
     }
 
     #[test]
