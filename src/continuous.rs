@@ -48,8 +48,8 @@
 //! bin is Ã(0) = α(0) exactly (sinc²(πm) = 0 for m ≠ 0), which makes Σ_j c_j = α(0) because
 //! the hats are a partition of unity.
 //!
-//! The DFT window is N h with N a power of two, starting at [`INITIAL_WINDOW`] (the impulse
-//! response of the default track has decayed by ≈ 10⁻⁷ after 0.5 s) and doubled until the
+//! The DFT window is N h with N a power of two, starting at [`INITIAL_WINDOW`] (the weights of
+//! the default track have fallen to 4·10⁻⁸ of their peak after 0.5 s) and doubled until the
 //! second half of the window, which holds the wrapped-around response (time aliasing) and the
 //! non-causal part that must vanish, carries less than [`ALIAS_TOLERANCE`] of the weights' sum
 //! of magnitudes. The frequency resolution 1/(Nh) ≤ 1 Hz is then far finer than the
@@ -60,7 +60,7 @@
 //! stays α(0) to round-off for every step size (the static flexibility does not depend on h, and
 //! a run without irregularity stays at F = Q). For any force history the error this makes in
 //! the rail displacement is at most 2 · TAIL_TOLERANCE · Σ|c_j| · max|F|. At h = 0.1 ms the
-//! default track keeps about 3–4 thousand weights (a few tenths of a second); the cost of a
+//! default track keeps 4209 weights (0.42 s, from a 1.64 s window); the cost of a
 //! step is one dot product of that length and does not grow with the length of the run (a ring
 //! buffer of past forces, no allocation in a step).
 //!
