@@ -36,10 +36,10 @@ def simulate(fmu_path, model_description, stop_time=STOP, **kwargs):
     )
 
 
-def assert_same_as_cli(result, table, names, rtol=1e-12):
+def assert_same_as_cli(result, table, names, rtol=1e-12, exact=False):
     assert len(result) == len(table), f"{len(result)} fmpy rows vs {len(table)} CLI rows"
     np.testing.assert_allclose(result["time"], table["time"], rtol=0, atol=1e-15)
-    exact = 0
+    identical = 0
     for name in names:
         fmu = np.asarray(result[name], dtype=np.float64)
         cli = np.asarray(table[name], dtype=np.float64)
@@ -47,15 +47,18 @@ def assert_same_as_cli(result, table, names, rtol=1e-12):
         worst = float(np.max(np.abs(fmu - cli)))
         k = int(np.argmax(np.abs(fmu - cli)))
         assert worst <= rtol * scale, f"{name}: largest difference {worst:.3e} at t = {table['time'][k]} ({fmu[k]!r} vs {cli[k]!r})"
-        exact += int(np.array_equal(fmu, cli))
-    print(f"{exact} of {len(names)} outputs bit-identical to the CLI, the rest within {rtol:g} of their scale")
+        identical += int(np.array_equal(fmu, cli))
+        assert not exact or np.array_equal(fmu, cli), f"{name}: not bit-identical to the CLI (largest difference {worst:.3e})"
+    print(f"{identical} of {len(names)} outputs bit-identical to the CLI, the rest within {rtol:g} of their scale")
 
 
 def test_paper_case_equals_the_cli(fmu_path, model_description, run_cli):
     result = simulate(fmu_path, model_description)
     table = run_cli(stop_time=STOP, output_interval=INTERVAL)
     assert list(table.dtype.names) == ["time"] + output_names(model_description)
-    assert_same_as_cli(result, table, output_names(model_description))
+    # fmpy's steps t_(k+1) - t_k differ from H by round-off; the model takes each as one step of
+    # exactly dt (Simulation::substeps), so the numbers are the CLI's bit for bit.
+    assert_same_as_cli(result, table, output_names(model_description), exact=True)
 
 
 def test_other_settings_equal_the_cli(fmu_path, model_description, run_cli):
