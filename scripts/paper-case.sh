@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# WheelRail's main job (the README's Quick start, first command): the paper's Fig. 4 through the
+# FMU. Builds target/fmu/WheelRail.fmu, makes or reuses the local .venv (scripts/venv.sh: pinned
+# fmpy, numpy, matplotlib, dask), then runs examples/paper_case.py, which simulates the paper case
+# with fmpy on the discrete FE and the continuous analytical track, writes
+# results/paper-case.csv and results/paper-case.png and prints the peak and minimum contact force
+# of each model.
+#
+# Needs Rust and Python 3 on a Debian machine; installs the Debian packages gcc (the linker cargo
+# uses) and python3-venv only when they are missing. Extra arguments go to paper_case.py, e.g.
+# `scripts/paper-case.sh --supports 14` (the FMU's default track length; see the script's doc).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+if ! command -v cc >/dev/null; then
+  echo "paper-case.sh: installing gcc"
+  sudo=""
+  [ "$(id -u)" = 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq gcc
+fi
+
+# shellcheck source=scripts/venv.sh
+source scripts/venv.sh
+
+cargo run --release -q -p fmu-build
+"$venv/bin/python" examples/paper_case.py "$@"
