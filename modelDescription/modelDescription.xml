@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelRail"
-  guid="{019f209a-5419-3eaf-2c86-0bab11f67183}"
+  guid="{2a42ca3e-2f78-b98d-ec75-4e0e415f0da1}"
   description="Vertical wheel-rail contact force under a wheel flat: wheel on its primary suspension, Hertz contact, UIC 54 rail as beam elements on discrete pad-block-ballast supports, Newmark time stepping"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -118,7 +118,7 @@
     </ScalarVariable>
     <!-- 15 -->
     <ScalarVariable name="track.supportCount" valueReference="15" description="Number of supports N; the rail is N a long with half a bay beyond each end support [1]" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="4" max="2000" start="14"/>
+      <Integer min="4" max="2000" start="16"/>
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="track.elementsPerBay" valueReference="16" description="Rail beam elements per bay; even, so each support sits on a node [1]" causality="parameter" variability="fixed" initial="exact">

@@ -233,7 +233,7 @@ impl Default for Ballast {
 }
 impl Default for Track {
     fn default() -> Self {
-        Self { support_spacing: 0.6, support_count: 14, elements_per_bay: 4, model: TrackModel::Discrete }
+        Self { support_spacing: 0.6, support_count: 16, elements_per_bay: 4, model: TrackModel::Discrete }
     }
 }
 impl Default for Contact {

@@ -278,7 +278,7 @@ pub static VARIABLES: &[Variable] = &[
         causality: Causality::Parameter,
         variability: Variability::Fixed,
         unit: None,
-        start: Some(Value::Integer(14)),
+        start: Some(Value::Integer(16)),
         min: Some(4.0),
         max: Some(2000.0),
         description: "Number of supports N; the rail is N a long with half a bay beyond each end support [1]",
