@@ -11,14 +11,13 @@ once on the discrete FE track (`track.model` = 1) and once on the continuous ana
 step is recorded, so it is set to the internal step Δt: every Newmark step is written and the
 printed extremes are those of the solution, not of a coarser sampling.
 
-The FE track is 100 supports long here (`--supports`; the FMU's default is 14). Its ends are free
+The FE track is 100 supports long here (`--supports`; the FMU's default is 16). Its ends are free
 and the impact's bending waves (about 1 kHz, ~2.7 km/s group velocity) come back from them: on the
-default 8.4 m track they reach the contact 1.6 ms after the peak and, from 8.2 ms on, change the
-contact force by up to 72 kN (a spurious second impact at 10.4 ms, contact nearly lost at
-0.1 kN). On 100 supports (60 m) the force equals a 400-support run to within 0.1 % of Q up to
-27 ms, so the FE curve is the infinite-track answer the analytical model gives over the plotted
-25 ms. The peak itself (1.0 ms after the flat arrives) is the same on any track of 14 supports or
-more.
+default 9.6 m track they reach the contact 2 ms after the peak and, from 8.6 ms on, change the
+contact force by up to 75 kN (a spurious second impact of 137 kN at 11.3 ms). On 100 supports
+(60 m) the force equals a 200-support run to within 0.1 % of Q over the plotted 25 ms, so the FE
+curve is the infinite-track answer the analytical model gives. The peak and the minimum during the
+flat (before any reflection is back) are the same on any track of 14 supports or more.
 
 Writes DIR/paper-case.csv (SI units: time [s], then contact force [N], wheel displacement [m] and
 rail displacement [m] under the wheel for each model, displacements downward positive from the
@@ -150,7 +149,7 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default=str(REPO / "results"), help="output folder (default: %(default)s)")
     parser.add_argument("--stop-time", type=float, default=0.025, help="run length [s] (default: %(default)s)")
     parser.add_argument("--supports", type=int, default=100,
-                        help="track.supportCount of the FE track (default: %(default)s; the FMU's own default is 14)")
+                        help="track.supportCount of the FE track (default: %(default)s; the FMU's own default is 16)")
     parser.add_argument("--no-plot", action="store_true", help="write the CSV only")
     args = parser.parse_args(argv)
 

@@ -25,9 +25,9 @@ that is only the step. At 20 µs the peaks of the cases checked (0.2, 0.5 and 0.
 seen: the 18 m/s paper case's peak of 147.4 kN reads 142.0 kN at output_interval = 0.5 ms and
 82.1 kN at 1 ms.) Contact counts as lost when `contactLost` is true after any step.
 
-The FE track is 100 supports long (`--supports`; the FMU's default of 14 reflects the impact's
-bending waves from its free ends back into the contact within 2 ms, see paper_case.py), so that
-over each run the force is the long-track answer. A worker builds each (depth, track) model once
+The FE track is 100 supports long (`--supports`; on the FMU's default of 16 the impact's bending
+waves come back from the free ends into the contact about 2 ms after the peak, see paper_case.py),
+so that over each run the force is the long-track answer. A worker builds each (depth, track) model once
 (static equilibrium, modal basis: ~3.5 s at 100 supports), keeps its FMU state right after
 initialization and restores it for every speed, which gives exactly the fresh run's numbers
 (tests/python/test_sweep.py checks it).
