@@ -6,9 +6,10 @@
 //! cargo run --release -p fmu-build -- --check-model-description     # exit 1 if it is stale
 //! ```
 //!
-//! Building the FMU: (1) `cargo build --release -p wheelrail --lib` (its JSON messages name the
-//! cdylib); (2) modelDescription.xml and documentation/index.html from the variables table
-//! (through the wheelrail library itself, so they cannot drift from the binary); (3) a zip
+//! Building the FMU: (1) `cargo build --release -p wheelrail -p fmu-build --lib` (its JSON
+//! messages name the cdylib); (2) modelDescription.xml and documentation/index.html from the variables table
+//! (through the wheelrail library itself, so they cannot drift from the binary); (3) the
+//! library's debug information stripped (`objcopy --strip-debug`); (4) a zip
 //! with deflate, `/` separators, entries in a fixed order and a fixed timestamp
 //! (1980-01-01 00:00), so two builds of the same source give the same bytes.
 
@@ -34,7 +35,10 @@ fn build_library() -> Result<PathBuf, String> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut child = Command::new(cargo)
         .current_dir(workspace_root())
-        .args(["build", "--release", "-p", "wheelrail", "--lib", "--message-format=json-render-diagnostics"])
+        // `-p fmu-build` too, so that cargo unifies dependency features exactly as for the
+        // `cargo run -p fmu-build` that runs us: otherwise the two builds disagree on a shared
+        // dependency's features and rebuild wheelrail, alternately, on every run.
+        .args(["build", "--release", "-p", "wheelrail", "-p", "fmu-build", "--lib", "--message-format=json-render-diagnostics"])
         .stdout(Stdio::piped())
         .spawn()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
@@ -62,6 +66,21 @@ fn build_library() -> Result<PathBuf, String> {
         return Err(format!("cargo build failed ({status})"));
     }
     cdylib.ok_or_else(|| "cargo build did not report the wheelrail cdylib (.so)".into())
+}
+
+/// The library without its debug information (`objcopy --strip-debug`, deterministic), which
+/// would otherwise make up most of the FMU and carry this machine's paths. Without objcopy the
+/// library is packaged as built, with a warning.
+fn stripped(library: &Path, out_dir: &Path) -> Result<Vec<u8>, String> {
+    let copy = out_dir.join("WheelRail.so");
+    let status = Command::new("objcopy").arg("--strip-debug").arg(library).arg(&copy).status();
+    match status {
+        Ok(s) if s.success() => std::fs::read(&copy).map_err(|e| format!("{}: {e}", copy.display())),
+        _ => {
+            eprintln!("warning: objcopy (binutils) not available; packaging the library with its debug information");
+            std::fs::read(library).map_err(|e| format!("{}: {e}", library.display()))
+        }
+    }
 }
 
 fn write_fmu(path: &Path, library: &[u8]) -> Result<(), String> {
@@ -110,9 +129,9 @@ fn run() -> Result<(), String> {
         }
         None => {
             let library = build_library()?;
-            let bytes = std::fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
             let out_dir = target_dir().join("fmu");
             std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+            let bytes = stripped(&library, &out_dir)?;
             let fmu = out_dir.join("WheelRail.fmu");
             write_fmu(&fmu, &bytes)?;
             println!("wrote {} (GUID {}, library {})", fmu.display(), wheelrail::fmi::guid(), library.display());
