@@ -281,7 +281,7 @@ def main(argv=None) -> int:
         print(f"speed_sweep.py: {args.fmu} does not exist: build it with `cargo run --release -p fmu-build`",
               file=sys.stderr)
         return 2
-    todo = cases(parse_range(args.speeds), [d * 1e-3 for d in parse_range(args.depths)],
+    todo = cases(parse_range(args.speeds), [d / 1e3 for d in parse_range(args.depths)],
                  args.track_model, args.supports, args.time_step)
 
     from dask.distributed import Client, LocalCluster
