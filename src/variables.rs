@@ -251,6 +251,58 @@ macro_rules! real_input {
     };
 }
 
+macro_rules! integer_parameter {
+    ($name:literal, $vr:literal, $default:literal, $min:literal, $max:literal, $desc:literal, $($field:ident).+) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            ty: VarType::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            unit: None,
+            start: Some(Value::Integer($default)),
+            min: Some($min),
+            max: Some($max),
+            description: $desc,
+            access: Access::Parameter {
+                get: |p| Value::Integer(p.$($field).+),
+                set: |p, v| {
+                    p.$($field).+ = integer($name, v)?;
+                    Ok(())
+                },
+            },
+        }
+    };
+}
+
+macro_rules! enum_parameter {
+    ($name:literal, $vr:literal, $ty:ident, $desc:literal, $($field:ident).+, $enum:ident { $($value:literal => $variant:ident),+ }) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            ty: VarType::Enumeration(&$ty),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            unit: None,
+            start: Some(Value::Integer(1)),
+            min: None,
+            max: None,
+            description: $desc,
+            access: Access::Parameter {
+                get: |p| Value::Integer(p.$($field).+ as i32),
+                set: |p, v| {
+                    let item = enum_item($name, &$ty, v)?;
+                    p.$($field).+ = match item {
+                        $($value => $enum::$variant,)+
+                        other => return Err(ParameterError::OutOfRange { name: $name, value: other as f64, range: "an item of the enumeration".into() }),
+                    };
+                    Ok(())
+                },
+            },
+        }
+    };
+}
+
 const POS: Option<f64> = Some(0.0);
 
 /// The table. Value references: parameters 1–99, inputs 100–199, outputs 200–299.
@@ -271,44 +323,10 @@ pub static VARIABLES: &[Variable] = &[
     real_parameter!("ballast.stiffness", 12, "N/m", 17.58e6, POS, None, "Under-block layer stiffness k_b [N/m]", ballast.stiffness),
     real_parameter!("ballast.damping", 13, "N.s/m", 8e3, POS, None, "Under-block layer damping c_b [N.s/m]", ballast.damping),
     real_parameter!("track.supportSpacing", 14, "m", 0.6, Some(0.05), Some(5.0), "Support (sleeper) spacing a [m]", track.support_spacing),
-    Variable {
-        name: "track.supportCount",
-        value_reference: 15,
-        ty: VarType::Integer,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        start: Some(Value::Integer(16)),
-        min: Some(4.0),
-        max: Some(2000.0),
-        description: "Number of supports N; the rail is N a long with half a bay beyond each end support [1]",
-        access: Access::Parameter {
-            get: |p| Value::Integer(p.track.support_count),
-            set: |p, v| {
-                p.track.support_count = integer("track.supportCount", v)?;
-                Ok(())
-            },
-        },
-    },
-    Variable {
-        name: "track.elementsPerBay",
-        value_reference: 16,
-        ty: VarType::Integer,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        start: Some(Value::Integer(4)),
-        min: Some(2.0),
-        max: Some(64.0),
-        description: "Rail beam elements per bay; even, so each support sits on a node [1]",
-        access: Access::Parameter {
-            get: |p| Value::Integer(p.track.elements_per_bay),
-            set: |p, v| {
-                p.track.elements_per_bay = integer("track.elementsPerBay", v)?;
-                Ok(())
-            },
-        },
-    },
+    integer_parameter!("track.supportCount", 15, 16, 4.0, 2000.0,
+        "Number of supports N; the rail is N a long with half a bay beyond each end support [1]", track.support_count),
+    integer_parameter!("track.elementsPerBay", 16, 4, 2.0, 64.0,
+        "Rail beam elements per bay; even, so each support sits on a node [1]", track.elements_per_bay),
     real_parameter!("contact.hertzConstant", 17, "N/m1.5", 9.0e10, POS, None,
         "Hertz constant k_H in F = k_H delta^1.5 [N/m1.5]; default from Hertz theory for R_w = 0.39 m on a 0.30 m rail head, not recomputed when wheel.radius changes", contact.hertz_constant),
     real_parameter!("contact.position", 18, "1", 0.5, Some(0.0), Some(1.0),
@@ -321,50 +339,10 @@ pub static VARIABLES: &[Variable] = &[
     real_parameter!("solver.newmarkBeta", 24, "1", 0.25, Some(0.25), Some(0.5), "Newmark beta [1] (1/4 with gamma 1/2: average acceleration)", solver.newmark_beta),
     real_parameter!("rail.density", 25, "kg/m3", 7850.0, POS, None, "Rail steel density [kg/m3] (Timoshenko shear area A = massPerLength / density)", rail.density),
     real_parameter!("rail.shearFactor", 26, "1", 0.4, POS, Some(1.0), "Timoshenko shear factor kappa [1]", rail.shear_factor),
-    Variable {
-        name: "rail.beam",
-        value_reference: 27,
-        ty: VarType::Enumeration(&BEAM_THEORY),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        start: Some(Value::Integer(1)),
-        min: None,
-        max: None,
-        description: "Rail beam theory: 1 Euler-Bernoulli, 2 Timoshenko",
-        access: Access::Parameter {
-            get: |p| Value::Integer(p.rail.beam as i32),
-            set: |p, v| {
-                p.rail.beam = match enum_item("rail.beam", &BEAM_THEORY, v)? {
-                    1 => BeamTheory::Euler,
-                    _ => BeamTheory::Timoshenko,
-                };
-                Ok(())
-            },
-        },
-    },
-    Variable {
-        name: "track.model",
-        value_reference: 28,
-        ty: VarType::Enumeration(&TRACK_MODEL),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        start: Some(Value::Integer(1)),
-        min: None,
-        max: None,
-        description: "Track model: 1 discrete FE, 2 continuous analytical",
-        access: Access::Parameter {
-            get: |p| Value::Integer(p.track.model as i32),
-            set: |p, v| {
-                p.track.model = match enum_item("track.model", &TRACK_MODEL, v)? {
-                    1 => TrackModel::Discrete,
-                    _ => TrackModel::Continuous,
-                };
-                Ok(())
-            },
-        },
-    },
+    enum_parameter!("rail.beam", 27, BEAM_THEORY, "Rail beam theory: 1 Euler-Bernoulli, 2 Timoshenko",
+        rail.beam, BeamTheory { 1 => Euler, 2 => Timoshenko }),
+    enum_parameter!("track.model", 28, TRACK_MODEL, "Track model: 1 discrete FE, 2 continuous analytical",
+        track.model, TrackModel { 1 => Discrete, 2 => Continuous }),
     Variable {
         name: "contact.moving",
         value_reference: 29,
@@ -384,50 +362,10 @@ pub static VARIABLES: &[Variable] = &[
             },
         },
     },
-    Variable {
-        name: "flat.shape",
-        value_reference: 30,
-        ty: VarType::Enumeration(&FLAT_SHAPE),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        start: Some(Value::Integer(1)),
-        min: None,
-        max: None,
-        description: "Flat shape: 1 rounded, 2 new (chord; flat.depth unused)",
-        access: Access::Parameter {
-            get: |p| Value::Integer(p.flat.shape as i32),
-            set: |p, v| {
-                p.flat.shape = match enum_item("flat.shape", &FLAT_SHAPE, v)? {
-                    1 => FlatShape::Rounded,
-                    _ => FlatShape::New,
-                };
-                Ok(())
-            },
-        },
-    },
-    Variable {
-        name: "flat.input",
-        value_reference: 31,
-        ty: VarType::Enumeration(&FLAT_INPUT),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        start: Some(Value::Integer(1)),
-        min: None,
-        max: None,
-        description: "How the flat enters the contact: 1 profile, 2 wheel-centre trajectory",
-        access: Access::Parameter {
-            get: |p| Value::Integer(p.flat.input as i32),
-            set: |p, v| {
-                p.flat.input = match enum_item("flat.input", &FLAT_INPUT, v)? {
-                    1 => FlatInput::Profile,
-                    _ => FlatInput::Trajectory,
-                };
-                Ok(())
-            },
-        },
-    },
+    enum_parameter!("flat.shape", 30, FLAT_SHAPE, "Flat shape: 1 rounded, 2 new (chord; flat.depth unused)",
+        flat.shape, FlatShape { 1 => Rounded, 2 => New }),
+    enum_parameter!("flat.input", 31, FLAT_INPUT, "How the flat enters the contact: 1 profile, 2 wheel-centre trajectory",
+        flat.input, FlatInput { 1 => Profile, 2 => Trajectory }),
     // --- inputs ----------------------------------------------------------------------
     real_input!("speed", 100, "m/s", 18.0, 0.0, 150.0, "Train speed v [m/s]", speed),
     real_input!("staticLoad", 101, "N", 61128.6, 0.0, 1.0e7, "Static wheel load Q on the rail, wheel weight included [N]", static_load),

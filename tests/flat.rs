@@ -1,10 +1,13 @@
 //! Wheel flats: the rounded profile, the new (chord) flat and the wheel-centre trajectory.
 
+mod common;
+
 use std::f64::consts::PI;
 
 use wheelrail::flat::WheelFlat;
 use wheelrail::params::{FlatInput, FlatShape};
-use wheelrail::{Inputs, Parameters, Simulation};
+use common::force_extremes;
+use wheelrail::{Integrator, Parameters};
 
 fn flat(shape: FlatShape, input: FlatInput) -> (Parameters, WheelFlat) {
     let mut p = Parameters::default();
@@ -77,14 +80,7 @@ fn peak(shape: FlatShape, input: FlatInput, dt: f64) -> f64 {
     p.flat.shape = shape;
     p.flat.input = input;
     p.solver.time_step = dt;
-    let inputs = Inputs::default();
-    let mut sim = Simulation::new(&p, &inputs).unwrap();
-    let mut peak: f64 = 0.0;
-    for _ in 0..(0.02 / dt).round() as usize {
-        sim.advance(dt, &inputs).unwrap();
-        peak = peak.max(sim.outputs().contact_force);
-    }
-    peak
+    force_extremes(&p, 0.02, Integrator::Auto).0
 }
 
 #[test]

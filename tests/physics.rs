@@ -1,5 +1,7 @@
 //! Physics against closed forms and the independent figures of SPEC §4.
 
+mod common;
+
 use std::f64::consts::PI;
 
 use wheelrail::contact::hertz_compression;
@@ -7,28 +9,13 @@ use wheelrail::newmark::{Newmark, SparseNewmark};
 use wheelrail::params::hertz_constant;
 use wheelrail::track::element::{euler_bernoulli, timoshenko};
 use wheelrail::track::Track;
+use common::force_extremes;
 use wheelrail::{Inputs, Integrator, Parameters, ParameterError, Simulation};
 
 const Q: f64 = 61_128.6;
 
 fn paper() -> Parameters {
     Parameters::default()
-}
-
-/// Peak and minimum contact force [N] over `stop` seconds, sampled at every internal step.
-fn force_extremes(p: &Parameters, stop: f64, integrator: Integrator) -> (f64, f64) {
-    let inputs = Inputs::default();
-    let mut sim = Simulation::with_integrator(p, &inputs, integrator).unwrap();
-    let dt = p.solver.time_step;
-    let steps = (stop / dt).round() as usize;
-    let (mut peak, mut min) = (f64::MIN, f64::MAX);
-    for _ in 0..steps {
-        sim.advance(dt, &inputs).unwrap();
-        let f = sim.outputs().contact_force;
-        peak = peak.max(f);
-        min = min.min(f);
-    }
-    (peak, min)
 }
 
 // --- elements -----------------------------------------------------------------------------

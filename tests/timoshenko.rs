@@ -1,11 +1,14 @@
 //! Timoshenko rail: pinned-pinned frequency, shear flexibility, no locking, softer impact.
 
+mod common;
+
 use std::f64::consts::PI;
 
 use wheelrail::params::BeamTheory;
 use wheelrail::receptance::fe_receptance;
 use wheelrail::track::Track;
-use wheelrail::{Inputs, Parameters, Simulation};
+use common::force_extremes;
+use wheelrail::{Inputs, Integrator, Parameters, Simulation};
 
 fn rail(beam: BeamTheory) -> Parameters {
     let mut p = Parameters::default();
@@ -76,14 +79,7 @@ fn shear_flexibility_adds_about_four_percent_and_does_not_lock() {
 fn impact_peak(beam: BeamTheory, dt: f64) -> f64 {
     let mut p = rail(beam);
     p.solver.time_step = dt;
-    let inputs = Inputs::default();
-    let mut sim = Simulation::new(&p, &inputs).unwrap();
-    let mut peak: f64 = 0.0;
-    for _ in 0..(0.02 / dt).round() as usize {
-        sim.advance(dt, &inputs).unwrap();
-        peak = peak.max(sim.outputs().contact_force);
-    }
-    peak
+    force_extremes(&p, 0.02, Integrator::Auto).0
 }
 
 #[test]
