@@ -282,14 +282,14 @@ impl ModalNewmark {
         let chunks = m / 4 * 4;
         let mut k = 0;
         while k < chunks {
-            for lane in 0..4 {
+            for (lane, sum) in sums.iter_mut().enumerate() {
                 let j = k + lane;
                 let (yr, yi) = (qr[j], qi[j]);
                 let zr = lr[j] * yr - li[j] * yi + rr[j] * force;
                 let zi = lr[j] * yi + li[j] * yr + ri[j] * force;
                 qr[j] = zr;
                 qi[j] = zi;
-                sums[lane] += zr;
+                *sum += zr;
             }
             k += 4;
         }

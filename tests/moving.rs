@@ -80,8 +80,7 @@ fn sleeper_passing_shows_at_speed_over_spacing() {
 fn a_600_m_run_keeps_the_same_state_size() {
     let mut p = moving(14);
     p.solver.time_step = 2e-4;
-    let mut inputs = Inputs::default();
-    inputs.speed = 30.0;
+    let inputs = Inputs { speed: 30.0, ..Inputs::default() };
     let mut sim = Simulation::new(&p, &inputs).unwrap();
     let size = |sim: &Simulation| match &sim.save_state().track {
         TrackState::Physical(s) => s.displacement.len() + s.velocity.len() + s.acceleration.len(),

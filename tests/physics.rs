@@ -297,7 +297,8 @@ fn a_different_step_size_is_factorised_once() {
 
 #[test]
 fn bad_parameters_are_refused_by_name() {
-    let cases: Vec<(&str, Box<dyn Fn(&mut Parameters)>)> = vec![
+    type Change = Box<dyn Fn(&mut Parameters)>;
+    let cases: Vec<(&str, Change)> = vec![
         ("wheel.mass", Box::new(|p| p.wheel.mass = 0.0)),
         ("wheel.mass", Box::new(|p| p.wheel.mass = f64::NAN)),
         ("pad.stiffness", Box::new(|p| p.pad.stiffness = -1.0)),
