@@ -8,6 +8,8 @@
 //! host's logger (errors are always logged; everything else only in the categories the host
 //! switched on).
 
+use std::sync::OnceLock;
+
 use crate::error::ModelError;
 use crate::io::{Inputs, Outputs};
 use crate::model::Simulation;
@@ -64,6 +66,20 @@ fn type_name(ty: VarType) -> &'static str {
         VarType::Boolean => "Boolean",
         VarType::Enumeration(_) => "Enumeration",
     }
+}
+
+/// The table's row for a value reference, in O(1) (an index built once from the table).
+fn variable(vr: u32) -> Option<&'static Variable> {
+    static INDEX: OnceLock<Vec<Option<&'static Variable>>> = OnceLock::new();
+    let index = INDEX.get_or_init(|| {
+        let len = VARIABLES.iter().map(|v| v.value_reference as usize + 1).max().unwrap_or(0);
+        let mut index = vec![None; len];
+        for v in VARIABLES {
+            index[v.value_reference as usize] = by_value_reference(v.value_reference);
+        }
+        index
+    });
+    index.get(vr as usize).copied().flatten()
 }
 
 /// Parameters at the table's start values.
@@ -343,7 +359,7 @@ impl Instance {
     // ---- get/set ---------------------------------------------------------------------------
 
     fn lookup(&self, f: Function, vr: u32, family: Family) -> Result<&'static Variable, fmi2Status> {
-        let Some(v) = by_value_reference(vr) else {
+        let Some(v) = variable(vr) else {
             return Err(self.refuse(f, format!("unknown value reference {vr}")));
         };
         if !family.accepts(v.ty) {
@@ -372,68 +388,55 @@ impl Instance {
         }
     }
 
-    fn get(&mut self, f: Function, family: Family, vrs: &[u32]) -> Result<Vec<Value>, fmi2Status> {
-        self.enter(f)?;
+    /// Checks every value reference first (so nothing is written on failure), then writes
+    /// `convert(value)` for each into `out`. The outputs are computed once per call.
+    fn get<T>(&mut self, f: Function, family: Family, vrs: &[u32], out: &mut [T], convert: fn(Value) -> T) -> fmi2Status {
+        if let Err(s) = self.enter(f) {
+            return s;
+        }
         self.trace(|| format!("{}(vr={vrs:?})", f.name()));
-        let mut outputs: Option<Outputs> = None;
-        let mut values = Vec::with_capacity(vrs.len());
+        let mut needs_outputs = false;
         for &vr in vrs {
-            let v = self.lookup(f, vr, family)?;
-            let value = match v.access {
+            match self.lookup(f, vr, family) {
+                Ok(v) => needs_outputs |= matches!(v.access, Access::Output { .. }),
+                Err(s) => return s,
+            }
+        }
+        let outputs = if needs_outputs {
+            match self.outputs(f) {
+                Ok(o) => o,
+                Err(s) => return s,
+            }
+        } else {
+            Outputs::default()
+        };
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            let v = variable(vr).expect("checked above");
+            *o = convert(match v.access {
                 Access::Parameter { get, .. } => get(&self.parameters),
                 Access::Input { get, .. } => Value::Real(get(&self.inputs)),
-                Access::Output { get } => {
-                    if outputs.is_none() {
-                        outputs = Some(self.outputs(f)?);
-                    }
-                    get(outputs.as_ref().expect("just set"))
-                }
-            };
-            values.push(value);
+                Access::Output { get } => get(&outputs),
+            });
         }
-        Ok(values)
+        fmi2OK
     }
 
     /// fmi2GetReal. Nothing is written unless every value reference is valid.
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
-        match self.get(Function::GetReal, Family::Real, vrs) {
-            Ok(values) => {
-                for (o, v) in out.iter_mut().zip(values) {
-                    *o = v.as_f64();
-                }
-                fmi2OK
-            }
-            Err(s) => s,
-        }
+        self.get(Function::GetReal, Family::Real, vrs, out, Value::as_f64)
     }
 
     /// fmi2GetInteger (Integer and Enumeration variables).
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        match self.get(Function::GetInteger, Family::Integer, vrs) {
-            Ok(values) => {
-                for (o, v) in out.iter_mut().zip(values) {
-                    *o = match v {
-                        Value::Integer(i) => i,
-                        other => other.as_f64() as i32,
-                    };
-                }
-                fmi2OK
-            }
-            Err(s) => s,
-        }
+        self.get(Function::GetInteger, Family::Integer, vrs, out, |v| match v {
+            Value::Integer(i) => i,
+            other => other.as_f64() as i32,
+        })
     }
 
     /// fmi2GetBoolean (as fmi2Boolean: 1 true, 0 false).
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        match self.get(Function::GetBoolean, Family::Boolean, vrs) {
-            Ok(values) => {
-                for (o, v) in out.iter_mut().zip(values) {
-                    *o = i32::from(v.as_f64() != 0.0);
-                }
-                fmi2OK
-            }
-            Err(s) => s,
-        }
+        self.get(Function::GetBoolean, Family::Boolean, vrs, out, |v| i32::from(v.as_f64() != 0.0))
     }
 
     /// fmi2GetString: the model has no String variable, so any value reference is unknown.
@@ -461,7 +464,7 @@ impl Instance {
     }
 
     /// Applies a batch of values atomically: all are checked first, then all are stored.
-    fn set(&mut self, f: Function, family: Family, vrs: &[u32], values: &[Value]) -> fmi2Status {
+    fn set<T: Copy + std::fmt::Debug>(&mut self, f: Function, family: Family, vrs: &[u32], values: &[T], convert: fn(T) -> Value) -> fmi2Status {
         if let Err(s) = self.enter(f) {
             return s;
         }
@@ -470,6 +473,7 @@ impl Instance {
         let mut inputs = self.inputs;
         let mut inputs_changed = false;
         for (&vr, &value) in vrs.iter().zip(values) {
+            let value = convert(value);
             let v = match self.lookup(f, vr, family) {
                 Ok(v) => v,
                 Err(s) => return s,
@@ -515,20 +519,17 @@ impl Instance {
     /// fmi2SetReal. A value that is not finite or outside the variable's [min, max] is refused
     /// and nothing of the batch is stored; parameters only before fmi2ExitInitializationMode.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
-        let values: Vec<Value> = values.iter().map(|&x| Value::Real(x)).collect();
-        self.set(Function::SetReal, Family::Real, vrs, &values)
+        self.set(Function::SetReal, Family::Real, vrs, values, Value::Real)
     }
 
     /// fmi2SetInteger (Integer and Enumeration variables).
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
-        let values: Vec<Value> = values.iter().map(|&i| Value::Integer(i)).collect();
-        self.set(Function::SetInteger, Family::Integer, vrs, &values)
+        self.set(Function::SetInteger, Family::Integer, vrs, values, Value::Integer)
     }
 
     /// fmi2SetBoolean (any non-zero fmi2Boolean is true).
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
-        let values: Vec<Value> = values.iter().map(|&b| Value::Boolean(b != 0)).collect();
-        self.set(Function::SetBoolean, Family::Boolean, vrs, &values)
+        self.set(Function::SetBoolean, Family::Boolean, vrs, values, |b| Value::Boolean(b != 0))
     }
 
     // ---- stepping --------------------------------------------------------------------------
