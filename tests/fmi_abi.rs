@@ -705,3 +705,26 @@ fn a_panic_becomes_fatal_with_its_message_logged() {
     }
     // fmi2FreeInstance (in Drop) still releases it.
 }
+
+#[test]
+fn the_start_time_offsets_the_fmu_clock() {
+    let h = Host::new("start time");
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(h.c, fmi2True, 1e-6, 1.5, fmi2False, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(h.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(h.c), fmi2OK);
+        assert_eq!(fmi2DoStep(h.c, 0.0, 1e-4, 0), fmi2Error);
+        assert_eq!(fmi2DoStep(h.c, 1.5, 1e-4, 0), fmi2OK);
+        let mut t = 0.0;
+        assert_eq!(fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, &mut t), fmi2OK);
+        assert_eq!(t, 1.5 + 1e-4);
+        assert_eq!(fmi2DoStep(h.c, 1.5 + 1e-4, 1e-4, 0), fmi2OK);
+    }
+    assert!((h.real("distance") - 18.0 * 2e-4).abs() < 1e-15, "the rolled distance starts at the start time");
+    let bad = Host::new("bad start");
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(bad.c, fmi2False, 0.0, f64::NAN, fmi2False, 0.0), fmi2Error);
+        assert_eq!(fmi2SetupExperiment(bad.c, fmi2False, 0.0, 1.0, fmi2True, 0.5), fmi2Error);
+        assert!(bad.last().contains("stopTime"));
+    }
+}
