@@ -239,34 +239,76 @@ impl Simulation {
 
     /// Static equilibrium under `inputs` at t = 0, s = 0.
     fn set_static(&mut self, inputs: &Inputs) {
-        let load = inputs.static_load;
-        match &mut self.solver {
-            TrackSolver::Sparse(s) => s.set_static(load),
-            TrackSolver::Modal(m) => m.set_static(load),
-            TrackSolver::Continuous(c) => c.set_static(load),
-        }
-        let compression = hertz_compression(self.params.contact.hertz_constant, load);
-        let irregularity = self.flat.irregularity(0.0) + inputs.rail_irregularity;
-        let rail = self.rail_displacement();
-        self.state.clock = Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 };
-        self.state.wheel = WheelState {
-            displacement: rail + compression + irregularity + inputs.bogie_displacement * 0.0,
-            velocity: 0.0,
-            acceleration: 0.0,
-        };
-        self.state.contact_force = load;
-        self.state.contact_deflection = compression;
-        self.state.distance = 0.0;
-        self.state.irregularity = irregularity;
-        self.state.inputs = *inputs;
-        self.state.shifts = 0;
         let start = self.track.point_vector(self.contact_origin());
         if let TrackSolver::Sparse(s) = &mut self.solver {
             if self.params.contact.moving {
                 s.set_contact(start);
             }
         }
+        let irregularity = self.flat.irregularity(0.0) + inputs.rail_irregularity;
+        let load = self.static_contact_force(inputs, irregularity);
+        match &mut self.solver {
+            TrackSolver::Sparse(s) => s.set_static(load),
+            TrackSolver::Modal(m) => m.set_static(load),
+            TrackSolver::Continuous(c) => c.set_static(load),
+        }
+        let hertz = self.params.contact.hertz_constant;
+        let rail = self.rail_displacement();
+        let wheel = if load > 0.0 {
+            rail + hertz_compression(hertz, load) + irregularity
+        } else {
+            // In the air: hanging on the suspension, P = 0.
+            let reference = self.suspension_reference(inputs.static_load);
+            inputs.bogie_displacement + reference + inputs.static_load / self.params.suspension.stiffness.max(f64::MIN_POSITIVE)
+        };
+        self.state.clock = Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 };
+        self.state.wheel = WheelState { displacement: wheel, velocity: 0.0, acceleration: 0.0 };
+        self.state.contact_force = load;
+        self.state.contact_deflection = wheel - rail - irregularity;
+        self.state.distance = 0.0;
+        self.state.irregularity = irregularity;
+        self.state.inputs = *inputs;
+        self.state.shifts = 0;
         self.state.track = self.track_state();
+    }
+
+    /// Contact force of the static equilibrium under `inputs` [N]: with the bogie at z_b and an
+    /// irregularity ε + r under the wheel at the start, the force F balances the suspension,
+    /// F = Q − k_r (f₀(F − Q) + (F/k_H)^{2/3} − (Q/k_H)^{2/3} + ε + r − z_b); with z_b = ε + r = 0
+    /// it is Q exactly. The left side minus the right is increasing in F, so bisection on a
+    /// bracket finds it; 0 when even F = 0 leaves the wheel clear of the rail.
+    fn static_contact_force(&self, inputs: &Inputs, irregularity: f64) -> f64 {
+        let load = inputs.static_load;
+        let offset = irregularity - inputs.bogie_displacement;
+        if offset == 0.0 {
+            return load;
+        }
+        let hertz = self.params.contact.hertz_constant;
+        let k = self.params.suspension.stiffness;
+        let f0 = self.static_flexibility;
+        let residual = |f: f64| {
+            f - load + k * (f0 * (f - load) + hertz_compression(hertz, f) - hertz_compression(hertz, load) + offset)
+        };
+        if residual(0.0) >= 0.0 {
+            return 0.0;
+        }
+        let mut high = load.max(1.0);
+        while residual(high) < 0.0 {
+            high *= 2.0;
+        }
+        let mut low = 0.0;
+        for _ in 0..200 {
+            let mid = 0.5 * (low + high);
+            if mid <= low || mid >= high {
+                break;
+            }
+            if residual(mid) < 0.0 {
+                low = mid;
+            } else {
+                high = mid;
+            }
+        }
+        0.5 * (low + high)
     }
 
     /// Contact position at the start, x_c(0) [m] along the track window.

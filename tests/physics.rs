@@ -342,3 +342,27 @@ fn bad_inputs_and_intervals_leave_the_state_unchanged() {
     }
     assert_eq!(sim.save_state(), before);
 }
+
+#[test]
+fn the_start_is_static_for_any_initial_bogie_position_and_irregularity() {
+    let mut p = paper();
+    p.flat.depth = 0.0;
+    for (bogie, irregularity) in [(2e-3, 0.0), (0.0, 1e-4), (-1e-3, 3e-4), (0.0, 0.05)] {
+        let inputs = Inputs { bogie_displacement: bogie, rail_irregularity: irregularity, ..Inputs::default() };
+        let mut sim = Simulation::new(&p, &inputs).unwrap();
+        let start = sim.outputs();
+        // Equilibrium: suspension force equals contact force, and the wheel does not move.
+        assert!((start.suspension_force - start.contact_force).abs() < 1e-7 * Q, "{bogie} {irregularity}: {start:?}");
+        let expected = Q + p.suspension.stiffness * (bogie - irregularity) / (1.0 + p.suspension.stiffness * 2.4e-8);
+        if start.contact_force > 0.0 {
+            // Linearised check of the balance: k_r (z_b − r) shared between suspension and track + Hertz.
+            assert!((start.contact_force - expected).abs() < 0.02 * Q, "{} vs {expected}", start.contact_force);
+        } else {
+            assert!(start.contact_lost && start.contact_deflection < 0.0);
+        }
+        sim.advance(0.05, &inputs).unwrap();
+        let later = sim.outputs();
+        assert!((later.contact_force - start.contact_force).abs() < 1e-6 * Q, "{bogie} {irregularity}: drifted to {}", later.contact_force);
+        assert!((later.wheel_displacement - start.wheel_displacement).abs() < 1e-12);
+    }
+}
