@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # WheelRail's main job (the README's Quick start, first command): the paper's Fig. 4 through the
-# FMU. Builds target/fmu/WheelRail.fmu, makes or reuses the local .venv (scripts/venv.sh: pinned
-# fmpy, numpy, matplotlib, dask), then runs examples/paper_case.py, which simulates the paper case
-# with fmpy on the discrete FE and the continuous analytical track, writes
-# results/paper-case.csv and results/paper-case.png and prints the peak and minimum contact force
-# of each model.
+# FMU. Builds target/fmu/WheelRail.fmu, makes or reuses the local .venv (scripts/venv.sh with the
+# pinned examples/requirements.txt: fmpy, numpy, matplotlib, dask), then runs
+# examples/paper_case.py, which simulates the paper case with fmpy on the discrete FE and the
+# continuous analytical track, writes results/paper-case.csv and results/paper-case.png and
+# prints the peak and minimum contact force of each model.
 #
 # Needs Rust and Python 3 on a Debian machine; installs the Debian packages gcc (the linker cargo
 # uses) and python3-venv only when they are missing. Extra arguments go to paper_case.py, e.g.
@@ -20,6 +20,8 @@ if ! command -v cc >/dev/null; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq gcc
 fi
 
+# The examples' pinned packages only (scripts/test.sh adds the tests' to the same .venv).
+venv_requirements=(examples/requirements.txt)
 # shellcheck source=scripts/venv.sh
 source scripts/venv.sh
 

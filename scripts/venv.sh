@@ -1,8 +1,14 @@
 # shellcheck shell=bash
 # Sourced by scripts/test.sh and scripts/paper-case.sh: makes the one local Python environment
-# both use, .venv, with the pinned requirements of the tests (tests/python/requirements.txt) and
-# of the examples (examples/requirements.txt) installed together, so the two commands always see
-# the same packages. Re-installs only when either file changes (a stamp holds their digest).
+# both use, .venv, with pinned requirements. The caller may set the array `venv_requirements` to
+# the files it needs (paper-case.sh: examples/requirements.txt only, so the main job does not
+# install the test-only hosts); the default is both tests/python/requirements.txt and
+# examples/requirements.txt.
+#
+# The stamp .venv/.requirements.sha256 lists the files installed so far with their digests. When
+# a wanted file is new or has changed, pip installs it together with every file already
+# installed, in one resolution, so the environment stays one consistent set (the versions the
+# files share must agree; pip refuses them otherwise). Nothing is installed when all match.
 #
 # Needs Python 3 (python3.11 preferred); installs Debian's python3-venv when the venv module or
 # ensurepip is missing. Sets `python` (the interpreter that made the venv) and `venv` (its path).
@@ -19,17 +25,27 @@ if [ -z "$python" ] || ! "$python" -c 'import venv, ensurepip' 2>/dev/null; then
 fi
 
 venv=$PWD/.venv
-_requirements=(tests/python/requirements.txt examples/requirements.txt)
-_stamp=$venv/.requirements.sha256
-_wanted=$(cat "${_requirements[@]}" | sha256sum | cut -d' ' -f1)
 if ! "$venv/bin/python" -c 'import sys' >/dev/null 2>&1; then
   rm -rf "$venv"
   "$python" -m venv "$venv"
 fi
-if [ "$(cat "$_stamp" 2>/dev/null || true)" != "$_wanted" ]; then
-  echo "venv.sh: installing ${_requirements[*]} into .venv"
-  "$venv/bin/python" -m pip install --disable-pip-version-check -q \
-    $(printf -- '-r %s ' "${_requirements[@]}")
-  echo "$_wanted" >"$_stamp"
+_stamp=$venv/.requirements.sha256
+if declare -p venv_requirements >/dev/null 2>&1; then
+  _wanted=("${venv_requirements[@]}")
+else
+  _wanted=(tests/python/requirements.txt examples/requirements.txt)
 fi
-unset _requirements _stamp _wanted _sudo
+_need=0
+for _file in "${_wanted[@]}"; do
+  grep -qxF "$(sha256sum "$_file")" "$_stamp" 2>/dev/null || _need=1
+done
+if [ "$_need" = 1 ]; then
+  _all=("${_wanted[@]}")
+  while read -r _ _file; do
+    [ -f "$_file" ] && [[ " ${_all[*]} " != *" $_file "* ]] && _all+=("$_file")
+  done < <(cat "$_stamp" 2>/dev/null || true)
+  echo "venv.sh: installing ${_all[*]} into .venv"
+  "$venv/bin/python" -m pip install --disable-pip-version-check -q $(printf -- '-r %s ' "${_all[@]}")
+  sha256sum "${_all[@]}" >"$_stamp"
+fi
+unset _stamp _wanted _need _file _all _sudo
