@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelRail"
-  guid="{2a42ca3e-2f78-b98d-ec75-4e0e415f0da1}"
+  guid="{82ec6777-0e33-c0c4-6358-82dc3073ab64}"
   description="Vertical wheel-rail contact force under a wheel flat: wheel on its primary suspension, Hertz contact, UIC 54 rail as beam elements on discrete pad-block-ballast supports, Newmark time stepping"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -125,133 +125,136 @@
       <Integer min="2" max="64" start="4"/>
     </ScalarVariable>
     <!-- 17 -->
+    <ScalarVariable name="track.absorbingBays" valueReference="32" description="Absorbing supports added beyond each end, with damping ramping up so waves leaving the track do not come back to the wheel; 0 = plain free ends [1]" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="200" start="12"/>
+    </ScalarVariable>
+    <!-- 18 -->
     <ScalarVariable name="contact.hertzConstant" valueReference="17" description="Hertz constant k_H in F = k_H delta^1.5 [N/m1.5]; default from Hertz theory for R_w = 0.39 m on a 0.30 m rail head, not recomputed when wheel.radius changes" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m1.5" min="0" start="9e10"/>
     </ScalarVariable>
-    <!-- 18 -->
+    <!-- 19 -->
     <ScalarVariable name="contact.position" valueReference="18" description="Contact point in the central bay as a fraction of the bay from its support: 0 above a support, 0.5 mid-span [1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="0.5"/>
     </ScalarVariable>
-    <!-- 19 -->
+    <!-- 20 -->
     <ScalarVariable name="flat.depth" valueReference="19" description="Rounded flat depth d [m] (0 = no flat; unused for the new flat, whose depth follows from its length)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="2e-4"/>
     </ScalarVariable>
-    <!-- 20 -->
+    <!-- 21 -->
     <ScalarVariable name="flat.length" valueReference="20" description="Flat length l along the tread [m]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.025"/>
     </ScalarVariable>
-    <!-- 21 -->
+    <!-- 22 -->
     <ScalarVariable name="flat.startDistance" valueReference="21" description="Rolled distance s0 at which the flat&apos;s leading edge first reaches the contact [m]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.1"/>
     </ScalarVariable>
-    <!-- 22 -->
+    <!-- 23 -->
     <ScalarVariable name="solver.timeStep" valueReference="22" description="Largest internal Newmark time step dt [s]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-8" max="0.01" start="1e-4"/>
     </ScalarVariable>
-    <!-- 23 -->
+    <!-- 24 -->
     <ScalarVariable name="solver.newmarkGamma" valueReference="23" description="Newmark gamma [1] (1/2: no numerical damping)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.5" max="1" start="0.5"/>
     </ScalarVariable>
-    <!-- 24 -->
+    <!-- 25 -->
     <ScalarVariable name="solver.newmarkBeta" valueReference="24" description="Newmark beta [1] (1/4 with gamma 1/2: average acceleration)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.25" max="0.5" start="0.25"/>
     </ScalarVariable>
-    <!-- 25 -->
+    <!-- 26 -->
     <ScalarVariable name="rail.density" valueReference="25" description="Rail steel density [kg/m3] (Timoshenko shear area A = massPerLength / density)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m3" min="0" start="7850"/>
     </ScalarVariable>
-    <!-- 26 -->
+    <!-- 27 -->
     <ScalarVariable name="rail.shearFactor" valueReference="26" description="Timoshenko shear factor kappa [1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="0.4"/>
     </ScalarVariable>
-    <!-- 27 -->
+    <!-- 28 -->
     <ScalarVariable name="rail.beam" valueReference="27" description="Rail beam theory: 1 Euler-Bernoulli, 2 Timoshenko" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="BeamTheory" start="1"/>
     </ScalarVariable>
-    <!-- 28 -->
+    <!-- 29 -->
     <ScalarVariable name="track.model" valueReference="28" description="Track model: 1 discrete FE, 2 continuous analytical" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="TrackModel" start="1"/>
     </ScalarVariable>
-    <!-- 29 -->
+    <!-- 30 -->
     <ScalarVariable name="contact.moving" valueReference="29" description="Whether the contact point travels along the rail at the wheel&apos;s speed (endless track)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 30 -->
+    <!-- 31 -->
     <ScalarVariable name="flat.shape" valueReference="30" description="Flat shape: 1 rounded, 2 new (chord; flat.depth unused)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FlatShape" start="1"/>
     </ScalarVariable>
-    <!-- 31 -->
+    <!-- 32 -->
     <ScalarVariable name="flat.input" valueReference="31" description="How the flat enters the contact: 1 profile, 2 wheel-centre trajectory" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FlatInput" start="1"/>
     </ScalarVariable>
-    <!-- 32 -->
+    <!-- 33 -->
     <ScalarVariable name="speed" valueReference="100" description="Train speed v [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="0" max="150" start="18"/>
     </ScalarVariable>
-    <!-- 33 -->
+    <!-- 34 -->
     <ScalarVariable name="staticLoad" valueReference="101" description="Static wheel load Q on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 35 -->
     <ScalarVariable name="bogieDisplacement" valueReference="102" description="Bogie vertical displacement z_b, downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 36 -->
     <ScalarVariable name="bogieVelocity" valueReference="103" description="Bogie vertical velocity, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 37 -->
     <ScalarVariable name="railIrregularity" valueReference="104" description="External irregularity r at the contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 38 -->
     <ScalarVariable name="contactForce" valueReference="200" description="Vertical wheel-rail contact force F_c, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 39 -->
     <ScalarVariable name="wheelDisplacement" valueReference="201" description="Wheel displacement z_w, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 40 -->
     <ScalarVariable name="railDisplacement" valueReference="202" description="Rail displacement under the wheel, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 41 -->
     <ScalarVariable name="contactDeflection" valueReference="203" description="Hertz deflection delta, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 42 -->
     <ScalarVariable name="wheelVelocity" valueReference="204" description="Wheel vertical velocity, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 43 -->
     <ScalarVariable name="suspensionForce" valueReference="205" description="Force P of static load and primary suspension on the wheel, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 44 -->
     <ScalarVariable name="blockDisplacement" valueReference="206" description="Displacement of the block nearest the contact, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 45 -->
     <ScalarVariable name="ballastForce" valueReference="207" description="Force from the block nearest the contact into the ground, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 46 -->
     <ScalarVariable name="irregularity" valueReference="208" description="Irregularity seen at the contact now, flat plus railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 47 -->
     <ScalarVariable name="distance" valueReference="209" description="Rolled distance s [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 48 -->
     <ScalarVariable name="contactLost" valueReference="210" description="True while the wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
@@ -262,9 +265,9 @@
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
@@ -275,6 +278,7 @@
       <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
+      <Unknown index="48"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -24,7 +24,9 @@ pub fn hertz_compression(hertz_constant: f64, load: f64) -> f64 {
 /// from any δ ≥ 0 land at or above the root after one step and then decrease monotonically to
 /// it: the iteration cannot stall or cycle. It stops when an iterate no longer decreases.
 pub fn solve_contact(hertz_constant: f64, free_deflection: f64, flexibility: f64, guess: f64) -> (f64, f64) {
-    if free_deflection <= 0.0 {
+    // A NaN δ_free (a run gone non-finite) would make the clamp below panic; the caller
+    // detects the non-finite result.
+    if free_deflection.is_nan() || free_deflection <= 0.0 {
         return (0.0, free_deflection);
     }
     let stiffness = flexibility * hertz_constant;
@@ -65,6 +67,13 @@ mod tests {
     #[test]
     fn no_force_when_the_wheel_is_in_the_air() {
         assert_eq!(solve_contact(9e10, -1e-6, 1e-8, 1e-5), (0.0, -1e-6));
+    }
+
+    #[test]
+    fn a_nan_free_deflection_does_not_panic() {
+        let (force, deflection) = solve_contact(9e10, f64::NAN, 1e-8, 1e-5);
+        assert_eq!(force, 0.0);
+        assert!(deflection.is_nan());
     }
 
     #[test]

@@ -42,4 +42,9 @@ pub enum ModelError {
     /// A saved state that does not fit this model.
     #[error("saved state refused: {reason}")]
     State { reason: String },
+    /// The run became non-finite: a parameter set inside the table's ranges that the
+    /// arithmetic cannot carry (e.g. a stiffness, damping or mass near f64::MAX or f64::MIN_POSITIVE).
+    /// The simulation cannot go on; restore a saved state or start again.
+    #[error("the run became non-finite in the step ending at t = {time} s (contact force {contact_force} N): the parameters are beyond what the model can compute; restore a saved state or reset")]
+    NonFinite { time: f64, contact_force: f64 },
 }

@@ -411,7 +411,8 @@ impl Simulation {
     }
 
     /// Advances the run by the communication interval `interval` [s] with `inputs` held
-    /// constant. A bad input or interval is refused before anything changes.
+    /// constant. A bad input or interval is refused before anything changes; a run that
+    /// becomes non-finite returns [`ModelError::NonFinite`] after the step (it cannot go on).
     pub fn advance(&mut self, interval: f64, inputs: &Inputs) -> Result<(), ModelError> {
         inputs.validate()?;
         let (steps, h) = self.substeps(interval)?;
@@ -479,6 +480,11 @@ impl Simulation {
         self.state.irregularity = irregularity;
         self.state.inputs = *inputs;
         self.state.shifts = shifts;
+        // A run that overflowed is reported, not carried on silently (the track's state has
+        // moved with it, so the caller cannot continue from here).
+        if !(force.is_finite() && deflection.is_finite() && wheel.displacement.is_finite() && wheel.velocity.is_finite()) {
+            return Err(ModelError::NonFinite { time: self.time(), contact_force: force });
+        }
         Ok(())
     }
 

@@ -105,6 +105,10 @@ pub struct Track {
     pub support_count: i32,
     /// Rail elements per bay [1]; even, so that each support sits on a node.
     pub elements_per_bay: i32,
+    /// Absorbing supports added beyond each end [1]: their pad, ballast and rail damping ramps
+    /// up so that waves leaving the track are not reflected back to the wheel (0: plain free
+    /// ends, as in the paper's finite model).
+    pub absorbing_bays: i32,
     /// Track model.
     pub model: TrackModel,
 }
@@ -233,7 +237,7 @@ impl Default for Ballast {
 }
 impl Default for Track {
     fn default() -> Self {
-        Self { support_spacing: 0.6, support_count: 16, elements_per_bay: 4, model: TrackModel::Discrete }
+        Self { support_spacing: 0.6, support_count: 16, elements_per_bay: 4, absorbing_bays: 12, model: TrackModel::Discrete }
     }
 }
 impl Default for Contact {
@@ -305,6 +309,10 @@ impl Parameters {
                 value: supports as f64,
                 range: "[4, 2000]".into(),
             });
+        }
+        let absorbing = self.track.absorbing_bays;
+        if !(0..=200).contains(&absorbing) {
+            return Err(ParameterError::OutOfRange { name: "track.absorbingBays", value: absorbing as f64, range: "[0, 200]".into() });
         }
         let elements = self.track.elements_per_bay;
         if !(2..=64).contains(&elements) || elements % 2 != 0 {

@@ -137,26 +137,29 @@ fn fe_receptance_within_eleven_percent_of_continuous_up_to_300_hz() {
     assert!((0.07..0.10).contains(&apart), "200 Hz: {apart}");
 }
 
-/// On the default 12 m FE track (20 supports) the same holds at 200 and 300 Hz, but between the
-/// track resonance and ≈ 150 Hz waves reflected at the free ends make the FE receptance ripple
-/// (up to +60 % at 108 Hz); the ripple goes as the track gets longer.
+/// On a 12 m FE track (20 supports) with plain free ends (`track.absorbingBays` = 0), waves
+/// reflected at the ends make the FE receptance ripple between the track resonance and ≈ 150 Hz
+/// (+46 % at 100 Hz); the ripple goes as the track gets longer, and the default absorbing end
+/// layers remove it on the short track too (0.5 % at 100 Hz). At 200 and 300 Hz all agree with
+/// the continuous track to 10 %.
 #[test]
-fn fe_receptance_ripple_from_the_free_ends_vanishes_on_a_longer_track() {
-    let p = spec_mesh();
-    let track = Track::new(&p);
-    for f in [200.0, 300.0] {
-        let (fe, cont) = both(&p, &track, f);
-        assert!((fe.norm() / cont.norm() - 1.0).abs() < 0.10, "{f} Hz");
-    }
-    let deviation = |supports: i32| {
+fn fe_receptance_ripple_from_free_ends_goes_with_a_longer_track_or_absorbing_ends() {
+    let deviation = |supports: i32, absorbing_bays: i32, f: f64| {
         let mut q = spec_mesh();
         q.track.support_count = supports;
+        q.track.absorbing_bays = absorbing_bays;
         let t = Track::new(&q);
-        let (fe, cont) = both(&q, &t, 100.0);
+        let (fe, cont) = both(&q, &t, f);
         (fe.norm() / cont.norm() - 1.0).abs()
     };
-    let (short, long) = (deviation(20), deviation(80));
-    assert!(short > 0.15 && long < 0.03, "100 Hz: 20 supports {short}, 80 supports {long}");
+    for f in [200.0, 300.0] {
+        for (supports, absorbing) in [(20, 0), (20, 12)] {
+            let d = deviation(supports, absorbing, f);
+            assert!(d < 0.10, "{f} Hz, {supports} + 2·{absorbing}: {d}");
+        }
+    }
+    let (free, long, absorbing) = (deviation(20, 0, 100.0), deviation(80, 0, 100.0), deviation(20, 12, 100.0));
+    assert!(free > 0.15 && long < 0.03 && absorbing < 0.02, "100 Hz: free ends {free}, 80 supports {long}, absorbing ends {absorbing}");
 }
 
 /// The pinned-pinned resonance of the FE rail, located by scanning its receptance at mid-span.

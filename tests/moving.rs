@@ -31,8 +31,9 @@ fn the_window_shift_follows_one_long_track() {
     // 200 supports and a contact range of 60 bays: the wheel crosses 15 bays and never shifts.
     let long = forces(&moving(200), 60, &inputs, steps);
     let worst = window.iter().zip(&long).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-    // Measured 12.9 N over 1 s (2.1e-4 Q): the window's absorbing ends are not perfect.
-    assert!(worst < 5e-4 * Q, "largest difference {worst} N");
+    // Measured 4.7 N over 1 s (7.7e-5 Q; `cargo run --release --example moving`): the window's
+    // absorbing ends are not perfect.
+    assert!(worst < 2e-4 * Q, "largest difference {worst} N");
     // The same window with and without shifting: what is left is the shift's own error.
     let shifting = forces(&moving(40), 1, &inputs, 4000);
     let fixed = forces(&moving(40), 100, &inputs, 4000); // 20 bays ahead: no shift in 0.4 s

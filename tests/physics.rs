@@ -169,6 +169,7 @@ fn average_acceleration_conserves_undamped_energy() {
     let mut p = paper();
     p.pad.damping = 0.0;
     p.ballast.damping = 0.0;
+    p.track.absorbing_bays = 0; // their rail dashpots damp even with no pad or ballast damping
     let track = Track::new(&p);
     let x0 = track.contact_position(0.5);
     let mut solver = SparseNewmark::new(&track, track.point_vector(x0), Newmark { gamma: 0.5, beta: 0.25 }).unwrap();
@@ -238,6 +239,32 @@ fn paper_case_at_the_default_step() {
     // SPEC §4: ≈ 147.4 kN at Δt = 0.1 ms.
     assert!((peak / 147.4e3 - 1.0).abs() < 0.005, "peak {peak}");
     assert!(min < 5e3, "min {min}");
+}
+
+/// The track's absorbing end layers (`track.absorbingBays`): the default 16-support track
+/// follows a 200-support one (whose ends are 60 m away) through two flat impacts, where plain
+/// free ends send the impact's bending waves back to the wheel. Measured (`cargo run --release
+/// --example reflections`): 2.4 kN with the layers, 75 kN without, over 0.16 s.
+#[test]
+fn absorbing_end_layers_make_a_short_track_follow_a_long_one() {
+    let history = |supports: i32, absorbing_bays: i32| {
+        let mut p = paper();
+        p.track.support_count = supports;
+        p.track.absorbing_bays = absorbing_bays;
+        let inputs = Inputs::default();
+        let mut sim = Simulation::with_integrator(&p, &inputs, Integrator::Sparse).unwrap();
+        (0..1600)
+            .map(|_| {
+                sim.advance(1e-4, &inputs).unwrap();
+                sim.outputs().contact_force
+            })
+            .collect::<Vec<f64>>()
+    };
+    let reference = history(200, paper().track.absorbing_bays);
+    let worst = |f: Vec<f64>| f.iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let (absorbing, free) = (worst(history(16, paper().track.absorbing_bays)), worst(history(16, 0)));
+    assert!(absorbing < 0.06 * Q, "with absorbing ends: {absorbing} N");
+    assert!(free > 0.5 * Q, "plain free ends: {free} N");
 }
 
 #[test]

@@ -542,7 +542,8 @@ impl Instance {
     /// `current_communication_point` must match the FMU's time (see [`TIME_TOLERANCE`]); a step
     /// that is not > 0, a mismatching time or an input the physics refuses returns fmi2Error
     /// and leaves the instance exactly as it was (still StepComplete: the host may correct the
-    /// call, or restore a saved FMU state, and go on). `noSetFMUStatePriorToCurrentPoint` is
+    /// call, or restore a saved FMU state, and go on). A step whose run became non-finite
+    /// (parameters beyond what the arithmetic carries) returns fmi2Error and moves to Error. `noSetFMUStatePriorToCurrentPoint` is
     /// ignored.
     pub fn do_step(&mut self, current_communication_point: f64, step: f64) -> fmi2Status {
         if let Err(s) = self.enter(Function::DoStep) {
@@ -562,6 +563,10 @@ impl Instance {
         let inputs = self.inputs;
         let sim = self.simulation.as_mut().expect("StepComplete has a simulation");
         if let Err(e) = sim.advance(step, &inputs) {
+            if matches!(e, ModelError::NonFinite { .. }) {
+                // The step ran and overflowed: nothing to continue from (FMI 2.0: Error state).
+                self.transition(MachineState::Error);
+            }
             return self.fail_step(e);
         }
         let lost = sim.outputs().contact_lost;

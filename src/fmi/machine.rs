@@ -14,9 +14,10 @@
 //! - A refused call (illegal in the current state, a bad argument, a refused value, a
 //!   refused fmi2DoStep) returns fmi2Error and leaves the instance exactly as it was, state
 //!   included, so the host may fix the call and go on (or, as FMI 2.0 §2.1.3 has it, restore
-//!   a saved FMU state with fmi2SetFMUstate). The one exception is a failed
-//!   fmi2ExitInitializationMode: it leaves no simulation to step, so the instance goes to
-//!   `Error`, from which fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance go on.
+//!   a saved FMU state with fmi2SetFMUstate). The exceptions are a failed
+//!   fmi2ExitInitializationMode, which leaves no simulation to step, and an fmi2DoStep whose
+//!   run became non-finite (extreme parameters), which leaves none to continue: the instance
+//!   goes to `Error`, from which fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance go on.
 
 use serde::{Deserialize, Serialize};
 

@@ -17,13 +17,15 @@ use nalgebra::Vector4;
 use crate::params::{BeamTheory, Parameters};
 use element::ElementMatrices;
 
-/// Supports added at each end of a moving-contact window, whose damping ramps up (measured:
-/// with 8 bays ramping to 51× the pad and ballast damping, the window of 14 + 2·8 supports
-/// follows a 200-support track to 0.03 % of Q over 1 s; `cargo run --release --example moving`).
-pub const ABSORBING_BAYS: usize = 8;
-/// Extra damping at the very end of a moving-contact window, as a multiple of the pad's and
-/// the ballast's own.
-pub const ABSORBING_STRENGTH: f64 = 50.0;
+/// Extra pad and ballast damping at the very end of an absorbing layer, as a multiple of their
+/// own (quadratic ramp over the layer).
+pub const ABSORBING_STRENGTH: f64 = 5.0;
+/// Rail-to-ground dashpots of an absorbing layer: at the very end, this many times the rail
+/// node's mass times [`RAIL_DAMPER_FREQUENCY`] (quadratic ramp over the layer) [1].
+pub const RAIL_DAMPER_STRENGTH: f64 = 2.0;
+/// Reference angular frequency of the rail dashpots, 2π·300 Hz: the impact's bending waves
+/// that come back from free ends are mostly above the rail-on-pad resonance [rad/s].
+pub const RAIL_DAMPER_FREQUENCY: f64 = 2.0 * std::f64::consts::PI * 300.0;
 
 /// One nonzero of a sparse symmetric matrix (both triangles stored).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,9 +62,9 @@ impl PointVector {
 pub struct Track {
     /// Support spacing a [m].
     pub support_spacing: f64,
-    /// Number of supports N in all (a moving-contact window adds 2·[`ABSORBING_BAYS`]).
+    /// Number of supports in all: `track.supportCount` plus 2·`track.absorbingBays`.
     pub support_count: usize,
-    /// Absorbing supports at each end (0 unless the contact moves).
+    /// Absorbing supports added at each end (`track.absorbingBays`).
     pub absorbing_bays: usize,
     /// Elements per bay.
     pub elements_per_bay: usize,
@@ -81,7 +83,7 @@ pub struct Track {
 impl Track {
     /// Assembles the track of a (validated) parameter set.
     pub fn new(p: &Parameters) -> Self {
-        let absorbing_bays = if p.contact.moving { ABSORBING_BAYS } else { 0 };
+        let absorbing_bays = p.track.absorbing_bays as usize;
         let support_count = p.track.support_count as usize + 2 * absorbing_bays;
         let elements_per_bay = p.track.elements_per_bay as usize;
         let element_length = p.track.support_spacing / elements_per_bay as f64;
@@ -109,6 +111,17 @@ impl Track {
             mass: Vec::new(),
         };
         track.assemble_rail(&element);
+        // Absorbing layers: dashpots from the rail to the ground, ramping up towards each end.
+        let layer = track.absorbing_bays * elements_per_bay;
+        let nodes = track.node_count();
+        for i in 0..nodes {
+            let from_end = i.min(nodes - 1 - i);
+            if from_end < layer {
+                let depth = (layer - from_end) as f64 / layer as f64;
+                let value = RAIL_DAMPER_STRENGTH * depth * depth * p.rail.mass_per_length * element_length * RAIL_DAMPER_FREQUENCY;
+                track.damping.push(Entry { row: 2 * i, col: 2 * i, value });
+            }
+        }
         for j in 0..support_count {
             let rail = 2 * track.support_node(j);
             let block = track.block_dof(j);
@@ -134,11 +147,12 @@ impl Track {
         }
     }
 
-    /// Damping multiplier of support j's pad and ballast: in a moving-contact window the
-    /// added absorbing supports at each end damp more and more towards the end (a quadratic
-    /// ramp up to 1 + [`ABSORBING_STRENGTH`]), so that waves leaving the window are absorbed
-    /// instead of reflected from its free ends. The window is the same after every shift, so
-    /// the matrices never change. 1 everywhere else.
+    /// Damping multiplier of support j's pad and ballast: the absorbing supports added at each
+    /// end damp more and more towards the end (a quadratic ramp up to 1 + [`ABSORBING_STRENGTH`]),
+    /// and with the rail dashpots they absorb the waves that would come back from the free
+    /// ends and change the contact force (an infinite track sends nothing back). A moving
+    /// contact's window is the same after every shift, so the matrices never change. 1 on the
+    /// `track.supportCount` supports of the track proper.
     pub fn absorbing_factor(&self, j: usize) -> f64 {
         let layer = self.absorbing_bays;
         let from_end = j.min(self.support_count - 1 - j);
