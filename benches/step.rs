@@ -15,7 +15,8 @@ fn parameters(supports: i32) -> Parameters {
 fn one_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("step");
     let inputs = Inputs::default();
-    for supports in [20, 40, 80] {
+    // 16, 32 and 64 supports (plus the 2 × 12 absorbing ones the default adds).
+    for supports in [16, 32, 64] {
         for (name, integrator) in [("modal", Integrator::Modal), ("sparse", Integrator::Sparse)] {
             let p = parameters(supports);
             let mut sim = Simulation::with_integrator(&p, &inputs, integrator).unwrap();
@@ -33,9 +34,9 @@ fn one_step(c: &mut Criterion) {
 fn moving_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("moving");
     let inputs = Inputs::default();
-    // The moving window adds 2 × 8 absorbing supports: compare with a stationary track of the
-    // same size too (30 supports).
-    for (moving, supports) in [(false, 14), (false, 30), (true, 14)] {
+    // Both carry the same absorbing end layers (`track.absorbingBays`), so the same
+    // supportCount gives the same DOF count moving or not.
+    for (moving, supports) in [(false, 16), (true, 16)] {
         let mut p = Parameters::default();
         p.contact.moving = moving;
         p.track.support_count = supports;

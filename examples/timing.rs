@@ -35,12 +35,13 @@ fn main() {
     for supports in [16, 32, 64] {
         let mut p = Parameters::default();
         p.track.support_count = supports;
-        cases.push((format!("modal {supports}x4"), p, Integrator::Modal));
-        cases.push((format!("sparse {supports}x4"), p, Integrator::Sparse));
+        let absorbing = p.track.absorbing_bays;
+        cases.push((format!("modal {supports}+2x{absorbing} supports x4"), p, Integrator::Modal));
+        cases.push((format!("sparse {supports}+2x{absorbing} supports x4"), p, Integrator::Sparse));
     }
     let mut moving = Parameters::default();
     moving.contact.moving = true;
-    cases.push(("moving (sparse) 16+16x4".into(), moving, Integrator::Auto));
+    cases.push(("moving contact (sparse) 16+2x12 supports x4".into(), moving, Integrator::Auto));
     let mut continuous = Parameters::default();
     continuous.track.model = TrackModel::Continuous;
     cases.push(("continuous (convolution)".into(), continuous, Integrator::Auto));

@@ -139,8 +139,8 @@ fn fe_receptance_within_eleven_percent_of_continuous_up_to_300_hz() {
 
 /// On a 12 m FE track (20 supports) with plain free ends (`track.absorbingBays` = 0), waves
 /// reflected at the ends make the FE receptance ripple between the track resonance and ≈ 150 Hz
-/// (+46 % at 100 Hz); the ripple goes as the track gets longer, and the default absorbing end
-/// layers remove it on the short track too (0.5 % at 100 Hz). At 200 and 300 Hz all agree with
+/// (−22 % at 100 Hz); the ripple goes as the track gets longer, and the default absorbing end
+/// layers remove it on the short track too (−0.5 % at 100 Hz). At 200 and 300 Hz all agree with
 /// the continuous track to 10 %.
 #[test]
 fn fe_receptance_ripple_from_free_ends_goes_with_a_longer_track_or_absorbing_ends() {
