@@ -207,7 +207,7 @@ fn output_file_holds_what_stdout_would() {
     assert!(out.stdout.is_empty());
     let written = std::fs::read_to_string(&file).unwrap();
     assert_eq!(written, stdout(&wheelrail(&args)));
-    assert_eq!(entries(&file.parent().unwrap().to_path_buf()), vec!["run.csv".to_string()], "no temporary left");
+    assert_eq!(entries(file.parent().unwrap()), vec!["run.csv".to_string()], "no temporary left");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
