@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelRail"
-  guid="{82ec6777-0e33-c0c4-6358-82dc3073ab64}"
+  guid="{17f5c333-b83a-05d9-31be-872083539102}"
   description="Vertical wheel-rail contact force under a wheel flat: wheel on its primary suspension, Hertz contact, UIC 54 rail as beam elements on discrete pad-block-ballast supports, Newmark time stepping"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -130,7 +130,7 @@
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="contact.hertzConstant" valueReference="17" description="Hertz constant k_H in F = k_H delta^1.5 [N/m1.5]; default from Hertz theory for R_w = 0.39 m on a 0.30 m rail head, not recomputed when wheel.radius changes" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m1.5" min="0" start="9e10"/>
+      <Real unit="N/m1.5" min="0" max="1e14" start="9e10"/>
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="contact.position" valueReference="18" description="Contact point in the central bay as a fraction of the bay from its support: 0 above a support, 0.5 mid-span [1]" causality="parameter" variability="fixed" initial="exact">

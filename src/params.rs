@@ -267,6 +267,9 @@ fn check(name: &'static str, value: f64, min: f64, max: f64, open_min: bool) -> 
     Ok(())
 }
 
+/// Largest accepted Hertz constant k_H [N/m^1.5].
+pub const MAX_HERTZ_CONSTANT: f64 = 1.0e14;
+
 fn positive(name: &'static str, value: f64) -> Result<(), ParameterError> {
     check(name, value, 0.0, f64::MAX, true)
 }
@@ -322,7 +325,10 @@ impl Parameters {
                 reason: "must be even and in [2, 64], so that every support sits on a rail node".into(),
             });
         }
-        positive("contact.hertzConstant", self.contact.hertz_constant)?;
+        // Above ~1e14 N/m^1.5 (1000× a steel wheel on a steel rail) the static compression
+        // falls below the round-off of the displacements it is the difference of, and the
+        // contact force becomes noise.
+        check("contact.hertzConstant", self.contact.hertz_constant, 0.0, MAX_HERTZ_CONSTANT, true)?;
         check("contact.position", self.contact.position, 0.0, 1.0, false)?;
         non_negative("flat.depth", self.flat.depth)?;
         positive("flat.length", self.flat.length)?;

@@ -329,7 +329,7 @@ pub static VARIABLES: &[Variable] = &[
         "Rail beam elements per bay; even, so each support sits on a node [1]", track.elements_per_bay),
     integer_parameter!("track.absorbingBays", 32, 12, 0.0, 200.0,
         "Absorbing supports added beyond each end, with damping ramping up so waves leaving the track do not come back to the wheel; 0 = plain free ends [1]", track.absorbing_bays),
-    real_parameter!("contact.hertzConstant", 17, "N/m1.5", 9.0e10, POS, None,
+    real_parameter!("contact.hertzConstant", 17, "N/m1.5", 9.0e10, POS, Some(crate::params::MAX_HERTZ_CONSTANT),
         "Hertz constant k_H in F = k_H delta^1.5 [N/m1.5]; default from Hertz theory for R_w = 0.39 m on a 0.30 m rail head, not recomputed when wheel.radius changes", contact.hertz_constant),
     real_parameter!("contact.position", 18, "1", 0.5, Some(0.0), Some(1.0),
         "Contact point in the central bay as a fraction of the bay from its support: 0 above a support, 0.5 mid-span [1]", contact.position),

@@ -336,6 +336,8 @@ fn bad_parameters_are_refused_by_name() {
         ("contact.position", Box::new(|p| p.contact.position = 1.5)),
         ("flat.length", Box::new(|p| p.flat.length = 3.0)),
         ("solver.newmarkBeta", Box::new(|p| p.solver.newmark_beta = 0.1)),
+        ("contact.hertzConstant", Box::new(|p| p.contact.hertz_constant = 1e300)),
+        ("track.absorbingBays", Box::new(|p| p.track.absorbing_bays = -1)),
     ];
     for (name, change) in cases {
         let mut p = paper();
@@ -349,6 +351,20 @@ fn bad_parameters_are_refused_by_name() {
         assert!(Simulation::new(&p, &Inputs::default()).is_err());
     }
     assert!(paper().validate().is_ok());
+}
+
+/// A parameter set inside every range that the arithmetic still cannot carry (a block of
+/// 1e-300 kg: its accelerations overflow) is reported as such on the first step, not run on
+/// with NaN outputs.
+#[test]
+fn a_run_that_overflows_is_reported() {
+    let mut p = paper();
+    p.block.mass = 1e-300;
+    let inputs = Inputs::default();
+    let mut sim = Simulation::new(&p, &inputs).unwrap();
+    let err = sim.advance(1e-4, &inputs).expect_err("overflow");
+    assert!(matches!(err, wheelrail::ModelError::NonFinite { .. }), "{err}");
+    assert!(err.to_string().contains("non-finite"), "{err}");
 }
 
 #[test]
