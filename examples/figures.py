@@ -9,20 +9,21 @@ folder (kept in --keep-csv DIR when given); every number written on a figure is 
 docs/receptance.png
     Point receptance |α| (log) and phase at mid-span, 10-2000 Hz every 0.5 Hz
     (`wheelrail receptance`): the FE track with the Euler rail on the default 16 supports x 4
-    elements and on 60 supports x 8 elements (the free-end ripple between the full-track
-    resonance and the pad resonance is gone; above the pad resonance the bending waves decay so
-    slowly along the rail that a little remains even on 36 m), the FE track with the Timoshenko
+    elements with plain free ends (`track.absorbingBays=0`: the ripple of waves reflected at the
+    ends of the 9.6 m track) and with the default absorbing end layers (12 supports beyond each
+    end: the ripple is gone), and on 60 supports x 8 elements, the FE track with the Timoshenko
     rail (`rail.beam=2`) on the same 60 x 8 mesh, and the continuous analytical track
     (`track.model=2`). The full-track resonance and the two pinned-pinned frequencies are marked
     where the curves peak (60 x 8: the mesh of tests/timoshenko.rs; with 4 elements per bay the
-    Timoshenko peak is at 1022.5 Hz, not 1016 Hz).
+    Timoshenko peak is at 1025 Hz on 60 supports, not 1018 Hz).
 docs/flat-inputs.png
-    Contact force against time for the paper case (18 m/s, Δt = output interval = 10 µs, FE
-    track of 100 supports like the README's paper case) with the 0.2 mm x 25 mm rounded flat fed
-    in as its profile (default) and as the wheel-centre trajectory (`flat.input=2`), and a new
-    25 mm flat as trajectory (`flat.shape=2 flat.input=2`); second panel: the irregularity each
-    run feeds the contact (output `irregularity`) against the rolled distance past the flat's
-    leading edge, with the new flat's own profile (the chord, a short run) for comparison.
+    Contact force against time for the paper case (18 m/s, Δt = output interval = 10 µs, the
+    default FE track like the README's paper case: 16 supports and the absorbing end layers)
+    with the 0.2 mm x 25 mm rounded flat fed in as its profile (default) and as the wheel-centre
+    trajectory (`flat.input=2`), and a new 25 mm flat as trajectory (`flat.shape=2
+    flat.input=2`); second panel: the irregularity each run feeds the contact (output
+    `irregularity`) against the rolled distance past the flat's leading edge, with the new
+    flat's own profile (the chord, a short run) for comparison.
 docs/moving-contact.png
     Moving contact on the endless track (`contact.moving=true`, default window), 0-1 s at
     18 m/s, Δt = 0.1 ms: without a flat (`flat.depth=0`: the sleeper-passing force swing, period
@@ -101,8 +102,11 @@ def receptance_figure(cli: Path, work: Path, out: Path) -> None:
     sweep = ["--from", "10", "--to", "2000", "--points", "3981"]
     long_track = ("track.supportCount=60", "track.elementsPerBay=8")
     cases = (  # (file, --set pairs, label, style)
-        ("euler-16", (), "FE, Euler rail, 16 supports \u00d7 4 elements (default)",
-         dict(color="tab:blue", lw=1.0, alpha=0.75)),
+        ("euler-16-free", ("track.absorbingBays=0",),
+         "FE, Euler rail, 16 \u00d7 4, plain free ends (track.absorbingBays=0)",
+         dict(color="0.55", lw=0.9)),
+        ("euler-16", (), "FE, Euler rail, 16 supports \u00d7 4 elements (default,\n"
+         "12 absorbing supports beyond each end)", dict(color="tab:cyan", lw=2.6, alpha=0.8)),
         ("euler-60", long_track, "FE, Euler rail, 60 supports \u00d7 8 elements",
          dict(color="navy", lw=1.5)),
         ("timoshenko-60", (*long_track, "rail.beam=2"), "FE, Timoshenko rail (rail.beam=2), 60 \u00d7 8",
@@ -115,7 +119,7 @@ def receptance_figure(cli: Path, work: Path, out: Path) -> None:
         d = run(cli, ["receptance", *sets(*pairs), *sweep], work / f"receptance-{name}.csv")
         data[name] = (d["frequency"], d["magnitude"], d["phase"])
 
-    fig, (mag, phase) = plt.subplots(2, 1, figsize=(9, 7.6), sharex=True, constrained_layout=True,
+    fig, (mag, phase) = plt.subplots(2, 1, figsize=(9, 8.4), sharex=True, constrained_layout=True,
                                      gridspec_kw=dict(height_ratios=(1.7, 1)))
     for name, _, label, style in cases:
         f, m, p = data[name]
@@ -154,16 +158,16 @@ def receptance_figure(cli: Path, work: Path, out: Path) -> None:
         mag.annotate(text, (f0, m0 * 1e9), xytext=offset, textcoords="offset points", ha=ha,
                      va="bottom", fontsize=9, color=color,
                      arrowprops=dict(arrowstyle="-", color=color, lw=0.7))
-    mag.annotate("free-end ripple of the\n9.6 m default track", (110, data["euler-16"][1][
-        np.searchsorted(data["euler-16"][0], 110)] * 1e9), xytext=(125, 28), textcoords="data",
-        fontsize=8.5, color="tab:blue", arrowprops=dict(arrowstyle="->", color="tab:blue", lw=0.7))
-    f_pad, _ = peak(*data["continuous"][:2], 200, 600)
-    mag.annotate(f"60 supports: above the pad resonance (rail against\nblock, {hz(f_pad)} Hz) bending waves "
-                 "decay slowly\nalong the rail; some end ripple remains", (480, data["euler-60"][1][
-                     np.searchsorted(data["euler-60"][0], 480)] * 1e9), xytext=(380, 110), textcoords="data",
-                 fontsize=8.5, color="navy", ha="center", va="bottom",
-                 arrowprops=dict(arrowstyle="->", color="navy", lw=0.7))
-    mag.legend(loc="lower left", fontsize=9, framealpha=0.95)
+    f_rip, m_rip = peak(*data["euler-16-free"][:2], 80, 100)
+    mag.annotate("free ends: ripple of the waves\nreflected at the ends of the 9.6 m\ntrack; "
+                 "the absorbing layers remove it", (f_rip, m_rip * 1e9), xytext=(115, 110), textcoords="data",
+                 fontsize=8.5, color="0.35", arrowprops=dict(arrowstyle="->", color="0.35", lw=0.7))
+    f_pad, m_pad = peak(*data["continuous"][:2], 200, 600)
+    mag.annotate(f"pad resonance (rail against block)\n{hz(f_pad)} Hz", (f_pad, m_pad * 1e9), xytext=(0, 30),
+                 textcoords="offset points", fontsize=8.5, color="0.25", ha="center", va="bottom",
+                 arrowprops=dict(arrowstyle="-", color="0.25", lw=0.7))
+    # Below the panels: inside (a) the legend would hide the block's anti-resonance dip.
+    fig.legend(*mag.get_legend_handles_labels(), loc="outside lower center", ncol=2, fontsize=8.5)
     fig.suptitle("Point receptance of the track at mid-span (rail displacement per unit harmonic "
                  "contact force)\nUIC 54 rail, supports a = 0.6 m apart; wheelrail receptance, every 0.5 Hz", fontsize=11)
     save(fig, out / "receptance.png")
@@ -172,8 +176,9 @@ def receptance_figure(cli: Path, work: Path, out: Path) -> None:
 def flat_inputs_figure(cli: Path, work: Path, out: Path, v: dict[str, float]) -> None:
     import matplotlib.pyplot as plt
 
-    supports = 100
-    common = ["simulate", *sets(f"track.supportCount={supports}", "solver.timeStep=1e-5"),
+    track = (f"FE track {v['track.supportCount']:g} supports (default) + {v['track.absorbingBays']:g} "
+             "absorbing beyond each end")
+    common = ["simulate", *sets("solver.timeStep=1e-5"),
               "--output-interval", "1e-5", "--stop-time", "0.025"]
     cases = (  # (file, --set pairs, label, short label for (b), style)
         ("rounded-profile", (), "rounded flat, profile input (default)", "rounded flat, profile \u03b5(u)",
@@ -250,7 +255,7 @@ def flat_inputs_figure(cli: Path, work: Path, out: Path, v: dict[str, float]) ->
     eps_ax.legend(loc="lower center", fontsize=8, framealpha=0.95, title="largest value", title_fontsize=8)
     eps_ax.grid(True, lw=0.4, alpha=0.6)
     fig.suptitle(f"Flat inputs on the paper case: {speed:g} m/s, rounded flat {depth * 1e3:g} mm \u00d7 "
-                 f"{length * 1e3:g} mm, new flat {length * 1e3:g} mm chord; FE track {supports} supports, "
+                 f"{length * 1e3:g} mm, new flat {length * 1e3:g} mm chord;\n{track}, "
                  "\u0394t = 10 \u00b5s", fontsize=11)
     save(fig, out / "flat-inputs.png")
 

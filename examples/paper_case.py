@@ -11,13 +11,17 @@ once on the discrete FE track (`track.model` = 1) and once on the continuous ana
 step is recorded, so it is set to the internal step Δt: every Newmark step is written and the
 printed extremes are those of the solution, not of a coarser sampling.
 
-The FE track is 100 supports long here (`--supports`; the FMU's default is 16). Its ends are free
-and the impact's bending waves (about 1 kHz, ~2.7 km/s group velocity) come back from them: on the
-default 9.6 m track they reach the contact 2 ms after the peak and, from 8.6 ms on, change the
-contact force by up to 75 kN (a spurious second impact of 137 kN at 11.3 ms). On 100 supports
-(60 m) the force equals a 200-support run to within 0.1 % of Q over the plotted 25 ms, so the FE
-curve is the infinite-track answer the analytical model gives. The peak and the minimum during the
-flat (before any reflection is back) are the same on any track of 14 supports or more.
+The FE track is the FMU's default (`--supports N` sets `track.supportCount`): 16 supports (9.6 m)
+and, beyond each end, `track.absorbingBays` = 12 absorbing supports whose pad and ballast damping
+ramps up towards the end, with rail dashpots, so the impact's bending waves (about 1 kHz,
+~2.7 km/s group velocity) leave the track instead of coming back to the wheel from its ends.
+`cargo run --release --example reflections` measures it over 0.16 s (two impacts) at Δt = 0.1 ms:
+this track follows a 200-support one to 2.4 kN, where plain free ends (`track.absorbingBays` = 0)
+differ by up to 75 kN (with free ends the waves are back 2 ms after the peak, and a spurious
+second impact of 137 kN comes at 11.3 ms). Here, over 25 ms, `--supports 200` changes the contact
+force by at most 2.2 kN (3.7 % of Q, at 17.4 ms) and leaves the printed peak and minimum as they
+are. (This script used to run a 100-support track with free ends instead, for the same extremes
+but ~3.5 s of modal basis build per run.)
 
 Writes DIR/paper-case.csv (SI units: time [s], then contact force [N], wheel displacement [m] and
 rail displacement [m] under the wheel for each model, displacements downward positive from the
@@ -50,10 +54,11 @@ def start_value(model_description, name: str) -> float:
     return float(variable.start)
 
 
-def simulate(fmu: str, track_model: int, stop_time: float, supports: int, time_step: float):
-    """One run of the paper case on `track_model`, every internal step recorded."""
+def simulate(fmu: str, track_model: int, stop_time: float, supports: int | None, time_step: float):
+    """One run of the paper case on `track_model`, every internal step recorded; `supports` sets
+    the FE track's `track.supportCount` (None: the FMU's default)."""
     start_values = {"track.model": track_model}
-    if track_model == 1:
+    if track_model == 1 and supports is not None:
         start_values["track.supportCount"] = supports
     return simulate_fmu(
         fmu,
@@ -82,7 +87,7 @@ def plot(path: Path, time: np.ndarray, runs: dict, flat_span: tuple, case: dict)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    load, speed, depth, length, supports = (case[k] for k in ("load", "speed", "depth", "length", "supports"))
+    load, speed, depth, length, track = (case[k] for k in ("load", "speed", "depth", "length", "track"))
     ms = time * 1e3
     fig, axes = plt.subplots(3, 1, figsize=(8, 10), sharex=True, constrained_layout=True,
                              gridspec_kw=dict(height_ratios=(1.4, 1, 1)))
@@ -108,7 +113,7 @@ def plot(path: Path, time: np.ndarray, runs: dict, flat_span: tuple, case: dict)
     ax.axhline(load * 1e-3, color="0.3", lw=0.8, ls=":")
     ax.annotate(f"static load Q = {load * 1e-3:.1f} kN", (ms[0], load * 1e-3), xytext=(4, 4),
                 textcoords="offset points", ha="left", va="bottom", fontsize=9, color="0.3")
-    zoom = ax.inset_axes([0.42, 0.43, 0.56, 0.54])
+    zoom = ax.inset_axes([0.42, 0.40, 0.56, 0.52])  # its title below the top of (a)
     zoom.axvspan(flat_span[0] * 1e3, flat_span[1] * 1e3, color="0.85", zorder=0)
     window = (ms >= flat_span[0] * 1e3 - 0.3) & (ms <= flat_span[1] * 1e3 + 0.9)
     for _, key, label in MODELS:
@@ -134,7 +139,7 @@ def plot(path: Path, time: np.ndarray, runs: dict, flat_span: tuple, case: dict)
     axes[-1].legend(loc="lower right", fontsize=9, framealpha=0.95, title="all panels", title_fontsize=8)
     fig.suptitle(
         f"Paper case (Fig. 4): rounded flat {depth * 1e3:g} mm \u00d7 {length * 1e3:g} mm at {speed:g} m/s, "
-        f"Q = {load * 1e-3:.1f} kN\nstationary contact at mid-span; FE track {supports} supports",
+        f"Q = {load * 1e-3:.1f} kN\nstationary contact at mid-span\nFE track: {track}",
         fontsize=11,
     )
     tmp = path.with_suffix(".tmp.png")
@@ -148,8 +153,8 @@ def main(argv=None) -> int:
     parser.add_argument("--fmu", default=str(DEFAULT_FMU), help="the FMU (default: %(default)s)")
     parser.add_argument("--out", default=str(REPO / "results"), help="output folder (default: %(default)s)")
     parser.add_argument("--stop-time", type=float, default=0.025, help="run length [s] (default: %(default)s)")
-    parser.add_argument("--supports", type=int, default=100,
-                        help="track.supportCount of the FE track (default: %(default)s; the FMU's own default is 16)")
+    parser.add_argument("--supports", type=int, default=None,
+                        help="track.supportCount of the FE track (default: the FMU's, 16)")
     parser.add_argument("--no-plot", action="store_true", help="write the CSV only")
     args = parser.parse_args(argv)
 
@@ -163,6 +168,10 @@ def main(argv=None) -> int:
     s0 = start_value(md, "flat.startDistance")
     length = start_value(md, "flat.length")
     time_step = start_value(md, "solver.timeStep")
+    supports = args.supports if args.supports is not None else int(start_value(md, "track.supportCount"))
+    absorbing = int(start_value(md, "track.absorbingBays"))
+    track = (f"{supports} supports" + (" (the FMU's default)" if args.supports is None else "")
+             + (f" + {absorbing} absorbing supports beyond each end" if absorbing else ", free ends"))
     flat_span = (s0 / speed, (s0 + length) / speed)
 
     runs, time = {}, None
@@ -178,11 +187,11 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     write_csv(out / "paper-case.csv", time, runs)
     if not args.no_plot:
-        case = dict(load=load, speed=speed, depth=start_value(md, "flat.depth"), length=length, supports=args.supports)
+        case = dict(load=load, speed=speed, depth=start_value(md, "flat.depth"), length=length, track=track)
         plot(out / "paper-case.png", time, runs, flat_span, case)
 
     print(f"paper case: v = {speed:g} m/s, Q = {load:.1f} N, flat at the contact {flat_span[0] * 1e3:.3f}–"
-          f"{flat_span[1] * 1e3:.3f} ms, dt = {time_step * 1e3:g} ms, FE track {args.supports} supports")
+          f"{flat_span[1] * 1e3:.3f} ms, dt = {time_step * 1e3:g} ms, FE track {track}")
     for _, key, label in MODELS:
         force = runs[key]["contactForce"]
         peak, low = int(np.argmax(force)), int(np.argmin(force))

@@ -25,11 +25,14 @@ that is only the step. At 20 µs the peaks of the cases checked (0.2, 0.5 and 0.
 seen: the 18 m/s paper case's peak of 147.4 kN reads 142.0 kN at output_interval = 0.5 ms and
 82.1 kN at 1 ms.) Contact counts as lost when `contactLost` is true after any step.
 
-The FE track is 100 supports long (`--supports`; on the FMU's default of 16 the impact's bending
-waves come back from the free ends into the contact about 2 ms after the peak, see paper_case.py),
-so that over each run the force is the long-track answer. A worker builds each (depth, track) model once
-(static equilibrium, modal basis: ~3.5 s at 100 supports), keeps its FMU state right after
-initialization and restores it for every speed, which gives exactly the fresh run's numbers
+The FE track is the FMU's default (`--supports N` sets `track.supportCount`): 16 supports with
+`track.absorbingBays` = 12 absorbing supports beyond each end (ramped pad and ballast damping,
+rail dashpots), so the impact's bending waves leave the track rather than come back to the
+contact from free ends, and over each run the force is the long-track answer (`cargo run
+--release --example reflections`: over 0.16 s of the paper case this track follows a 200-support
+one to 2.4 kN; free ends differ by 75 kN, see paper_case.py). A worker builds each (depth, track)
+model once (static equilibrium, modal basis), keeps its FMU state right after initialization and
+restores it for every speed, which gives exactly the fresh run's numbers
 (tests/python/test_sweep.py checks it).
 
 Writes DIR/speed-sweep.csv (one row per case, SI units) and DIR/speed-sweep.png, and prints the
@@ -52,7 +55,7 @@ REPO = Path(__file__).resolve().parents[1]
 DEFAULT_FMU = REPO / "target" / "fmu" / "WheelRail.fmu"
 AFTERMATH = 0.015  # run length past the flat's trailing edge [s]
 COLUMNS = (
-    "speed", "flatDepth", "trackModel", "supportCount", "timeStep", "stopTime", "steps",
+    "speed", "flatDepth", "trackModel", "supportCount", "absorbingBays", "timeStep", "stopTime", "steps",
     "peakContactForce", "peakTime", "minContactForce", "minTime", "contactLost", "firstLossTime",
 )
 
@@ -89,7 +92,7 @@ def _unzipped(fmu) -> tuple:
     return _UNZIPPED[key]
 
 
-def _model(fmu, depth: float, track_model: int, supports: int, time_step: float):
+def _model(fmu, depth: float, track_model: int, supports: int | None, time_step: float):
     """(slave, state after initialization, value references, defaults) for one model, cached."""
     from fmpy.fmi2 import FMU2Slave
 
@@ -98,7 +101,7 @@ def _model(fmu, depth: float, track_model: int, supports: int, time_step: float)
     if key not in _MODELS:
         refs = {v.name: v.valueReference for v in md.modelVariables}
         defaults = {v.name: float(v.start) for v in md.modelVariables
-                    if v.type == "Real" and v.start is not None}
+                    if v.type in ("Real", "Integer") and v.start is not None}
         slave = FMU2Slave(guid=md.guid, unzipDirectory=directory,
                           modelIdentifier=md.coSimulation.modelIdentifier, instanceName="sweep")
         slave.instantiate()
@@ -106,7 +109,7 @@ def _model(fmu, depth: float, track_model: int, supports: int, time_step: float)
         slave.enterInitializationMode()
         slave.setReal([refs["flat.depth"], refs["solver.timeStep"]], [depth, time_step])
         slave.setInteger([refs["track.model"]], [track_model])
-        if track_model == 1:
+        if track_model == 1 and supports is not None:
             slave.setInteger([refs["track.supportCount"]], [supports])
         slave.exitInitializationMode()
         _MODELS[key] = (slave, slave.getFMUState(), refs, defaults)
@@ -124,10 +127,11 @@ def extremes(time, force, lost) -> dict:
                 contactLost=bool(any(lost)), firstLossTime=float(first))
 
 
-def run_case(fmu, speed: float, depth: float, track_model: int = 1, supports: int = 100,
+def run_case(fmu, speed: float, depth: float, track_model: int = 1, supports: int | None = None,
              time_step: float = 2e-5) -> dict:
     """One case of the sweep (the Dask task): the paper case at `speed` [m/s] with a flat
-    `depth` [m] deep, on `track_model` (1 FE with `supports` supports, 2 analytical), run with
+    `depth` [m] deep, on `track_model` (1 FE with `supports` supports, None: the FMU's default
+    16, each with the FMU's default absorbing layers at both ends; 2 analytical), run with
     internal step `time_step` [s] to (s0 + l)/v + 15 ms with H = Δt, reading every step. `fmu` is
     a path or the FMU's bytes. Returns one row of the CSV (COLUMNS)."""
     slave, state, refs, defaults = _model(fmu, depth, track_model, supports, time_step)
@@ -144,13 +148,16 @@ def run_case(fmu, speed: float, depth: float, track_model: int = 1, supports: in
         force += slave.getReal(force_ref)
         lost += slave.getBoolean(lost_ref)
     row = dict(speed=float(speed), flatDepth=float(depth), trackModel=int(track_model),
-               supportCount=int(supports) if track_model == 1 else 0, timeStep=dt, stopTime=stop,
+               supportCount=(int(supports) if supports is not None else int(defaults["track.supportCount"]))
+               if track_model == 1 else 0,
+               absorbingBays=int(defaults["track.absorbingBays"]) if track_model == 1 else 0,
+               timeStep=dt, stopTime=stop,
                steps=steps)
     row.update(extremes(time, force, [bool(x) for x in lost]))
     return row
 
 
-def cases(speeds, depths, track_model: int = 1, supports: int = 100, time_step: float = 2e-5) -> list:
+def cases(speeds, depths, track_model: int = 1, supports: int | None = None, time_step: float = 2e-5) -> list:
     """The sweep's cases, depth by depth, speed by speed, as run_case keyword arguments."""
     return [dict(speed=float(v), depth=float(d), track_model=track_model, supports=supports,
                  time_step=float(time_step))
@@ -244,10 +251,12 @@ def plot(path: Path, rows: list, load: float) -> None:
     speeds = sorted({r["speed"] for r in rows})
     strip.set_xlim(speeds[0] - 1, speeds[-1] + 1)
     model = rows[0]["trackModel"]
-    track = f"FE track of {rows[0]['supportCount']} supports" if model == 1 else "analytical track"
-    fig.suptitle(f"Speed sweep: rounded flat 25 mm long, Q = {load * 1e-3:.1f} kN, {track}, "
-                 f"\u0394t = {rows[0]['timeStep'] * 1e6:g} \u00b5s;\neach run to 15 ms after the flat has passed",
-                 fontsize=11)
+    track = (f"FE track of {rows[0]['supportCount']} supports"
+             + (f" + {rows[0]['absorbingBays']} absorbing beyond each end" if rows[0]["absorbingBays"] else "")
+             if model == 1 else "analytical track")
+    fig.suptitle(f"Speed sweep: rounded flat 25 mm long, Q = {load * 1e-3:.1f} kN, "
+                 f"\u0394t = {rows[0]['timeStep'] * 1e6:g} \u00b5s, each run ends 15 ms after the flat;"
+                 f"\n{track}", fontsize=11)
     tmp = path.with_suffix(".tmp.png")
     fig.savefig(tmp, dpi=120)
     plt.close(fig)
@@ -270,7 +279,8 @@ def main(argv=None) -> int:
     parser.add_argument("--speeds", default="5:40:1", help="m/s, FIRST:LAST:STEP or a list (default: %(default)s)")
     parser.add_argument("--depths", default="0.2,0.5,0.9", help="flat depths in mm (default: %(default)s)")
     parser.add_argument("--track-model", type=int, choices=(1, 2), default=1, help="1 FE (default), 2 analytical")
-    parser.add_argument("--supports", type=int, default=100, help="FE track supports (default: %(default)s)")
+    parser.add_argument("--supports", type=int, default=None,
+                        help="track.supportCount of the FE track (default: the FMU's, 16)")
     parser.add_argument("--time-step", type=float, default=2e-5,
                         help="solver.timeStep and communication step [s] (default: %(default)s)")
     parser.add_argument("--fmu", default=str(DEFAULT_FMU), help="the FMU (default: %(default)s)")

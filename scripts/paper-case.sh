@@ -8,7 +8,8 @@
 #
 # Needs Rust and Python 3 on a Debian machine; installs the Debian packages gcc (the linker cargo
 # uses) and python3-venv only when they are missing. Extra arguments go to paper_case.py, e.g.
-# `scripts/paper-case.sh --supports 16` (the FMU's default track length; see the script's doc).
+# `scripts/paper-case.sh --supports 200` (a longer FE track than the FMU's default 16 supports,
+# which the absorbing end layers already make follow a long one; see the script's doc).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 

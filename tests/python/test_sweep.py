@@ -15,12 +15,12 @@ import speed_sweep  # noqa: E402
 
 SPEEDS = (12.0, 25.0, 38.0)  # m/s
 DEPTHS = (0.2e-3, 0.9e-3)  # m
-SUPPORTS = 30  # a shorter FE track than the sweep's 100 keeps the test quick (init ~0.3 s)
 
 
 @pytest.fixture(scope="module")
 def todo():
-    return speed_sweep.cases(SPEEDS, DEPTHS, track_model=1, supports=SUPPORTS)
+    # The sweep's own track: the FMU's default FE track (16 supports, absorbing end layers).
+    return speed_sweep.cases(SPEEDS, DEPTHS, track_model=1)
 
 
 @pytest.fixture(scope="module")
@@ -51,8 +51,7 @@ def test_a_case_equals_a_fresh_simulate_fmu_run(fmu_path, todo, serial):
             fmu_path,
             stop_time=row["stopTime"],
             output_interval=row["timeStep"],
-            start_values={"speed": case["speed"], "flat.depth": case["depth"], "track.supportCount": SUPPORTS,
-                          "solver.timeStep": row["timeStep"]},
+            start_values={"speed": case["speed"], "flat.depth": case["depth"], "solver.timeStep": row["timeStep"]},
             output=["contactForce", "contactLost"],
         )
         assert len(result) == row["steps"] + 1
@@ -61,10 +60,14 @@ def test_a_case_equals_a_fresh_simulate_fmu_run(fmu_path, todo, serial):
         assert {k: repr(row[k]) for k in fresh} == {k: repr(v) for k, v in fresh.items()}, case
 
 
-def test_the_sweep_covers_the_impact_and_sees_contact_loss(serial):
+def test_the_sweep_covers_the_impact_and_sees_contact_loss(serial, model_description):
     q = 61128.6
+    start = {v.name: v.start for v in model_description.modelVariables}
     for row in serial:
         v = row["speed"]
+        # The track the row names is the FMU's default one.
+        assert (row["supportCount"], row["absorbingBays"]) == (int(start["track.supportCount"]),
+                                                              int(start["track.absorbingBays"]))
         assert row["timeStep"] == 2e-5 and row["steps"] == round(row["stopTime"] / row["timeStep"])
         assert math.isclose(row["stopTime"], (0.1 + 0.025) / v + 0.015, abs_tol=row["timeStep"] + 1e-12)
         assert row["stopTime"] >= (0.1 + 0.025) / v + 0.015 - 1e-12
