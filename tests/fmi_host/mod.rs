@@ -1,0 +1,162 @@
+//! A small C host of the FMU, for the threads and long-run tests: one instance driven
+//! in-process through the exported `extern "C"` fmi2 functions (the patterns of
+//! `tests/fmi_abi.rs`), with a logger that keeps the messages.
+
+#![allow(dead_code)]
+
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::ptr;
+use std::sync::Mutex;
+
+use wheelrail::fmi::exports::*;
+use wheelrail::fmi::raw::*;
+use wheelrail::variables::{by_name, outputs, VarType};
+
+use fmi2Status::fmi2OK;
+
+/// Log messages of one instance: (status, message).
+pub type Sink = Mutex<Vec<(fmi2Status, String)>>;
+
+/// The logger as a C host writes it, declared with the header's six arguments instead of `...`
+/// (Rust cannot define variadic functions): the FMU always passes exactly `"%s", message`, so
+/// on the x86-64/AArch64 C ABIs the call is identical (see tests/fmi_abi.rs).
+unsafe extern "C" fn logger(
+    env: fmi2ComponentEnvironment,
+    _name: fmi2String,
+    status: fmi2Status,
+    _category: fmi2String,
+    _format: fmi2String,
+    message: fmi2String,
+) {
+    let text =
+        if message.is_null() { String::new() } else { unsafe { CStr::from_ptr(message as *const c_char) }.to_string_lossy().into_owned() };
+    let sink = unsafe { &*(env as *const Sink) };
+    sink.lock().unwrap().push((status, text));
+}
+
+fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
+    type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
+    let fixed: Fixed = logger;
+    fmi2CallbackFunctions {
+        // SAFETY: see `logger`.
+        logger: Some(unsafe {
+            std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(
+                fixed,
+            )
+        }),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: sink as *const Sink as *mut c_void,
+    }
+}
+
+pub fn vr(name: &str) -> u32 {
+    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+}
+
+/// Value references of every Real output, in table order.
+pub fn real_outputs() -> Vec<u32> {
+    outputs().filter(|v| v.ty == VarType::Real).map(|v| v.value_reference).collect()
+}
+
+/// One instance and its log. Freed on drop.
+pub struct Host {
+    pub c: fmi2Component,
+    sink: Box<Sink>,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+// SAFETY: FMI 2.0 (§2.1.5) lets a host call an instance from any thread as long as calls on
+// the same instance do not overlap; a `Host` is used by one thread at a time (it is moved, or
+// sits behind a Mutex), and the FMU keeps no thread-local state. The sink is a Mutex.
+unsafe impl Send for Host {}
+
+impl Host {
+    /// fmi2Instantiate (Co-Simulation, the build's GUID, logging off).
+    pub fn new(name: &str) -> Host {
+        let sink: Box<Sink> = Box::default();
+        let cb = Box::new(callbacks(&sink));
+        let name = CString::new(name).unwrap();
+        let guid = CString::new(wheelrail::fmi::guid()).unwrap();
+        let c = unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), ptr::null(), &*cb, fmi2False, fmi2False) };
+        assert!(!c.is_null(), "fmi2Instantiate: {:?}", sink.lock().unwrap());
+        Host { c, sink, _callbacks: cb }
+    }
+
+    pub fn set_real(&self, values: &[(&str, f64)]) {
+        let vrs: Vec<u32> = values.iter().map(|(n, _)| vr(n)).collect();
+        let xs: Vec<f64> = values.iter().map(|(_, x)| *x).collect();
+        let status = unsafe { fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), xs.as_ptr()) };
+        assert_eq!(status, fmi2OK, "fmi2SetReal({values:?}): {:?}", self.messages());
+    }
+
+    pub fn set_integer(&self, values: &[(&str, i32)]) {
+        let vrs: Vec<u32> = values.iter().map(|(n, _)| vr(n)).collect();
+        let xs: Vec<i32> = values.iter().map(|(_, x)| *x).collect();
+        let status = unsafe { fmi2SetInteger(self.c, vrs.as_ptr(), vrs.len(), xs.as_ptr()) };
+        assert_eq!(status, fmi2OK, "fmi2SetInteger({values:?}): {:?}", self.messages());
+    }
+
+    /// fmi2SetupExperiment(start 0, no stop time), fmi2EnterInitializationMode,
+    /// fmi2ExitInitializationMode.
+    pub fn initialize(&self) {
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(self.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(self.c), fmi2OK, "{:?}", self.messages());
+            assert_eq!(fmi2ExitInitializationMode(self.c), fmi2OK, "{:?}", self.messages());
+        }
+    }
+
+    pub fn do_step(&self, communication_point: f64, step: f64) -> fmi2Status {
+        unsafe { fmi2DoStep(self.c, communication_point, step, fmi2True) }
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime): the FMU's time [s].
+    pub fn time(&self) -> f64 {
+        let mut t = f64::NAN;
+        assert_eq!(unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut t) }, fmi2OK);
+        t
+    }
+
+    /// fmi2GetReal of `vrs` into `out` (no allocation).
+    pub fn get_reals(&self, vrs: &[u32], out: &mut [f64]) {
+        assert_eq!(vrs.len(), out.len());
+        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, fmi2OK);
+    }
+
+    pub fn real(&self, name: &str) -> f64 {
+        let mut x = [f64::NAN];
+        self.get_reals(&[vr(name)], &mut x);
+        x[0]
+    }
+
+    /// Size of a serialized FMU state of the instance now [bytes].
+    pub fn serialized_state_size(&self) -> usize {
+        let mut s: fmi2FMUstate = ptr::null_mut();
+        let mut size = 0usize;
+        unsafe {
+            assert_eq!(fmi2GetFMUstate(self.c, &mut s), fmi2OK);
+            assert_eq!(fmi2SerializedFMUstateSize(self.c, s, &mut size), fmi2OK);
+            assert_eq!(fmi2FreeFMUstate(self.c, &mut s), fmi2OK);
+        }
+        size
+    }
+
+    pub fn messages(&self) -> Vec<(fmi2Status, String)> {
+        self.sink.lock().unwrap().clone()
+    }
+}
+
+impl Drop for Host {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+/// Resident set size of this process, from /proc/self/statm [bytes] (Linux; None elsewhere).
+pub fn resident_bytes() -> Option<u64> {
+    let statm = std::fs::read_to_string("/proc/self/statm").ok()?;
+    let pages: u64 = statm.split_whitespace().nth(1)?.parse().ok()?;
+    Some(pages * 4096)
+}

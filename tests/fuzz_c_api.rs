@@ -1,0 +1,49 @@
+//! The bounded fuzz run of the FMI 2.0 C API (part of the test command): seeded random call
+//! sequences against the exported fmi2 functions, checked call by call against a reference
+//! model of the instance (see `tests/fuzz_harness/mod.rs` for what is driven and checked).
+//!
+//! `FUZZ_SEQUENCES` (default 100 000) sets the number of sequences and `FUZZ_SEED` the seed;
+//! a longer run, e.g. `FUZZ_SEQUENCES=10000000 cargo test --release --test fuzz_c_api -- --nocapture`,
+//! or the libFuzzer target in `fuzz/` (README, "Robustness").
+
+mod fuzz_harness;
+
+use std::time::Instant;
+
+fn env_u64(name: &str, default: u64) -> u64 {
+    std::env::var(name).ok().and_then(|v| v.replace('_', "").parse().ok()).unwrap_or(default)
+}
+
+#[test]
+fn random_call_sequences_keep_the_fmu_to_the_standard() {
+    let sequences = env_u64("FUZZ_SEQUENCES", 100_000);
+    let seed = env_u64("FUZZ_SEED", 0x5eed_f1a7);
+    let start = Instant::now();
+    let (stats, failures) = fuzz_harness::run_seeded(seed, sequences, 1000);
+    let elapsed = start.elapsed().as_secs_f64();
+    println!("fuzz_c_api: seed {seed:#x}, {elapsed:.1} s\n{}", stats.summary());
+    assert!(failures.is_empty(), "{} failure(s); the first ones:\n\n{}", failures.len(), failures.join("\n\n"));
+    assert_eq!(stats.sequences, sequences, "every sequence ran");
+    assert!(stats.calls >= 5 * sequences, "sequences are a few calls each: {} calls", stats.calls);
+    // Every state of the model was reached, and every function called in quantity.
+    assert!(stats.states_visited.iter().take(4).all(|&n| n > sequences / 100), "{:?}", stats.states_visited);
+    assert!(stats.states_visited[4] > sequences / 2000, "Error state reached: {:?}", stats.states_visited);
+    for (f, counts) in stats.outcomes.iter().enumerate() {
+        assert!(counts.iter().sum::<u64>() > sequences / 1000, "function #{f} barely called: {counts:?}");
+    }
+}
+
+#[test]
+fn seeds_are_reproducible() {
+    // The same seed must make the same calls with the same outcomes, whatever the heap looks
+    // like: the harness's draws may not depend on hash order or on the addresses the allocator
+    // hands out (both did once). The second run starts on a heap left in another shape.
+    let (a, fa) = fuzz_harness::run_seeded(7, 1000, 100);
+    let ballast: Vec<Vec<u8>> = (0..200).map(|k| vec![k as u8; 16 + 37 * k]).collect();
+    let (b, fb) = fuzz_harness::run_seeded(7, 1000, 100);
+    drop(ballast);
+    let (c, _) = fuzz_harness::run_seeded(8, 1000, 100);
+    assert!(fa.is_empty() && fb.is_empty(), "{fa:?}");
+    assert_eq!((a.calls, a.outcomes, a.digest), (b.calls, b.outcomes, b.digest));
+    assert_ne!(a.digest, c.digest, "another seed makes another run");
+}
