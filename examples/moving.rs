@@ -62,6 +62,10 @@ fn main() {
     let spacing = Parameters::default().track.support_spacing;
     for (name, f) in [("200-support track", reference), ("default window", run(default_supports, 1, 1.0))] {
         let (swing, hz) = swing(&f);
-        println!("{name}: sleeper-passing swing {swing:.1} N ({:.2} % of Q), dominant {hz:.1} Hz (v/a = {:.1} Hz)", 100.0 * swing / Q, speed / spacing);
+        println!(
+            "{name}: sleeper-passing swing {swing:.1} N ({:.2} % of Q), dominant {hz:.1} Hz (v/a = {:.1} Hz)",
+            100.0 * swing / Q,
+            speed / spacing
+        );
     }
 }

@@ -25,15 +25,8 @@ fn main() {
     println!("reference: 200 supports + 2·12 absorbing, {STEPS} steps of 0.1 ms");
     for (supports, absorbing) in [(8, 12), (16, 0), (16, 4), (16, 8), (16, 12), (16, 20), (30, 0), (30, 12)] {
         let f = history(supports, absorbing);
-        let (worst, at) = f
-            .iter()
-            .zip(&reference)
-            .enumerate()
-            .map(|(i, (a, b))| ((a - b).abs(), i))
-            .fold((0.0, 0), |m, x| if x.0 > m.0 { x } else { m });
-        println!(
-            "{supports:>3} supports + 2·{absorbing:<2} absorbing: max |ΔF| {worst:8.1} N at {:6.1} ms",
-            (at + 1) as f64 * 0.1
-        );
+        let (worst, at) =
+            f.iter().zip(&reference).enumerate().map(|(i, (a, b))| ((a - b).abs(), i)).fold((0.0, 0), |m, x| if x.0 > m.0 { x } else { m });
+        println!("{supports:>3} supports + 2·{absorbing:<2} absorbing: max |ΔF| {worst:8.1} N at {:6.1} ms", (at + 1) as f64 * 0.1);
     }
 }

@@ -3,8 +3,8 @@
 //! `cargo run --release --example validation`
 use std::f64::consts::PI;
 
-use wheelrail::continuous::ContinuousLayers;
 use wheelrail::contact::hertz_compression;
+use wheelrail::continuous::ContinuousLayers;
 use wheelrail::params::{BeamTheory, FlatInput, TrackModel};
 use wheelrail::receptance::fe_receptance;
 use wheelrail::track::Track;
@@ -55,24 +55,49 @@ fn main() {
     println!("|---|---|---|");
     row("Hertz static compression (Q/k_H)^(2/3)", "77.3 µm", format!("{:.2} µm", hertz_compression(p.contact.hertz_constant, Q) * 1e6));
     let layers = ContinuousLayers::new(&p);
-    row("continuous static rail deflection Qβ/(2k)", "1.281 mm", format!("{:.4} mm (k = {:.2} MN/m², β = {:.4} 1/m)", layers.static_flexibility() * Q * 1e3, layers.static_modulus() / 1e6, layers.beta()));
+    row(
+        "continuous static rail deflection Qβ/(2k)",
+        "1.281 mm",
+        format!(
+            "{:.4} mm (k = {:.2} MN/m², β = {:.4} 1/m)",
+            layers.static_flexibility() * Q * 1e3,
+            layers.static_modulus() / 1e6,
+            layers.beta()
+        ),
+    );
     let mut above = p;
     above.contact.position = 0.0;
-    row("discrete FE static deflection, mid-span / above a support", "1.285 / 1.280 mm", format!("{:.4} / {:.4} mm", static_rail(&p) * 1e3, static_rail(&above) * 1e3));
+    row(
+        "discrete FE static deflection, mid-span / above a support",
+        "1.285 / 1.280 mm",
+        format!("{:.4} / {:.4} mm", static_rail(&p) * 1e3, static_rail(&above) * 1e3),
+    );
     row("track static stiffness at the wheel", "≈ 47.6 MN/m", format!("{:.2} MN/m", Q / static_rail(&p) / 1e6));
     let (m, k, c) = (p.wheel.mass, p.suspension.stiffness, p.suspension.damping);
-    row("wheel on the primary suspension", "13.4 Hz, ζ ≈ 3.2", format!("{:.2} Hz, ζ = {:.3}", (k / m).sqrt() / (2.0 * PI), c / (2.0 * (k * m).sqrt())));
+    row(
+        "wheel on the primary suspension",
+        "13.4 Hz, ζ ≈ 3.2",
+        format!("{:.2} Hz, ζ = {:.3}", (k / m).sqrt() / (2.0 * PI), c / (2.0 * (k * m).sqrt())),
+    );
     let mut long = p;
     long.track.support_count = 60;
     long.track.elements_per_bay = 8;
     let ei = p.rail.youngs_modulus * p.rail.second_moment_of_area;
     let pp = (PI / 0.6f64).powi(2) * (ei / p.rail.mass_per_length).sqrt() / (2.0 * PI);
-    row("pinned-pinned, Euler: closed form / FE receptance peak (60 × 8 mesh)", "1313 Hz / ≈ 1300 Hz", format!("{:.0} Hz / {:.0} Hz", pp, peak_frequency(&long, 800.0, 1600.0)));
+    row(
+        "pinned-pinned, Euler: closed form / FE receptance peak (60 × 8 mesh)",
+        "1313 Hz / ≈ 1300 Hz",
+        format!("{:.0} Hz / {:.0} Hz", pp, peak_frequency(&long, 800.0, 1600.0)),
+    );
     let mut timo = long;
     timo.rail.beam = BeamTheory::Timoshenko;
     let mut timo_static = p;
     timo_static.rail.beam = BeamTheory::Timoshenko;
-    row("Timoshenko: pinned-pinned / static mid-span deflection", "≈ 1015 Hz / ≈ 1.341 mm", format!("{:.0} Hz / {:.4} mm", peak_frequency(&timo, 800.0, 1600.0), static_rail(&timo_static) * 1e3));
+    row(
+        "Timoshenko: pinned-pinned / static mid-span deflection",
+        "≈ 1015 Hz / ≈ 1.341 mm",
+        format!("{:.0} Hz / {:.4} mm", peak_frequency(&timo, 800.0, 1600.0), static_rail(&timo_static) * 1e3),
+    );
     let mut fine = p;
     fine.solver.time_step = 1e-5;
     let (peak_fine, min_fine) = extremes(&fine, 0.02);
@@ -83,15 +108,27 @@ fn main() {
     let mut continuous = fine;
     continuous.track.model = TrackModel::Continuous;
     let (cpeak, cmin) = extremes(&continuous, 0.02);
-    row("paper case, continuous analytical track, Δt = 10 µs", "“adequately comparable”", format!("peak {:.2} kN ({:+.1} % of FE), min {:.2} kN", cpeak / 1e3, 100.0 * (cpeak / peak_fine - 1.0), cmin / 1e3));
+    row(
+        "paper case, continuous analytical track, Δt = 10 µs",
+        "“adequately comparable”",
+        format!("peak {:.2} kN ({:+.1} % of FE), min {:.2} kN", cpeak / 1e3, 100.0 * (cpeak / peak_fine - 1.0), cmin / 1e3),
+    );
     let mut timo_case = fine;
     timo_case.rail.beam = BeamTheory::Timoshenko;
     let (tpeak, _) = extremes(&timo_case, 0.02);
-    row("paper case, Timoshenko rail, Δt = 10 µs", "markedly lower", format!("peak {:.2} kN ({:+.1} %)", tpeak / 1e3, 100.0 * (tpeak / peak_fine - 1.0)));
+    row(
+        "paper case, Timoshenko rail, Δt = 10 µs",
+        "markedly lower",
+        format!("peak {:.2} kN ({:+.1} %)", tpeak / 1e3, 100.0 * (tpeak / peak_fine - 1.0)),
+    );
     let mut trajectory = fine;
     trajectory.flat.input = FlatInput::Trajectory;
     let (jpeak, _) = extremes(&trajectory, 0.02);
-    row("paper case, wheel-centre trajectory input, Δt = 10 µs", "—", format!("peak {:.2} kN ({:+.1} %)", jpeak / 1e3, 100.0 * (jpeak / peak_fine - 1.0)));
+    row(
+        "paper case, wheel-centre trajectory input, Δt = 10 µs",
+        "—",
+        format!("peak {:.2} kN ({:+.1} %)", jpeak / 1e3, 100.0 * (jpeak / peak_fine - 1.0)),
+    );
     println!("\nFE vs continuous receptance at mid-span (default mesh):");
     let track = Track::new(&p);
     let contact = track.point_vector(track.contact_position(0.5));

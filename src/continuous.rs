@@ -766,7 +766,10 @@ mod tests {
         other.prepare(0.5e-4).unwrap();
         other.set_state(&after).unwrap();
         let restored = other.state();
-        assert_eq!((restored.step, restored.forces.len(), restored.rail_displacement), (after.step, after.forces.len(), after.rail_displacement));
+        assert_eq!(
+            (restored.step, restored.forces.len(), restored.rail_displacement),
+            (after.step, after.forces.len(), after.rail_displacement)
+        );
         assert!(restored.forces == after.forces, "restored history differs");
         assert!(other.set_state(&ContinuousState { step: 1e-4, forces: vec![], rail_displacement: 0.0 }).is_err());
     }

@@ -147,7 +147,9 @@ mod tests {
 
     #[test]
     fn numbers_round_trip_exactly() {
-        for x in [0.0, -0.0, 1.0, 0.1 + 0.2, 61128.6, 2.21e6, 1.2345678901234567e-5, -1.281e-3, 9.0e10, f64::MIN_POSITIVE, 147_412.345_678_9] {
+        for x in
+            [0.0, -0.0, 1.0, 0.1 + 0.2, 61128.6, 2.21e6, 1.2345678901234567e-5, -1.281e-3, 9.0e10, f64::MIN_POSITIVE, 147_412.345_678_9]
+        {
             let text = format_number(x);
             assert_eq!(text.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{x} written as {text}");
         }

@@ -286,9 +286,7 @@ impl Simulation {
         let hertz = self.params.contact.hertz_constant;
         let k = self.params.suspension.stiffness;
         let f0 = self.static_flexibility;
-        let residual = |f: f64| {
-            f - load + k * (f0 * (f - load) + hertz_compression(hertz, f) - hertz_compression(hertz, load) + offset)
-        };
+        let residual = |f: f64| f - load + k * (f0 * (f - load) + hertz_compression(hertz, f) - hertz_compression(hertz, load) + offset);
         if residual(0.0) >= 0.0 {
             return 0.0;
         }
@@ -501,11 +499,8 @@ impl Simulation {
     fn block_motion(&self) -> (f64, f64) {
         match &self.solver {
             TrackSolver::Sparse(s) => {
-                let support = if self.params.contact.moving {
-                    self.track.nearest_support(self.contact_position())
-                } else {
-                    self.reported_support
-                };
+                let support =
+                    if self.params.contact.moving { self.track.nearest_support(self.contact_position()) } else { self.reported_support };
                 let dof = self.track.block_dof(support);
                 (s.state().displacement[dof], s.state().velocity[dof])
             }

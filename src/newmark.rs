@@ -13,9 +13,9 @@
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltParams;
+use faer::reborrow::Reborrow;
 use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, LltRef, SymbolicCholesky};
 use faer::sparse::{SparseColMat, Triplet};
-use faer::reborrow::Reborrow;
 use faer::{Conj, MatMut, Par, Side};
 use serde::{Deserialize, Serialize};
 
@@ -150,8 +150,7 @@ pub struct SparseNewmark {
 }
 
 fn to_sparse(n: usize, entries: &[Entry]) -> SparseColMat<usize, f64> {
-    let triplets: Vec<Triplet<usize, usize, f64>> =
-        entries.iter().map(|e| Triplet { row: e.row, col: e.col, val: e.value }).collect();
+    let triplets: Vec<Triplet<usize, usize, f64>> = entries.iter().map(|e| Triplet { row: e.row, col: e.col, val: e.value }).collect();
     SparseColMat::try_new_from_triplets(n, n, &triplets).expect("track matrix indices are in range")
 }
 
@@ -341,9 +340,8 @@ impl SparseNewmark {
                     column[bay.first_dof + i] = 1.0;
                     self.solve(&values, column);
                 }
-                coupling = (0..bay.count * bay.count)
-                    .map(|ij| columns[(ij / bay.count) * self.n + bay.first_dof + ij % bay.count])
-                    .collect();
+                coupling =
+                    (0..bay.count * bay.count).map(|ij| columns[(ij / bay.count) * self.n + bay.first_dof + ij % bay.count]).collect();
             }
             Ok(SparseStep { h, values, psi, flexibility, columns, coupling })
         });

@@ -307,11 +307,7 @@ impl Parameters {
         check("track.supportSpacing", self.track.support_spacing, 0.05, 5.0, false)?;
         let supports = self.track.support_count;
         if !(4..=2000).contains(&supports) {
-            return Err(ParameterError::OutOfRange {
-                name: "track.supportCount",
-                value: supports as f64,
-                range: "[4, 2000]".into(),
-            });
+            return Err(ParameterError::OutOfRange { name: "track.supportCount", value: supports as f64, range: "[4, 2000]".into() });
         }
         let absorbing = self.track.absorbing_bays;
         if !(0..=200).contains(&absorbing) {

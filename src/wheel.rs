@@ -54,7 +54,8 @@ impl Wheel {
     /// Force of load and suspension on the wheel, downward positive [N]:
     /// P = Q − k_r (z_w − z_b − z̄) − c_r (ż_w − ż_b).
     pub fn suspension_force(&self, state: &WheelState, input: &SuspensionInput) -> f64 {
-        input.load - self.stiffness * (state.displacement - input.bogie_displacement - input.reference)
+        input.load
+            - self.stiffness * (state.displacement - input.bogie_displacement - input.reference)
             - self.damping * (state.velocity - input.bogie_velocity)
     }
 

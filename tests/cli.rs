@@ -250,11 +250,7 @@ fn readme_variables_table_is_what_the_cli_prints() {
     let stop = start + readme[start..].find(end).expect("the table's end marker");
     let out = wheelrail(&["variables", "--markdown"]);
     assert!(out.status.success());
-    assert_eq!(
-        &readme[start..stop],
-        stdout(&out),
-        "README.md variables table is stale: run scripts/readme-variables.sh"
-    );
+    assert_eq!(&readme[start..stop], stdout(&out), "README.md variables table is stale: run scripts/readme-variables.sh");
 }
 
 #[test]

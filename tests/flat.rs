@@ -4,9 +4,9 @@ mod common;
 
 use std::f64::consts::PI;
 
+use common::force_extremes;
 use wheelrail::flat::WheelFlat;
 use wheelrail::params::{FlatInput, FlatShape};
-use common::force_extremes;
 use wheelrail::{Integrator, Parameters};
 
 fn flat(shape: FlatShape, input: FlatInput) -> (Parameters, WheelFlat) {

@@ -55,13 +55,40 @@ const SIGNATURES: () = {
 };
 
 const ALL_34: [&str; 34] = [
-    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate", "fmi2FreeInstance",
-    "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset",
-    "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger",
-    "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate", "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives", "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus",
-    "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
 ];
 
 #[test]
@@ -71,11 +98,7 @@ fn the_cdylib_exports_all_34_functions() {
     let profile_dir = exe.parent().unwrap().parent().unwrap();
     let library = profile_dir.join("libwheelrail.so");
     assert!(library.exists(), "{} not built (cargo builds the cdylib with the library)", library.display());
-    let out = std::process::Command::new("nm")
-        .args(["-D", "--defined-only"])
-        .arg(&library)
-        .output()
-        .expect("nm (binutils) is installed");
+    let out = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(&library).output().expect("nm (binutils) is installed");
     assert!(out.status.success(), "nm failed: {}", String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8_lossy(&out.stdout);
     let exported: Vec<&str> = text
@@ -120,7 +143,11 @@ fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
     let fixed: Fixed = logger;
     fmi2CallbackFunctions {
         // SAFETY: see `logger`.
-        logger: Some(unsafe { std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(fixed) }),
+        logger: Some(unsafe {
+            std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(
+                fixed,
+            )
+        }),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
@@ -149,9 +176,8 @@ impl Host {
         let sink: Box<Sink> = Box::default();
         let cb = Box::new(callbacks(&sink));
         let name = CString::new(name).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(name.as_ptr(), fmu_type, guid.as_ptr(), ptr::null(), &*cb, fmi2False, fmi2Boolean::from(logging))
-        };
+        let c =
+            unsafe { fmi2Instantiate(name.as_ptr(), fmu_type, guid.as_ptr(), ptr::null(), &*cb, fmi2False, fmi2Boolean::from(logging)) };
         (c, sink, cb)
     }
 

@@ -96,11 +96,8 @@ fn model_description_reads_back_through_fmi_schema() {
         }
     }
 
-    let outputs: Vec<u32> = VARIABLES
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .map(|v| variable_index(v.value_reference).unwrap() as u32)
-        .collect();
+    let outputs: Vec<u32> =
+        VARIABLES.iter().filter(|v| v.causality == Causality::Output).map(|v| variable_index(v.value_reference).unwrap() as u32).collect();
     let listed: Vec<u32> = md.model_structure.outputs.unknowns.iter().map(|u| u.index).collect();
     assert_eq!(listed, outputs, "ModelStructure/Outputs: every output, 1-based, in order");
     assert!(md.model_structure.outputs.unknowns.iter().all(|u| u.dependencies.is_empty()));

@@ -4,13 +4,13 @@ mod common;
 
 use std::f64::consts::PI;
 
+use common::force_extremes;
 use wheelrail::contact::hertz_compression;
 use wheelrail::newmark::{Newmark, SparseNewmark};
 use wheelrail::params::hertz_constant;
 use wheelrail::track::element::{euler_bernoulli, timoshenko};
 use wheelrail::track::Track;
-use common::force_extremes;
-use wheelrail::{Inputs, Integrator, Parameters, ParameterError, Simulation};
+use wheelrail::{Inputs, Integrator, ParameterError, Parameters, Simulation};
 
 const Q: f64 = 61_128.6;
 

@@ -4,10 +4,10 @@ mod common;
 
 use std::f64::consts::PI;
 
+use common::force_extremes;
 use wheelrail::params::BeamTheory;
 use wheelrail::receptance::fe_receptance;
 use wheelrail::track::Track;
-use common::force_extremes;
 use wheelrail::{Inputs, Integrator, Parameters, Simulation};
 
 fn rail(beam: BeamTheory) -> Parameters {

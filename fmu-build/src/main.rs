@@ -137,16 +137,14 @@ fn run() -> Result<(), String> {
             println!("wrote {} (GUID {}, library {})", fmu.display(), wheelrail::fmi::guid(), library.display());
             match committed_is_current() {
                 Ok(true) => {}
-                Ok(false) => eprintln!(
-                    "warning: {COMMITTED} is stale; run `cargo run -p fmu-build -- --write-model-description` and commit it"
-                ),
+                Ok(false) => {
+                    eprintln!("warning: {COMMITTED} is stale; run `cargo run -p fmu-build -- --write-model-description` and commit it")
+                }
                 Err(e) => eprintln!("warning: {e}"),
             }
             Ok(())
         }
-        Some(other) => Err(format!(
-            "unknown argument {other}; usage: fmu-build [--write-model-description | --check-model-description]"
-        )),
+        Some(other) => Err(format!("unknown argument {other}; usage: fmu-build [--write-model-description | --check-model-description]")),
     }
 }
 

@@ -207,7 +207,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             // SAFETY: non-NULL, NUL-terminated string from the host.
             Some(unsafe { CStr::from_ptr(instanceName) }.to_string_lossy().into_owned())
         };
-        let instance = Instance::new(name.as_deref().unwrap_or(""), make_logger(&callbacks, name.as_deref().unwrap_or("")), loggingOn != fmi2False);
+        let instance =
+            Instance::new(name.as_deref().unwrap_or(""), make_logger(&callbacks, name.as_deref().unwrap_or("")), loggingOn != fmi2False);
         let f = Function::Instantiate;
         if name.is_none() {
             null(&instance, f, "instanceName");
@@ -299,12 +300,7 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 macro_rules! getter {
     ($name:ident, $function:ident, $ty:ty, $method:ident) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $name(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *mut $ty,
-        ) -> fmi2Status {
+        pub unsafe extern "C" fn $name(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $ty) -> fmi2Status {
             let f = Function::$function;
             guarded(c, f, |comp| {
                 let inst = &mut comp.instance;
@@ -320,12 +316,7 @@ macro_rules! getter {
 macro_rules! setter {
     ($name:ident, $function:ident, $ty:ty, $method:ident) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $name(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            nvr: usize,
-            value: *const $ty,
-        ) -> fmi2Status {
+        pub unsafe extern "C" fn $name(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $ty) -> fmi2Status {
             let f = Function::$function;
             guarded(c, f, |comp| {
                 let inst = &mut comp.instance;
@@ -346,12 +337,7 @@ setter!(fmi2SetInteger, SetInteger, fmi2Integer, set_integer);
 setter!(fmi2SetBoolean, SetBoolean, fmi2Boolean, set_boolean);
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2String,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
     let f = Function::GetString;
     guarded(c, f, |comp| {
         let inst = &mut comp.instance;
@@ -511,10 +497,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         };
         let bytes = fmu_state::serialize(state);
         if size < bytes.len() {
-            return comp.instance.refuse(
-                f,
-                format!("buffer of {size} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize", bytes.len()),
-            );
+            return comp
+                .instance
+                .refuse(f, format!("buffer of {size} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize", bytes.len()));
         }
         // SAFETY: length checked against the pointer.
         let Some(out) = (unsafe { slice_out(serializedState.cast::<u8>(), size) }) else {

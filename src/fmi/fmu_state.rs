@@ -165,8 +165,8 @@ pub fn deserialize(bytes: &[u8], parameters: &Parameters) -> Result<FmuState, St
     if payload.len() > MAX_PAYLOAD {
         return Err(StateBlobError::Payload { reason: format!("{} bytes exceed the limit of {MAX_PAYLOAD}", payload.len()) });
     }
-    let (state, used): (FmuState, usize) = bincode::serde::decode_from_slice(payload, config())
-        .map_err(|e| StateBlobError::Payload { reason: e.to_string() })?;
+    let (state, used): (FmuState, usize) =
+        bincode::serde::decode_from_slice(payload, config()).map_err(|e| StateBlobError::Payload { reason: e.to_string() })?;
     if used != payload.len() {
         return Err(StateBlobError::Payload { reason: format!("{} trailing bytes", payload.len() - used) });
     }

@@ -375,11 +375,14 @@ impl Instance {
             return Ok(sim.outputs());
         }
         if self.machine != MachineState::InitializationMode {
-            return Err(self.refuse(f, format!("outputs are not available in state {} (no simulation: initialization failed)", self.machine)));
+            return Err(
+                self.refuse(f, format!("outputs are not available in state {} (no simulation: initialization failed)", self.machine))
+            );
         }
         let fresh = matches!(&self.provisional, Some(p) if p.parameters == self.parameters && p.inputs == self.inputs);
         if !fresh {
-            let simulation = self.parameters.validate().map_err(ModelError::from).and_then(|()| Simulation::new(&self.parameters, &self.inputs));
+            let simulation =
+                self.parameters.validate().map_err(ModelError::from).and_then(|()| Simulation::new(&self.parameters, &self.inputs));
             self.provisional = Some(Provisional { parameters: self.parameters, inputs: self.inputs, simulation });
         }
         match &self.provisional.as_ref().expect("just built").simulation {
@@ -464,7 +467,14 @@ impl Instance {
     }
 
     /// Applies a batch of values atomically: all are checked first, then all are stored.
-    fn set<T: Copy + std::fmt::Debug>(&mut self, f: Function, family: Family, vrs: &[u32], values: &[T], convert: fn(T) -> Value) -> fmi2Status {
+    fn set<T: Copy + std::fmt::Debug>(
+        &mut self,
+        f: Function,
+        family: Family,
+        vrs: &[u32],
+        values: &[T],
+        convert: fn(T) -> Value,
+    ) -> fmi2Status {
         if let Err(s) = self.enter(f) {
             return s;
         }

@@ -153,7 +153,11 @@ pub static TABLE: [Legal; 34] = [
     Legal { function: Function::SerializeFMUstate, name: "fmi2SerializeFMUstate", states: ANY_BUT_FATAL },
     Legal { function: Function::DeSerializeFMUstate, name: "fmi2DeSerializeFMUstate", states: ANY_BUT_FATAL },
     Legal { function: Function::GetDirectionalDerivative, name: "fmi2GetDirectionalDerivative", states: GETTERS },
-    Legal { function: Function::SetRealInputDerivatives, name: "fmi2SetRealInputDerivatives", states: &[Instantiated, InitializationMode, StepComplete] },
+    Legal {
+        function: Function::SetRealInputDerivatives,
+        name: "fmi2SetRealInputDerivatives",
+        states: &[Instantiated, InitializationMode, StepComplete],
+    },
     Legal { function: Function::GetRealOutputDerivatives, name: "fmi2GetRealOutputDerivatives", states: AFTER_STEP },
     Legal { function: Function::DoStep, name: "fmi2DoStep", states: &[StepComplete] },
     // Legal only in StepInProgress, which a synchronous FMU never is in.

@@ -131,7 +131,15 @@ fn every_call_in_every_state_follows_the_table() {
                 assert!(!illegal, "{} in {state} was called illegal: {:?}", row.name, log.borrow());
             } else {
                 assert_eq!(status, fmi2Error, "{} in {state}", row.name);
-                assert_eq!(last_message(&log), illegal_call_message(row.function, state) + if row.function == Function::CancelStep { " (fmi2DoStep is synchronous: no step is ever in progress)" } else { "" });
+                assert_eq!(
+                    last_message(&log),
+                    illegal_call_message(row.function, state)
+                        + if row.function == Function::CancelStep {
+                            " (fmi2DoStep is synchronous: no step is ever in progress)"
+                        } else {
+                            ""
+                        }
+                );
                 assert_eq!(inst.machine_state(), state, "an illegal {} changed the state", row.name);
             }
         }
