@@ -3,7 +3,7 @@
 //!
 //! `cargo bench --bench step` prints the figures the README quotes.
 
-use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use wheelrail::{Inputs, Integrator, Parameters, Simulation};
 
 fn parameters(supports: i32) -> Parameters {
@@ -54,21 +54,21 @@ fn whole_run(c: &mut Criterion) {
     group.sample_size(20);
     let inputs = Inputs::default();
     for (name, integrator) in [("modal", Integrator::Modal), ("sparse", Integrator::Sparse)] {
-        let p = Parameters::default();
+        // Built once (the modal basis takes longer to build than the run); each iteration
+        // restores the static start, as a sweep restoring an FMU state does.
+        let mut sim = Simulation::with_integrator(&Parameters::default(), &inputs, integrator).unwrap();
+        let start = sim.save_state();
         group.bench_function(name, |b| {
-            b.iter_batched(
-                || Simulation::with_integrator(&p, &inputs, integrator).unwrap(),
-                |mut sim| {
-                    // 1 s of simulated time in 0.1 ms communication steps, outputs read each step.
-                    let mut peak: f64 = 0.0;
-                    for _ in 0..10_000 {
-                        sim.advance(1e-4, &inputs).unwrap();
-                        peak = peak.max(sim.outputs().contact_force);
-                    }
-                    peak
-                },
-                BatchSize::PerIteration,
-            )
+            b.iter(|| {
+                sim.restore_state(&start).unwrap();
+                // 1 s of simulated time in 0.1 ms communication steps, outputs read each step.
+                let mut peak: f64 = 0.0;
+                for _ in 0..10_000 {
+                    sim.advance(1e-4, &inputs).unwrap();
+                    peak = peak.max(sim.outputs().contact_force);
+                }
+                peak
+            })
         });
     }
     group.finish();

@@ -54,12 +54,28 @@ struct ModalRow {
 
 impl ModalRow {
     fn apply(&self, q: &ModalState) -> f64 {
-        let mut sum = 0.0;
-        for k in 0..self.re.len() {
-            sum += self.re[k] * q.re[k] - self.im[k] * q.im[k];
-        }
-        sum
+        let (re, im, qr, qi) = (&self.re[..], &self.im[..self.re.len()], &q.re[..self.re.len()], &q.im[..self.re.len()]);
+        lane_sum(re.len(), |k| re[k] * qr[k] - im[k] * qi[k])
     }
+}
+
+/// Σ_{k<n} term(k) in four interleaved partial sums, so that the additions do not wait on one
+/// another (a single running sum is bound by the add latency: ≈ 0.25 µs over 180 modes).
+#[inline]
+fn lane_sum(n: usize, term: impl Fn(usize) -> f64) -> f64 {
+    let mut sums = [0.0f64; 4];
+    let chunks = n / 4 * 4;
+    let mut k = 0;
+    while k < chunks {
+        for (lane, sum) in sums.iter_mut().enumerate() {
+            *sum += term(k + lane);
+        }
+        k += 4;
+    }
+    for j in chunks..n {
+        sums[0] += term(j);
+    }
+    (sums[0] + sums[1]) + (sums[2] + sums[3])
 }
 
 /// The modal integrator.
@@ -317,7 +333,8 @@ impl ModalNewmark {
 
     /// Rail displacement at the contact [m].
     pub fn contact_displacement(&self) -> f64 {
-        self.state.re.iter().sum()
+        let re = &self.state.re[..];
+        lane_sum(re.len(), |k| re[k])
     }
 
     /// Displacement and velocity of the i-th observed DOF.

@@ -510,6 +510,12 @@ impl Simulation {
         }
     }
 
+    /// Whether the wheel is off the rail now (δ ≤ 0): `outputs().contact_lost` without the
+    /// cost of the other outputs.
+    pub fn contact_lost(&self) -> bool {
+        self.state.contact_deflection <= 0.0
+    }
+
     /// Every output of SPEC §5 for the current state.
     pub fn outputs(&self) -> Outputs {
         let s = &self.state;
@@ -532,7 +538,7 @@ impl Simulation {
             ballast_force: self.params.ballast.stiffness * block_displacement + self.params.ballast.damping * block_velocity,
             irregularity: s.irregularity,
             distance: s.distance,
-            contact_lost: s.contact_deflection <= 0.0,
+            contact_lost: self.contact_lost(),
         }
     }
 

@@ -318,7 +318,7 @@ impl Instance {
         };
         match simulation {
             Ok(simulation) => {
-                self.contact_lost = simulation.outputs().contact_lost;
+                self.contact_lost = simulation.contact_lost();
                 self.simulation = Some(simulation);
                 self.transition(MachineState::StepComplete);
                 fmi2OK
@@ -579,7 +579,7 @@ impl Instance {
             }
             return self.fail_step(e);
         }
-        let lost = sim.outputs().contact_lost;
+        let lost = sim.contact_lost();
         if lost != self.contact_lost {
             let t = self.time();
             self.event(|| if lost { format!("contact lost at t = {t} s") } else { format!("contact regained at t = {t} s") });
