@@ -89,11 +89,7 @@ fn contact_forces_through_library() -> Vec<f64> {
 #[test]
 fn rust_fmi_runs_the_paper_case_like_the_library() {
     let fmu = fmu_path();
-    assert!(
-        fmu.is_file(),
-        "{} does not exist: build it with `cargo run --release -p fmu-build` (scripts/test.sh does)",
-        fmu.display()
-    );
+    assert!(fmu.is_file(), "{} does not exist: build it with `cargo run --release -p fmu-build` (scripts/test.sh does)", fmu.display());
     let through_fmu = contact_forces_through_rust_fmi(&fmu);
     let through_library = contact_forces_through_library();
     assert_eq!(through_fmu.len(), STEPS + 1);
