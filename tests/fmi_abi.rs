@@ -3,13 +3,15 @@
 //! symbols of the cdylib (`nm -D`), life cycle, illegal call orders, NULL pointers, GUID and
 //! type checks, FMU states and their serialized form, several instances, panics.
 
+mod fmi_host;
+
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr;
 use std::sync::Mutex;
 
 use wheelrail::fmi::exports::*;
 use wheelrail::fmi::raw::*;
-use wheelrail::variables::{by_name, outputs, VarType};
+use wheelrail::variables::{outputs, VarType};
 use wheelrail::{Inputs, Parameters, Simulation};
 
 use fmi2Status::{fmi2Error, fmi2Fatal, fmi2OK};
@@ -118,50 +120,7 @@ fn the_cdylib_exports_all_34_functions() {
 
 // ---- a tiny C host -------------------------------------------------------------------------
 
-/// Log messages of one instance: (instance name, status, category, message).
-type Sink = Mutex<Vec<(String, fmi2Status, String, String)>>;
-
-/// The logger as a C host writes it. It is declared with the header's six arguments instead of
-/// `...` (Rust cannot define variadic functions); the FMU always passes exactly
-/// `"%s", message`, so on the x86-64/AArch64 C ABIs the call is identical.
-unsafe extern "C" fn logger(
-    env: fmi2ComponentEnvironment,
-    name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    message: fmi2String,
-) {
-    let text = |p: *const c_char| if p.is_null() { String::new() } else { unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned() };
-    assert_eq!(text(format), "%s", "the FMU always logs through \"%s\"");
-    let sink = unsafe { &*(env as *const Sink) };
-    sink.lock().unwrap().push((text(name), status, text(category), text(message)));
-}
-
-fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
-    let fixed: Fixed = logger;
-    fmi2CallbackFunctions {
-        // SAFETY: see `logger`.
-        logger: Some(unsafe {
-            std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(
-                fixed,
-            )
-        }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: sink as *const Sink as *mut c_void,
-    }
-}
-
-fn guid() -> CString {
-    CString::new(wheelrail::fmi::guid()).unwrap()
-}
-
-fn vr(name: &str) -> u32 {
-    by_name(name).unwrap().value_reference
-}
+use fmi_host::{callbacks, guid, vr, Sink};
 
 /// One FMU instance driven through the C functions, with its log.
 struct Host {

@@ -1,6 +1,6 @@
 //! A small C host of the FMU, for the threads and long-run tests: one instance driven
-//! in-process through the exported `extern "C"` fmi2 functions (the patterns of
-//! `tests/fmi_abi.rs`), with a logger that keeps the messages.
+//! in-process through the exported `extern "C"` fmi2 functions, with a logger that keeps the
+//! messages; its logger, callbacks, GUID and value-reference lookup serve `tests/fmi_abi.rs` too.
 
 #![allow(dead_code)]
 
@@ -14,27 +14,28 @@ use wheelrail::variables::{by_name, outputs, VarType};
 
 use fmi2Status::fmi2OK;
 
-/// Log messages of one instance: (status, message).
-pub type Sink = Mutex<Vec<(fmi2Status, String)>>;
+/// Log messages of one instance: (instance name, status, category, message).
+pub type Sink = Mutex<Vec<(String, fmi2Status, String, String)>>;
 
-/// The logger as a C host writes it, declared with the header's six arguments instead of `...`
-/// (Rust cannot define variadic functions): the FMU always passes exactly `"%s", message`, so
-/// on the x86-64/AArch64 C ABIs the call is identical (see tests/fmi_abi.rs).
+/// The logger as a C host writes it. It is declared with the header's six arguments instead of
+/// `...` (Rust cannot define variadic functions); the FMU always passes exactly
+/// `"%s", message`, so on the x86-64/AArch64 C ABIs the call is identical.
 unsafe extern "C" fn logger(
     env: fmi2ComponentEnvironment,
-    _name: fmi2String,
+    name: fmi2String,
     status: fmi2Status,
-    _category: fmi2String,
-    _format: fmi2String,
+    category: fmi2String,
+    format: fmi2String,
     message: fmi2String,
 ) {
-    let text =
-        if message.is_null() { String::new() } else { unsafe { CStr::from_ptr(message as *const c_char) }.to_string_lossy().into_owned() };
+    let text = |p: *const c_char| if p.is_null() { String::new() } else { unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned() };
+    assert_eq!(text(format), "%s", "the FMU always logs through \"%s\"");
     let sink = unsafe { &*(env as *const Sink) };
-    sink.lock().unwrap().push((status, text));
+    sink.lock().unwrap().push((text(name), status, text(category), text(message)));
 }
 
-fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
+/// Callbacks whose logger appends to `sink` (which must outlive the instance).
+pub fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
     type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
     let fixed: Fixed = logger;
     fmi2CallbackFunctions {
@@ -49,6 +50,11 @@ fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
         stepFinished: None,
         componentEnvironment: sink as *const Sink as *mut c_void,
     }
+}
+
+/// The FMU's GUID, as a host reads it from modelDescription.xml.
+pub fn guid() -> CString {
+    CString::new(wheelrail::fmi::guid()).unwrap()
 }
 
 pub fn vr(name: &str) -> u32 {
@@ -78,7 +84,7 @@ impl Host {
         let sink: Box<Sink> = Box::default();
         let cb = Box::new(callbacks(&sink));
         let name = CString::new(name).unwrap();
-        let guid = CString::new(wheelrail::fmi::guid()).unwrap();
+        let guid = guid();
         let c = unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), ptr::null(), &*cb, fmi2False, fmi2False) };
         assert!(!c.is_null(), "fmi2Instantiate: {:?}", sink.lock().unwrap());
         Host { c, sink, _callbacks: cb }
@@ -143,7 +149,7 @@ impl Host {
         size
     }
 
-    pub fn messages(&self) -> Vec<(fmi2Status, String)> {
+    pub fn messages(&self) -> Vec<(String, fmi2Status, String, String)> {
         self.sink.lock().unwrap().clone()
     }
 }
