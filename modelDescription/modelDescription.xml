@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelRail"
-  guid="{17f5c333-b83a-05d9-31be-872083539102}"
+  guid="{4818ce81-2547-b20e-7b4e-187ed739b06a}"
   description="Vertical wheel-rail contact force under a wheel flat: wheel on its primary suspension, Hertz contact, UIC 54 rail as beam elements on discrete pad-block-ballast supports, Newmark time stepping"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -117,7 +117,7 @@
       <Real unit="m" min="0.05" max="5" start="0.6"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="track.supportCount" valueReference="15" description="Number of supports N; the rail is N a long with half a bay beyond each end support [1]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="track.supportCount" valueReference="15" description="Number of supports N of the track proper, where the wheel runs; track.absorbingBays more are added beyond each end, and the rail is (N + 2 absorbingBays) a long with half a bay beyond each end support [1]" causality="parameter" variability="fixed" initial="exact">
       <Integer min="4" max="2000" start="16"/>
     </ScalarVariable>
     <!-- 16 -->

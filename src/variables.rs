@@ -324,7 +324,7 @@ pub static VARIABLES: &[Variable] = &[
     real_parameter!("ballast.damping", 13, "N.s/m", 8e3, POS, None, "Under-block layer damping c_b [N.s/m]", ballast.damping),
     real_parameter!("track.supportSpacing", 14, "m", 0.6, Some(0.05), Some(5.0), "Support (sleeper) spacing a [m]", track.support_spacing),
     integer_parameter!("track.supportCount", 15, 16, 4.0, 2000.0,
-        "Number of supports N; the rail is N a long with half a bay beyond each end support [1]", track.support_count),
+        "Number of supports N of the track proper, where the wheel runs; track.absorbingBays more are added beyond each end, and the rail is (N + 2 absorbingBays) a long with half a bay beyond each end support [1]", track.support_count),
     integer_parameter!("track.elementsPerBay", 16, 4, 2.0, 64.0,
         "Rail beam elements per bay; even, so each support sits on a node [1]", track.elements_per_bay),
     integer_parameter!("track.absorbingBays", 32, 12, 0.0, 200.0,
