@@ -49,6 +49,52 @@ pub fn solve_contact(hertz_constant: f64, free_deflection: f64, flexibility: f64
     (hertz_force(hertz_constant, delta), delta)
 }
 
+/// Largest number of Gauss–Seidel sweeps of [`solve_contacts`] (two or three suffice: the rail
+/// couples contacts a bogie wheelbase apart only weakly within one step).
+pub const MAX_CONTACT_SWEEPS: usize = 100;
+
+/// Solves the step's N contacts together, exactly: with everything linear condensed to the
+/// contacts, δ = δ_free − S F and F_i = k_H max(δ_i, 0)^{3/2}, S (N × N, row-major) [m/N] the
+/// step's flexibility of wheels and rail together (symmetric positive definite). `forces`
+/// [N] and `deflections` [m] hold the previous step's values on entry (the starting guess) and
+/// the solution on return; returns the number of sweeps.
+///
+/// The solution minimises the strictly convex ½FᵀSF + Σ (3/5) k_H^{-2/3} F_i^{5/3} − δ_freeᵀF
+/// over F ≥ 0, so Gauss–Seidel over the contacts, each solved exactly by [`solve_contact`]
+/// with the others held, decreases it at every update and converges (exact coordinate descent
+/// on a strictly convex function with separable constraints): it cannot stall, whichever
+/// wheels are in the air. It stops when no force changes by more than 1e-13 of the largest.
+/// One contact is one call of [`solve_contact`], exactly as before several existed.
+pub fn solve_contacts(hertz_constant: f64, free: &[f64], flexibility: &[f64], forces: &mut [f64], deflections: &mut [f64]) -> usize {
+    let n = free.len();
+    if n == 1 {
+        (forces[0], deflections[0]) = solve_contact(hertz_constant, free[0], flexibility[0], deflections[0]);
+        return 1;
+    }
+    for sweep in 1..=MAX_CONTACT_SWEEPS {
+        let mut change: f64 = 0.0;
+        let mut largest: f64 = 0.0;
+        for i in 0..n {
+            let row = &flexibility[i * n..(i + 1) * n];
+            let mut coupled = 0.0;
+            for (j, (s, f)) in row.iter().zip(forces.iter()).enumerate() {
+                if j != i {
+                    coupled += s * f;
+                }
+            }
+            let (force, deflection) = solve_contact(hertz_constant, free[i] - coupled, row[i], deflections[i]);
+            change = change.max((force - forces[i]).abs());
+            largest = largest.max(force);
+            forces[i] = force;
+            deflections[i] = deflection;
+        }
+        if change <= 1e-13 * largest || change.is_nan() {
+            return sweep;
+        }
+    }
+    MAX_CONTACT_SWEEPS
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -80,6 +80,7 @@ use rustfft::FftPlanner;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{ModelError, ParameterError};
+use crate::integrator::{Integrator, TrackIntegrator, TrackState};
 use crate::newmark::StepCache;
 use crate::params::Parameters;
 
@@ -554,6 +555,56 @@ impl ContinuousTrack {
         self.lay_history(&state.forces, state.step, grid, length);
         self.rail = state.rail_displacement;
         Ok(())
+    }
+}
+
+impl TrackIntegrator for ContinuousTrack {
+    fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
+        ContinuousTrack::prepare(self, h)
+    }
+
+    fn predict(&mut self, previous: &[f64], free: &mut [f64], flexibility: &mut [f64]) {
+        (free[0], flexibility[0]) = ContinuousTrack::predict(self, previous[0]);
+    }
+
+    fn correct(&mut self, forces: &[f64]) {
+        ContinuousTrack::correct(self, forces[0]);
+    }
+
+    fn set_static(&mut self, loads: &[f64]) {
+        ContinuousTrack::set_static(self, loads[0]);
+    }
+
+    fn static_flexibility(&self) -> Vec<f64> {
+        vec![self.static_flexibility]
+    }
+
+    fn rail_displacement(&self, _contact: usize) -> f64 {
+        self.rail
+    }
+
+    /// The block layer directly under the wheel.
+    fn observed_motion(&self, _i: usize) -> (f64, f64) {
+        self.block_motion()
+    }
+
+    fn state(&self) -> TrackState {
+        TrackState::Continuous(ContinuousTrack::state(self))
+    }
+
+    fn set_state(&mut self, state: &TrackState) -> Result<(), ModelError> {
+        match state {
+            TrackState::Continuous(state) => ContinuousTrack::set_state(self, state),
+            _ => Err(ModelError::State { reason: "the state is of another integrator".into() }),
+        }
+    }
+
+    fn factorisations(&self) -> usize {
+        self.steps.builds
+    }
+
+    fn kind(&self) -> (Integrator, usize) {
+        (Integrator::Convolution, self.tap_count())
     }
 }
 

@@ -20,7 +20,7 @@ pub enum ParameterError {
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum InputError {
     #[error("input {name} = {value} is out of range: allowed {range}")]
-    OutOfRange { name: &'static str, value: f64, range: &'static str },
+    OutOfRange { name: String, value: f64, range: &'static str },
 }
 
 /// Anything the model can refuse.

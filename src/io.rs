@@ -3,26 +3,41 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::InputError;
+use crate::params::MAX_WHEELS;
+
+/// One wheel's inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default)]
+pub struct WheelInputs {
+    /// Static wheel load Q on the rail, wheel weight included [N], ≥ 0.
+    pub static_load: f64,
+    /// Bogie vertical displacement z_b above this wheel, downward positive [m].
+    pub bogie_displacement: f64,
+    /// Bogie vertical velocity ż_b above this wheel, downward positive [m/s].
+    pub bogie_velocity: f64,
+    /// External irregularity r at this wheel's contact, positive = dip (material missing) [m].
+    pub rail_irregularity: f64,
+}
+
+impl Default for WheelInputs {
+    fn default() -> Self {
+        Self { static_load: 61_128.6, bogie_displacement: 0.0, bogie_velocity: 0.0, rail_irregularity: 0.0 }
+    }
+}
 
 /// Inputs, held constant over one communication interval.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default)]
 pub struct Inputs {
-    /// Train speed v [m/s], 0…150.
+    /// Train speed v [m/s], 0…150 (shared by every wheel).
     pub speed: f64,
-    /// Static wheel load Q on the rail, wheel weight included [N], ≥ 0.
-    pub static_load: f64,
-    /// Bogie vertical displacement z_b, downward positive [m].
-    pub bogie_displacement: f64,
-    /// Bogie vertical velocity ż_b, downward positive [m/s].
-    pub bogie_velocity: f64,
-    /// External irregularity r at the contact, positive = dip (material missing) [m].
-    pub rail_irregularity: f64,
+    /// Each wheel's inputs (the first `wheels.count` are used).
+    pub wheels: [WheelInputs; MAX_WHEELS],
 }
 
 impl Default for Inputs {
     fn default() -> Self {
-        Self { speed: 18.0, static_load: 61_128.6, bogie_displacement: 0.0, bogie_velocity: 0.0, rail_irregularity: 0.0 }
+        Self { speed: 18.0, wheels: [WheelInputs::default(); MAX_WHEELS] }
     }
 }
 
@@ -36,28 +51,39 @@ pub const MAX_DISPLACEMENT: f64 = 1.0;
 pub const MAX_VELOCITY: f64 = 100.0;
 
 impl Inputs {
-    /// Refuses a non-finite or out-of-range input, naming it.
-    pub fn validate(&self) -> Result<(), InputError> {
-        let checks: [(&'static str, f64, f64, f64, &'static str); 5] = [
-            ("speed", self.speed, 0.0, MAX_SPEED, "[0, 150] m/s"),
-            ("staticLoad", self.static_load, 0.0, MAX_STATIC_LOAD, "[0, 1e7] N"),
-            ("bogieDisplacement", self.bogie_displacement, -MAX_DISPLACEMENT, MAX_DISPLACEMENT, "[-1, 1] m"),
-            ("bogieVelocity", self.bogie_velocity, -MAX_VELOCITY, MAX_VELOCITY, "[-100, 100] m/s"),
-            ("railIrregularity", self.rail_irregularity, -MAX_DISPLACEMENT, MAX_DISPLACEMENT, "[-1, 1] m"),
-        ];
-        for (name, value, min, max, range) in checks {
-            if !value.is_finite() || value < min || value > max {
-                return Err(InputError::OutOfRange { name, value, range });
+    /// The default inputs at speed v [m/s].
+    pub fn at_speed(speed: f64) -> Self {
+        Self { speed, ..Self::default() }
+    }
+
+    /// Refuses a non-finite or out-of-range input of the first `count` wheels, naming it.
+    pub fn validate(&self, count: usize) -> Result<(), InputError> {
+        let speed = self.speed;
+        if !speed.is_finite() || !(0.0..=MAX_SPEED).contains(&speed) {
+            return Err(InputError::OutOfRange { name: "speed".into(), value: speed, range: "[0, 150] m/s" });
+        }
+        for (i, w) in self.wheels.iter().take(count.clamp(1, MAX_WHEELS)).enumerate() {
+            let checks: [(&'static str, f64, f64, f64, &'static str); 4] = [
+                ("staticLoad", w.static_load, 0.0, MAX_STATIC_LOAD, "[0, 1e7] N"),
+                ("bogieDisplacement", w.bogie_displacement, -MAX_DISPLACEMENT, MAX_DISPLACEMENT, "[-1, 1] m"),
+                ("bogieVelocity", w.bogie_velocity, -MAX_VELOCITY, MAX_VELOCITY, "[-100, 100] m/s"),
+                ("railIrregularity", w.rail_irregularity, -MAX_DISPLACEMENT, MAX_DISPLACEMENT, "[-1, 1] m"),
+            ];
+            for (name, value, min, max, range) in checks {
+                if !value.is_finite() || value < min || value > max {
+                    let name = if count > 1 { format!("wheel[{}].{name}", i + 1) } else { name.to_string() };
+                    return Err(InputError::OutOfRange { name, value, range });
+                }
             }
         }
         Ok(())
     }
 }
 
-/// Everything the model reports after a step.
+/// What the model reports of one wheel after a step.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
-pub struct Outputs {
+pub struct WheelOutputs {
     /// Vertical wheel–rail contact force F_c, compressive positive [N].
     pub contact_force: f64,
     /// Wheel displacement z_w, downward positive from the unloaded touching position [m].
@@ -76,8 +102,40 @@ pub struct Outputs {
     pub ballast_force: f64,
     /// Irregularity seen at the contact now, ε + r [m].
     pub irregularity: f64,
-    /// Rolled distance s = ∫ v dt [m].
-    pub distance: f64,
     /// Whether the wheel has lost contact (F_c = 0).
     pub contact_lost: bool,
+}
+
+/// Everything the model reports after a step.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Outputs {
+    /// Rolled distance of wheel 1, s = ∫ v dt [m].
+    pub distance: f64,
+    /// Each wheel's outputs (the first `wheels.count` are meaningful).
+    pub wheels: [WheelOutputs; MAX_WHEELS],
+}
+
+/// A one-wheel run reads and writes its wheel's inputs directly (`inputs.static_load`):
+/// [`Inputs`] dereferences to wheel 1's.
+impl std::ops::Deref for Inputs {
+    type Target = WheelInputs;
+    fn deref(&self) -> &WheelInputs {
+        &self.wheels[0]
+    }
+}
+
+impl std::ops::DerefMut for Inputs {
+    fn deref_mut(&mut self) -> &mut WheelInputs {
+        &mut self.wheels[0]
+    }
+}
+
+/// A one-wheel run reads its wheel's outputs directly (`outputs.contact_force`): [`Outputs`]
+/// dereferences to wheel 1's.
+impl std::ops::Deref for Outputs {
+    type Target = WheelOutputs;
+    fn deref(&self) -> &WheelOutputs {
+        &self.wheels[0]
+    }
 }

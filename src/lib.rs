@@ -13,6 +13,7 @@ pub mod continuous;
 pub mod docs;
 pub mod error;
 pub mod flat;
+pub mod integrator;
 pub mod fmi;
 pub mod io;
 pub mod modal;

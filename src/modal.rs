@@ -24,21 +24,24 @@ use faer::{c64, Mat, Side};
 use serde::{Deserialize, Serialize};
 
 use crate::error::ModelError;
+use crate::integrator::{Integrator, TrackIntegrator, TrackState};
 use crate::newmark::StepCache;
 use crate::track::{Entry, PointVector, Track};
 
-/// Per-step-size coefficients, scaled so that the contact displacement is Σ Re q_k.
+/// Per-step-size coefficients, in the scaled modal coordinates q_k = σ_k y_k.
 #[derive(Debug, Clone)]
 pub struct ModalStep {
     lambda_re: Vec<f64>,
     lambda_im: Vec<f64>,
+    /// ρ_jk = σ_k (h/2) g̃_jk/(1 − hμ_k/2) of contact j, one contact after another (N × m).
     rho_re: Vec<f64>,
     rho_im: Vec<f64>,
-    /// Condensed flexibility of one step at the contact, g = Σ Re ρ_k [m/N].
-    flexibility: f64,
+    /// Condensed flexibility of one step at the contacts, G_ij = Σ_k Re(O_ik ρ_jk) (N × N)
+    /// [m/N].
+    flexibility: Vec<f64>,
 }
 
-/// Modal state q_k = c_k y_k (real and imaginary parts) and the last contact force [N].
+/// Modal state q_k = σ_k y_k (real and imaginary parts).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ModalState {
     pub re: Vec<f64>,
@@ -78,18 +81,27 @@ fn lane_sum(n: usize, term: impl Fn(usize) -> f64) -> f64 {
     (sums[0] + sums[1]) + (sums[2] + sums[3])
 }
 
-/// The modal integrator.
+/// The modal integrator of the track with N stationary contacts.
+///
+/// One contact (the paper's case) is scaled so that its rail displacement is Σ Re q_k
+/// (σ_k = w_k c_k, w_k = 2 for a conjugate pair, 1 for a real mode): one complex multiply-add
+/// per mode and step. Several contacts keep σ_k = 1 and read each contact through its row
+/// O_ik = w_k c_ik.
 #[derive(Debug, Clone)]
 pub struct ModalNewmark {
     /// Eigenvalues μ_k of S [1/s] of the kept modes.
     mu: Vec<c64>,
-    /// Scaled input vector c_k g̃_k of the kept modes.
+    /// Scaled inputs σ_k g̃_jk of the kept modes, contact after contact (N × m).
     input: Vec<c64>,
+    /// Output rows O_ik, contact after contact (N × m); all ones for one contact.
+    output: Vec<ModalRow>,
+    contacts: usize,
     steps: StepCache<ModalStep>,
     current: usize,
     state: ModalState,
-    /// Static flexibility at the contact from the modal model, f₀ = Σ Re(−c_k g̃_k/μ_k) [m/N].
-    static_flexibility: f64,
+    /// Static flexibility at the contacts from the modal model, f₀_ij = Σ Re(−O_ik ρ̂_jk/μ_k)
+    /// (N × N) [m/N].
+    static_flexibility: Vec<f64>,
     observed: Vec<(ModalRow, ModalRow)>,
     /// Number of modes of the track (2 × DOFs) and of those kept.
     pub total_modes: usize,
@@ -107,9 +119,9 @@ fn dense(n: usize, entries: &[Entry]) -> Mat<f64> {
 const RESIDUE_CUTOFF: f64 = 1e-13;
 
 impl ModalNewmark {
-    /// Builds the modal integrator of `track` seen at `contact`; `observed` lists DOFs whose
+    /// Builds the modal integrator of `track` seen at `contacts`; `observed` lists DOFs whose
     /// displacement and velocity are wanted as outputs.
-    pub fn new(track: &Track, contact: &PointVector, observed: &[usize]) -> Result<Self, ModelError> {
+    pub fn new(track: &Track, contacts: &[PointVector], observed: &[usize]) -> Result<Self, ModelError> {
         let n = track.dof_count();
         let k = dense(n, &track.stiffness);
         let c = dense(n, &track.damping);
@@ -135,24 +147,7 @@ impl ModalNewmark {
         let eigen = s.eigen().map_err(|_| ModelError::Factorisation { time_step: 0.0 })?;
         let vectors = eigen.U();
         let values = eigen.S().column_vector();
-
-        // Input ĝ = (0, L_M⁻¹φ) and observation rows (L_K⁻¹ e)ᵀ for displacements, (L_M⁻¹ e)ᵀ
-        // for velocities, all in x̂.
-        let mut phi = Mat::<f64>::zeros(n, 1);
-        for &(i, w) in &contact.entries {
-            phi[(i, 0)] += w;
-        }
-        let mut g_hat = phi.clone();
-        lm.solve_lower_triangular_in_place(&mut g_hat);
-        let mut contact_row = phi.clone();
-        lk.solve_lower_triangular_in_place(&mut contact_row);
-
-        let mut rhs = Mat::<c64>::zeros(2 * n, 1);
-        for i in 0..n {
-            rhs[(n + i, 0)] = c64::new(g_hat[(i, 0)], 0.0);
-        }
         let lu = vectors.partial_piv_lu();
-        let g_tilde = lu.solve(&rhs);
 
         let row_of = |row: &Mat<f64>, offset: usize| -> Vec<c64> {
             (0..2 * n)
@@ -165,7 +160,27 @@ impl ModalNewmark {
                 })
                 .collect()
         };
-        let contact_modal = row_of(&contact_row, 0);
+        // Per contact: input ĝ = (0, L_M⁻¹φ) in modal coordinates, g̃ = V⁻¹ĝ, and the
+        // observation row (L_K⁻¹φ)ᵀ of its rail displacement, all in x̂.
+        let mut g_tilde = Vec::new();
+        let mut contact_modal = Vec::new();
+        for contact in contacts {
+            let mut phi = Mat::<f64>::zeros(n, 1);
+            for &(i, w) in &contact.entries {
+                phi[(i, 0)] += w;
+            }
+            let mut g_hat = phi.clone();
+            lm.solve_lower_triangular_in_place(&mut g_hat);
+            let mut contact_row = phi;
+            lk.solve_lower_triangular_in_place(&mut contact_row);
+            let mut rhs = Mat::<c64>::zeros(2 * n, 1);
+            for i in 0..n {
+                rhs[(n + i, 0)] = c64::new(g_hat[(i, 0)], 0.0);
+            }
+            let g = lu.solve(&rhs);
+            g_tilde.push((0..2 * n).map(|kk| g[(kk, 0)]).collect::<Vec<c64>>());
+            contact_modal.push(row_of(&contact_row, 0));
+        }
         let mut observed_modal = Vec::new();
         for &dof in observed {
             let mut e = Mat::<f64>::zeros(n, 1);
@@ -178,12 +193,18 @@ impl ModalNewmark {
         }
 
         // Keep one of each conjugate pair (weight 2) and real modes (weight 1), drop modes with
-        // a negligible contact residue.
-        let residue = |kk: usize| (contact_modal[kk] * g_tilde[(kk, 0)]).norm();
+        // a negligible residue at every contact (they start at zero and stay there).
+        let single = contacts.len() == 1;
+        // (A NaN residue, of a parameter set the arithmetic cannot carry, keeps its mode, so that
+        // the run reports itself non-finite instead of silently dropping the track.)
+        let residue = |kk: usize| {
+            (0..contacts.len()).map(|j| (contact_modal[j][kk] * g_tilde[j][kk]).norm()).fold(0.0, |a: f64, b| if b.is_nan() || b > a { b } else { a })
+        };
         let largest = (0..2 * n).map(residue).fold(0.0, f64::max);
         let mut mu = Vec::new();
-        let mut input = Vec::new();
         let mut kept = Vec::new();
+        let mut weights = Vec::new();
+        let mut scales = Vec::new();
         for kk in 0..2 * n {
             let value = values[kk];
             let tol = 1e-12 * value.norm();
@@ -197,33 +218,44 @@ impl ModalNewmark {
             if residue(kk) <= RESIDUE_CUTOFF * largest {
                 continue;
             }
-            let ck = contact_modal[kk] * weight;
             mu.push(value);
-            input.push(ck * g_tilde[(kk, 0)]);
             kept.push(kk);
+            weights.push(weight);
+            scales.push(if single { contact_modal[0][kk] * weight } else { c64::new(1.0, 0.0) });
         }
-        let observed = observed_modal
-            .iter()
-            .map(|(disp, vel)| {
-                let make = |row: &Vec<c64>| {
-                    let (re, im): (Vec<f64>, Vec<f64>) = kept
-                        .iter()
-                        .map(|&kk| {
-                            // value = Σ w Re(r_k y_k) with q_k = w c_k y_k: Σ Re((r_k / c_k) q_k).
-                            let r = row[kk] / contact_modal[kk];
-                            (r.re, r.im)
-                        })
-                        .unzip();
-                    ModalRow { re, im }
-                };
-                (make(disp), make(vel))
-            })
-            .collect();
-        let static_flexibility = mu.iter().zip(&input).map(|(m, g)| (-g / m).re).sum();
         let modes = mu.len();
+        let mut input = Vec::with_capacity(contacts.len() * modes);
+        for g in &g_tilde {
+            input.extend(kept.iter().zip(&scales).map(|(&kk, sigma)| sigma * g[kk]));
+        }
+        // value = Σ w Re(r_k y_k) with q_k = σ_k y_k: Σ Re((w r_k / σ_k) q_k).
+        let row = |r: &[c64]| -> ModalRow {
+            let (re, im) = kept.iter().zip(&weights).zip(&scales).map(|((&kk, &w), sigma)| r[kk] * w / sigma).map(|v| (v.re, v.im)).unzip();
+            ModalRow { re, im }
+        };
+        let output: Vec<ModalRow> = contact_modal.iter().map(|r| row(r)).collect();
+        let observed = observed_modal.iter().map(|(disp, vel)| (row(disp), row(vel))).collect();
+        let count = contacts.len();
+        let mut static_flexibility = vec![0.0; count * count];
+        for i in 0..count {
+            for j in 0..count {
+                static_flexibility[i * count + j] = (0..modes)
+                    .map(|k| {
+                        let o = c64::new(output[i].re[k], output[i].im[k]);
+                        (-(o * input[j * modes + k]) / mu[k]).re
+                    })
+                    .sum();
+            }
+        }
+        if single {
+            // As before several contacts existed: Σ Re(−ρ̂_k/μ_k) with O_k = 1.
+            static_flexibility[0] = mu.iter().zip(&input).map(|(m, g)| (-g / m).re).sum();
+        }
         Ok(Self {
             mu,
             input,
+            output,
+            contacts: count,
             steps: StepCache::default(),
             current: usize::MAX,
             state: ModalState { re: vec![0.0; modes], im: vec![0.0; modes] },
@@ -238,57 +270,49 @@ impl ModalNewmark {
         self.mu.len()
     }
 
-    /// Static flexibility at the contact [m/N].
-    pub fn static_flexibility(&self) -> f64 {
-        self.static_flexibility
-    }
-
-    /// Static equilibrium under a contact load `load` [N]: q_k = −c_k g̃_k Q/μ_k.
-    pub fn set_static(&mut self, load: f64) {
-        for k in 0..self.mu.len() {
-            let q = -self.input[k] / self.mu[k] * load;
-            self.state.re[k] = q.re;
-            self.state.im[k] = q.im;
+    /// Builds the coefficients of step size h.
+    fn build_step(mu: &[c64], input: &[c64], output: &[ModalRow], contacts: usize, h: f64) -> ModalStep {
+        let modes = mu.len();
+        let mut step = ModalStep {
+            lambda_re: Vec::with_capacity(modes),
+            lambda_im: Vec::with_capacity(modes),
+            rho_re: Vec::with_capacity(contacts * modes),
+            rho_im: Vec::with_capacity(contacts * modes),
+            flexibility: vec![0.0; contacts * contacts],
+        };
+        let mut denominators = Vec::with_capacity(modes);
+        for m in mu {
+            let half = m * (0.5 * h);
+            let denominator = c64::new(1.0, 0.0) - half;
+            let lambda = (c64::new(1.0, 0.0) + half) / denominator;
+            step.lambda_re.push(lambda.re);
+            step.lambda_im.push(lambda.im);
+            denominators.push(denominator);
         }
-    }
-
-    /// Makes h the current step size.
-    pub fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
-        let mu = &self.mu;
-        let input = &self.input;
-        self.current = self.steps.get_or_build(h, || {
-            let mut step = ModalStep {
-                lambda_re: Vec::with_capacity(mu.len()),
-                lambda_im: Vec::with_capacity(mu.len()),
-                rho_re: Vec::with_capacity(mu.len()),
-                rho_im: Vec::with_capacity(mu.len()),
-                flexibility: 0.0,
-            };
-            for (m, g) in mu.iter().zip(input) {
-                let half = m * (0.5 * h);
-                let denominator = c64::new(1.0, 0.0) - half;
-                let lambda = (c64::new(1.0, 0.0) + half) / denominator;
-                let rho = g * (0.5 * h) / denominator;
-                step.lambda_re.push(lambda.re);
-                step.lambda_im.push(lambda.im);
+        for j in 0..contacts {
+            for k in 0..modes {
+                let rho = input[j * modes + k] * (0.5 * h) / denominators[k];
                 step.rho_re.push(rho.re);
                 step.rho_im.push(rho.im);
-                step.flexibility += rho.re;
             }
-            Ok(step)
-        })?;
-        Ok(())
+        }
+        if contacts == 1 {
+            step.flexibility[0] = step.rho_re.iter().sum();
+        } else {
+            for i in 0..contacts {
+                for j in 0..contacts {
+                    let (o, r) = (&output[i], j * modes);
+                    step.flexibility[i * contacts + j] =
+                        lane_sum(modes, |k| o.re[k] * step.rho_re[r + k] - o.im[k] * step.rho_im[r + k]);
+                }
+            }
+        }
+        step
     }
 
-    /// Number of step sizes prepared so far.
-    pub fn factorisations(&self) -> usize {
-        self.steps.builds
-    }
-
-    /// First half of a step with the previous contact force `force` [N]:
-    /// returns (w_free [m], g [m/N]).
+    /// One contact: z = λ q + ρ F, returns Σ Re z (the rail displacement at the contact).
     #[inline]
-    pub fn predict(&mut self, force: f64) -> (f64, f64) {
+    fn predict_single(&mut self, force: f64) -> f64 {
         let step = self.steps.get(self.current);
         let q = &mut self.state;
         let m = q.re.len();
@@ -317,43 +341,110 @@ impl ModalNewmark {
             qi[j] = zi;
             sums[0] += zr;
         }
-        ((sums[0] + sums[1]) + (sums[2] + sums[3]), step.flexibility)
+        (sums[0] + sums[1]) + (sums[2] + sums[3])
+    }
+}
+
+impl TrackIntegrator for ModalNewmark {
+    fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
+        let (mu, input, output, contacts) = (&self.mu, &self.input, &self.output, self.contacts);
+        self.current = self.steps.get_or_build(h, || Ok(Self::build_step(mu, input, output, contacts, h)))?;
+        Ok(())
     }
 
-    /// Second half of the step with the solved contact force `force` [N].
     #[inline]
-    pub fn correct(&mut self, force: f64) {
+    fn predict(&mut self, previous: &[f64], free: &mut [f64], flexibility: &mut [f64]) {
+        let count = self.contacts;
+        if count == 1 {
+            free[0] = self.predict_single(previous[0]);
+        } else {
+            // z = λ q + Σ_j ρ_j F_j, then w_free,i = Σ Re(O_i z).
+            let step = self.steps.get(self.current);
+            let m = self.mu.len();
+            let q = &mut self.state;
+            for k in 0..m {
+                let (yr, yi) = (q.re[k], q.im[k]);
+                let mut zr = step.lambda_re[k] * yr - step.lambda_im[k] * yi;
+                let mut zi = step.lambda_re[k] * yi + step.lambda_im[k] * yr;
+                for (j, f) in previous.iter().enumerate() {
+                    zr += step.rho_re[j * m + k] * f;
+                    zi += step.rho_im[j * m + k] * f;
+                }
+                q.re[k] = zr;
+                q.im[k] = zi;
+            }
+            for (i, o) in self.output.iter().enumerate() {
+                free[i] = o.apply(q);
+            }
+        }
+        flexibility[..count * count].copy_from_slice(&self.steps.get(self.current).flexibility);
+    }
+
+    #[inline]
+    fn correct(&mut self, forces: &[f64]) {
         let step = self.steps.get(self.current);
         let q = &mut self.state;
-        for ((qr, qi), (rr, ri)) in q.re.iter_mut().zip(q.im.iter_mut()).zip(step.rho_re.iter().zip(&step.rho_im)) {
-            *qr += rr * force;
-            *qi += ri * force;
+        let m = q.re.len();
+        for (j, &force) in forces.iter().enumerate() {
+            let (rr, ri) = (&step.rho_re[j * m..(j + 1) * m], &step.rho_im[j * m..(j + 1) * m]);
+            for ((qr, qi), (rr, ri)) in q.re.iter_mut().zip(q.im.iter_mut()).zip(rr.iter().zip(ri)) {
+                *qr += rr * force;
+                *qi += ri * force;
+            }
         }
     }
 
-    /// Rail displacement at the contact [m].
-    pub fn contact_displacement(&self) -> f64 {
-        let re = &self.state.re[..];
-        lane_sum(re.len(), |k| re[k])
+    /// Static equilibrium under the contact loads [N]: q_k = −Σ_j ρ̂_jk Q_j/μ_k.
+    fn set_static(&mut self, loads: &[f64]) {
+        let m = self.mu.len();
+        for k in 0..m {
+            let mut q = c64::new(0.0, 0.0);
+            for (j, load) in loads.iter().enumerate() {
+                q += -self.input[j * m + k] / self.mu[k] * *load;
+            }
+            self.state.re[k] = q.re;
+            self.state.im[k] = q.im;
+        }
     }
 
-    /// Displacement and velocity of the i-th observed DOF.
-    pub fn observed(&self, i: usize) -> (f64, f64) {
+    fn static_flexibility(&self) -> Vec<f64> {
+        self.static_flexibility.clone()
+    }
+
+    fn rail_displacement(&self, contact: usize) -> f64 {
+        if self.contacts == 1 {
+            let re = &self.state.re[..];
+            lane_sum(re.len(), |k| re[k])
+        } else {
+            self.output[contact].apply(&self.state)
+        }
+    }
+
+    fn observed_motion(&self, i: usize) -> (f64, f64) {
         let (disp, vel) = &self.observed[i];
         (disp.apply(&self.state), vel.apply(&self.state))
     }
 
-    /// The modal state.
-    pub fn state(&self) -> &ModalState {
-        &self.state
+    fn state(&self) -> TrackState {
+        TrackState::Modal(self.state.clone())
     }
 
-    /// Replaces the modal state (sizes checked).
-    pub fn set_state(&mut self, state: &ModalState) -> Result<(), ModelError> {
+    fn set_state(&mut self, state: &TrackState) -> Result<(), ModelError> {
+        let TrackState::Modal(state) = state else {
+            return Err(ModelError::State { reason: "the state is of another integrator".into() });
+        };
         if state.re.len() != self.mu.len() || state.im.len() != self.mu.len() {
             return Err(ModelError::State { reason: format!("modal state has the wrong size (expected {} modes)", self.mu.len()) });
         }
         self.state.clone_from(state);
         Ok(())
+    }
+
+    fn factorisations(&self) -> usize {
+        self.steps.builds
+    }
+
+    fn kind(&self) -> (Integrator, usize) {
+        (Integrator::Modal, self.mu.len())
     }
 }

@@ -1,20 +1,23 @@
 //! The whole system: parameters → static equilibrium → steps.
 //!
-//! [`Simulation`] couples the linear track (condensed to the contact point), the wheel on its
-//! primary suspension and the Hertz contact, which is solved exactly in every internal step.
+//! [`Simulation`] couples the linear track (condensed to the N contact points by a
+//! [`TrackIntegrator`]), the wheels on their primary suspensions and the Hertz contacts, which
+//! are solved together, exactly, in every internal step.
 
 use serde::{Deserialize, Serialize};
 
-use crate::contact::{hertz_compression, solve_contact};
-use crate::continuous::{ContinuousState, ContinuousTrack};
+use crate::contact::{hertz_compression, solve_contacts};
+use crate::continuous::ContinuousTrack;
 use crate::error::{ModelError, ParameterError};
 use crate::flat::WheelFlat;
-use crate::io::{Inputs, Outputs};
-use crate::modal::{ModalNewmark, ModalState};
-use crate::newmark::{ContactBay, Newmark, PhysicalState, SparseNewmark};
-use crate::params::{Parameters, TrackModel};
-use crate::track::Track;
-use crate::wheel::{SuspensionInput, Wheel, WheelState};
+pub use crate::integrator::{Integrator, TrackState};
+use crate::integrator::TrackIntegrator;
+use crate::io::{Inputs, Outputs, WheelInputs};
+use crate::modal::ModalNewmark;
+use crate::newmark::{ContactWindow, Newmark, SparseNewmark};
+use crate::params::{Parameters, TrackModel, MAX_WHEELS};
+use crate::track::{PointVector, Track};
+use crate::wheel::{SuspensionInput, Wheel, WheelPrediction, WheelState};
 
 /// Largest number of internal steps one call to [`Simulation::advance`] may take.
 pub const MAX_STEPS_PER_CALL: u64 = 100_000_000;
@@ -25,31 +28,10 @@ pub const MAX_STEPS_PER_CALL: u64 = 100_000_000;
 pub struct Options {
     /// Which integrator advances the track.
     pub integrator: Integrator,
-    /// Moving contact: number of bays, from the central one on, the contact crosses before
-    /// the track window shifts back by one bay (1 in normal use; more lets a test run a long
-    /// track with no shifting at all).
+    /// Moving contacts: number of bays wheel 1 crosses, from its own bay on, before the track
+    /// window shifts back by one bay (1 in normal use; more lets a test run a long track with
+    /// no shifting at all).
     pub contact_bays: usize,
-}
-
-/// Which integrator advances the track.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Integrator {
-    /// Modal for average acceleration (γ = ½, β = ¼), sparse otherwise.
-    Auto,
-    /// Sparse-Cholesky Newmark (the reference; any γ, β).
-    Sparse,
-    /// Modal trapezoidal (average acceleration only).
-    Modal,
-    /// Convolution with the impulse response: the continuous track's (`track.model` = 2), which
-    /// uses it whatever integrator is asked for.
-    Convolution,
-}
-
-#[derive(Debug)]
-enum TrackSolver {
-    Sparse(Box<SparseNewmark>),
-    Modal(Box<ModalNewmark>),
-    Continuous(Box<ContinuousTrack>),
 }
 
 /// Time counted in whole steps: t = origin + steps·step, so it never drifts [s].
@@ -82,54 +64,72 @@ impl Clock {
     }
 }
 
-/// The track part of a saved state.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub enum TrackState {
-    Physical(PhysicalState),
-    Modal(ModalState),
-    Continuous(ContinuousState),
+/// What changes during a run for one wheel.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct WheelRun {
+    pub wheel: WheelState,
+    /// Contact force F_c [N].
+    pub contact_force: f64,
+    /// Hertz deflection δ [m].
+    pub contact_deflection: f64,
+    /// Irregularity at the contact, ε + r [m].
+    pub irregularity: f64,
 }
 
 /// Everything that changes during a run: enough to continue it bit for bit.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimulationState {
     pub clock: Clock,
-    pub wheel: WheelState,
-    /// Contact force F_c [N].
-    pub contact_force: f64,
-    /// Hertz deflection δ [m].
-    pub contact_deflection: f64,
-    /// Rolled distance s [m].
+    /// Each wheel's state (N entries).
+    pub wheels: Vec<WheelRun>,
+    /// Rolled distance s of wheel 1 [m].
     pub distance: f64,
-    /// Irregularity at the contact, ε + r [m].
-    pub irregularity: f64,
     /// Inputs of the last step (or of the start).
     pub inputs: Inputs,
-    /// Moving contact: bays the track window has shifted by so far.
+    /// Moving contacts: bays the track window has shifted by so far.
     pub shifts: u64,
     pub track: TrackState,
 }
 
-/// One run of the wheel–rail model.
+/// One run of the model: N wheels on one track.
 #[derive(Debug)]
 pub struct Simulation {
     params: Parameters,
     track: Track,
-    solver: TrackSolver,
+    integrator: Box<dyn TrackIntegrator>,
     scheme: Newmark,
-    wheel: Wheel,
-    flat: WheelFlat,
-    /// Static flexibility of the track at the contact f₀ [m/N].
-    static_flexibility: f64,
-    /// Support whose block is reported.
-    reported_support: usize,
-    /// Moving contact: the window shifts when the contact reaches this position [m].
+    /// Number of wheels N.
+    count: usize,
+    wheels: Vec<Wheel>,
+    flats: Vec<WheelFlat>,
+    /// Offset of each wheel behind wheel 1 [m].
+    offsets: Vec<f64>,
+    /// Contact position of each wheel at the start, x_i(0) [m] along the track window.
+    origins: Vec<f64>,
+    /// Static flexibility between the contacts f₀ (N × N, row-major) [m/N].
+    static_flexibility: Vec<f64>,
+    /// Support whose block is reported, per wheel (stationary contacts).
+    reported_supports: Vec<usize>,
+    /// Moving contacts: wheel 1 runs from this position [m] (its bay's left support) ...
+    contact_range_start: f64,
+    /// ... until it reaches this one, where the window shifts back by a bay [m].
     contact_range_end: f64,
     state: SimulationState,
 }
 
+/// Per-step working arrays, on the stack (no allocation in a step).
+struct Work {
+    free: [f64; MAX_WHEELS],
+    rail_free: [f64; MAX_WHEELS],
+    flexibility: [f64; MAX_WHEELS * MAX_WHEELS],
+    forces: [f64; MAX_WHEELS],
+    deflections: [f64; MAX_WHEELS],
+    predictions: [Option<WheelPrediction>; MAX_WHEELS],
+    contacts: [PointVector; MAX_WHEELS],
+}
+
 impl Simulation {
-    /// A run in static equilibrium under `inputs.static_load`, with the default integrator.
+    /// A run in static equilibrium under the inputs' static loads, with the default integrator.
     pub fn new(params: &Parameters, inputs: &Inputs) -> Result<Self, ModelError> {
         Self::with_integrator(params, inputs, Integrator::Auto)
     }
@@ -143,21 +143,28 @@ impl Simulation {
     pub fn with_options(params: &Parameters, inputs: &Inputs, options: Options) -> Result<Self, ModelError> {
         let Options { integrator, contact_bays } = options;
         params.validate()?;
-        inputs.validate()?;
+        let count = params.wheel_count();
+        inputs.validate(count)?;
         let scheme = Newmark { gamma: params.solver.newmark_gamma, beta: params.solver.newmark_beta };
         let track = Track::new(params);
-        let x_contact = track.contact_position(params.contact.position);
-        let contact = track.point_vector(x_contact);
-        let reported_support = track.nearest_support(x_contact);
-        let block_dof = track.block_dof(reported_support);
         let moving = params.contact.moving;
+        let first = params.leading_support().min(track.support_count - 2);
+        let x_leading = track.support_position(first) + params.contact.position * track.support_spacing;
+        let offsets: Vec<f64> = (0..count).map(|i| params.wheel_values(i).offset).collect();
+        let origins: Vec<f64> = offsets.iter().map(|o| x_leading - o).collect();
+        let contacts: Vec<PointVector> = origins.iter().map(|&x| track.point_vector(x)).collect();
+        let reported_supports: Vec<usize> = origins.iter().map(|&x| track.nearest_support(x)).collect();
+        let blocks: Vec<usize> = reported_supports.iter().map(|&j| track.block_dof(j)).collect();
+        let bays = contact_bays.clamp(1, track.support_count - 1 - first);
+        let contact_range_end = track.support_position(first + bays);
+        let track_support_first = track.support_position(first);
         let use_modal = match integrator {
             Integrator::Auto => scheme.is_average_acceleration() && !moving,
             Integrator::Modal if moving => {
                 return Err(ParameterError::Unsupported {
                     name: "contact.moving",
                     value: 1.0,
-                    reason: "the modal integrator is for a stationary contact; the moving contact uses the sparse one".into(),
+                    reason: "the modal integrator is for stationary contacts; moving contacts use the sparse one".into(),
                 }
                 .into());
             }
@@ -183,145 +190,207 @@ impl Simulation {
             }
             Integrator::Convolution => false,
         };
-        let solver = if params.track.model == TrackModel::Continuous {
-            TrackSolver::Continuous(Box::new(ContinuousTrack::new(params)?))
+        let integrator: Box<dyn TrackIntegrator> = if params.track.model == TrackModel::Continuous {
+            Box::new(ContinuousTrack::new(params)?)
         } else if use_modal {
-            TrackSolver::Modal(Box::new(ModalNewmark::new(&track, &contact, &[block_dof])?))
+            Box::new(ModalNewmark::new(&track, &contacts, &blocks)?)
         } else {
-            let mut sparse = SparseNewmark::new(&track, contact, scheme)?;
+            let mut sparse = SparseNewmark::new(&track, contacts, &blocks, scheme)?;
             if moving {
-                let left = track.support_node(track.central_support());
-                let bays = contact_bays.clamp(1, track.support_count - 1 - track.central_support());
-                sparse.allow_moving_contact(ContactBay {
-                    first_dof: 2 * left,
-                    count: 2 * (bays * track.elements_per_bay + 1),
+                let mut dofs = Vec::new();
+                let l = track.element_length;
+                let last_element = track.element_count() - 1;
+                for &o in &offsets {
+                    let from = ((track.support_position(first) - o) / l).floor().max(0.0) as usize;
+                    let to = (((contact_range_end - o) / l).floor() as usize + 1).min(last_element);
+                    dofs.extend(2 * from..2 * (to + 1) + 2);
+                }
+                dofs.sort_unstable();
+                dofs.dedup();
+                sparse.allow_moving_contacts(ContactWindow {
+                    dofs,
                     shift_dofs: 2 * track.elements_per_bay,
                     first_block: track.block_dof(0),
                 })?;
             }
-            TrackSolver::Sparse(Box::new(sparse))
+            Box::new(sparse)
         };
-        let static_flexibility = match &solver {
-            TrackSolver::Sparse(s) => s.static_flexibility(),
-            TrackSolver::Modal(m) => m.static_flexibility(),
-            TrackSolver::Continuous(c) => c.static_flexibility(),
-        };
-        let wheel = Wheel { mass: params.wheel.mass, stiffness: params.suspension.stiffness, damping: params.suspension.damping };
-        let flat = WheelFlat::new(params);
+        let static_flexibility = integrator.static_flexibility();
+        let wheels = (0..count)
+            .map(|i| {
+                let w = params.wheel_values(i);
+                Wheel { mass: w.mass, stiffness: w.suspension_stiffness, damping: w.suspension_damping }
+            })
+            .collect();
+        let flats = (0..count)
+            .map(|i| {
+                let mut p = *params;
+                p.flat = params.wheel_values(i).flat;
+                WheelFlat::new(&p)
+            })
+            .collect();
         let placeholder = SimulationState {
             clock: Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 },
-            wheel: WheelState::default(),
-            contact_force: 0.0,
-            contact_deflection: 0.0,
+            wheels: vec![WheelRun::default(); count],
             distance: 0.0,
-            irregularity: 0.0,
             inputs: *inputs,
             shifts: 0,
-            track: TrackState::Physical(PhysicalState { displacement: vec![], velocity: vec![], acceleration: vec![] }),
+            track: integrator.state(),
         };
         let mut simulation = Self {
             params: *params,
             track,
-            solver,
+            integrator,
             scheme,
-            wheel,
-            flat,
+            count,
+            wheels,
+            flats,
+            offsets,
+            origins,
             static_flexibility,
-            reported_support,
-            contact_range_end: 0.0,
+            reported_supports,
+            contact_range_start: track_support_first,
+            contact_range_end,
             state: placeholder,
         };
-        let bays = contact_bays.clamp(1, simulation.track.support_count - 1 - simulation.track.central_support());
-        simulation.contact_range_end = simulation.track.support_position(simulation.track.central_support() + bays);
         simulation.set_static(inputs);
         Ok(simulation)
     }
 
+    /// Number of wheels N.
+    pub fn wheel_count(&self) -> usize {
+        self.count
+    }
+
+    /// Irregularity under wheel i at wheel 1's rolled distance s [m]: its flat at its own
+    /// rolled distance s − offset_i, plus the `railIrregularity` input.
+    fn irregularity(&self, i: usize, distance: f64, input: &WheelInputs) -> f64 {
+        self.flats[i].irregularity(distance - self.offsets[i]) + input.rail_irregularity
+    }
+
+    /// Suspension reference of every wheel for the loads `inputs`: z̄_i = Σ_j f₀_ij Q_j +
+    /// (Q_i/k_H)^{2/3} [m], the rail deflection under all the loads together plus the Hertz
+    /// compression, so that at constant loads every static contact force is its own load.
+    fn suspension_input(&self, i: usize, inputs: &Inputs) -> SuspensionInput {
+        let n = self.count;
+        let own = &inputs.wheels[i];
+        let mut deflection = 0.0;
+        for j in 0..n {
+            deflection += self.static_flexibility[i * n + j] * inputs.wheels[j].static_load;
+        }
+        SuspensionInput {
+            load: own.static_load,
+            reference: deflection + hertz_compression(self.params.contact.hertz_constant, own.static_load),
+            bogie_displacement: own.bogie_displacement,
+            bogie_velocity: own.bogie_velocity,
+        }
+    }
+
     /// Static equilibrium under `inputs` at t = 0, s = 0.
     fn set_static(&mut self, inputs: &Inputs) {
-        let start = self.track.point_vector(self.contact_origin());
-        if let TrackSolver::Sparse(s) = &mut self.solver {
-            if self.params.contact.moving {
-                s.set_contact(start);
-            }
-        }
-        let irregularity = self.flat.irregularity(0.0) + inputs.rail_irregularity;
-        let load = self.static_contact_force(inputs, irregularity);
-        match &mut self.solver {
-            TrackSolver::Sparse(s) => s.set_static(load),
-            TrackSolver::Modal(m) => m.set_static(load),
-            TrackSolver::Continuous(c) => c.set_static(load),
-        }
+        let n = self.count;
+        let start: Vec<PointVector> = self.origins.iter().map(|&x| self.track.point_vector(x)).collect();
+        self.integrator.set_contacts(&start);
+        let irregularities: Vec<f64> = (0..n).map(|i| self.irregularity(i, 0.0, &inputs.wheels[i])).collect();
+        let loads = self.static_contact_forces(inputs, &irregularities);
+        self.integrator.set_static(&loads);
         let hertz = self.params.contact.hertz_constant;
-        let rail = self.rail_displacement();
-        let wheel = if load > 0.0 {
-            rail + hertz_compression(hertz, load) + irregularity
-        } else {
-            // In the air: hanging on the suspension, P = 0.
-            let reference = self.suspension_reference(inputs.static_load);
-            inputs.bogie_displacement + reference + inputs.static_load / self.params.suspension.stiffness.max(f64::MIN_POSITIVE)
-        };
+        self.state.wheels = (0..n)
+            .map(|i| {
+                let rail = self.integrator.rail_displacement(i);
+                let input = &inputs.wheels[i];
+                let wheel = if loads[i] > 0.0 {
+                    rail + hertz_compression(hertz, loads[i]) + irregularities[i]
+                } else {
+                    // In the air: hanging on the suspension, P = 0.
+                    let suspension = self.suspension_input(i, inputs);
+                    input.bogie_displacement + suspension.reference + input.static_load / self.wheels[i].stiffness.max(f64::MIN_POSITIVE)
+                };
+                WheelRun {
+                    wheel: WheelState { displacement: wheel, velocity: 0.0, acceleration: 0.0 },
+                    contact_force: loads[i],
+                    contact_deflection: wheel - rail - irregularities[i],
+                    irregularity: irregularities[i],
+                }
+            })
+            .collect();
         self.state.clock = Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 };
-        self.state.wheel = WheelState { displacement: wheel, velocity: 0.0, acceleration: 0.0 };
-        self.state.contact_force = load;
-        self.state.contact_deflection = wheel - rail - irregularity;
         self.state.distance = 0.0;
-        self.state.irregularity = irregularity;
         self.state.inputs = *inputs;
         self.state.shifts = 0;
-        self.state.track = self.track_state();
+        self.state.track = self.integrator.state();
     }
 
-    /// Contact force of the static equilibrium under `inputs` [N]: with the bogie at z_b and an
-    /// irregularity ε + r under the wheel at the start, the force F balances the suspension,
-    /// F = Q − k_r (f₀(F − Q) + (F/k_H)^{2/3} − (Q/k_H)^{2/3} + ε + r − z_b); with z_b = ε + r = 0
-    /// it is Q exactly. The left side minus the right is increasing in F, so bisection on a
-    /// bracket finds it; 0 when even F = 0 leaves the wheel clear of the rail.
-    fn static_contact_force(&self, inputs: &Inputs, irregularity: f64) -> f64 {
-        let load = inputs.static_load;
-        let offset = irregularity - inputs.bogie_displacement;
-        if offset == 0.0 {
-            return load;
+    /// Contact forces of the static equilibrium under `inputs` [N]: with the bogie points at
+    /// z_b,i and irregularities ε_i + r_i under the wheels at the start, the forces balance
+    /// the suspensions, F_i = Q_i − k_i (Σ_j f₀_ij (F_j − Q_j) + (F_i/k_H)^{2/3} − (Q_i/k_H)^{2/3}
+    /// + ε_i + r_i − z_b,i); with z_b = ε + r = 0 they are the loads exactly. The balance is the
+    /// stationarity of a convex potential, so Gauss–Seidel over the wheels, each solved by
+    /// bisection (its residual is increasing in F_i), converges; F_i = 0 when even that leaves
+    /// wheel i clear of the rail.
+    fn static_contact_forces(&self, inputs: &Inputs, irregularities: &[f64]) -> Vec<f64> {
+        let n = self.count;
+        let loads: Vec<f64> = inputs.wheels[..n].iter().map(|w| w.static_load).collect();
+        let offsets: Vec<f64> = (0..n).map(|i| irregularities[i] - inputs.wheels[i].bogie_displacement).collect();
+        if offsets.iter().all(|&o| o == 0.0) {
+            return loads;
         }
         let hertz = self.params.contact.hertz_constant;
-        let k = self.params.suspension.stiffness;
-        let f0 = self.static_flexibility;
-        let residual = |f: f64| f - load + k * (f0 * (f - load) + hertz_compression(hertz, f) - hertz_compression(hertz, load) + offset);
-        if residual(0.0) >= 0.0 {
-            return 0.0;
-        }
-        let mut high = load.max(1.0);
-        while residual(high) < 0.0 {
-            high *= 2.0;
-        }
-        let mut low = 0.0;
-        for _ in 0..200 {
-            let mid = 0.5 * (low + high);
-            if mid <= low || mid >= high {
+        let f0 = &self.static_flexibility;
+        let mut forces = loads.clone();
+        for _sweep in 0..200 {
+            let mut change: f64 = 0.0;
+            for i in 0..n {
+                let load = loads[i];
+                let k = self.wheels[i].stiffness;
+                let others: f64 = (0..n).filter(|&j| j != i).map(|j| f0[i * n + j] * (forces[j] - loads[j])).sum();
+                let f0ii = f0[i * n + i];
+                let residual = |f: f64| {
+                    f - load + k * (f0ii * (f - load) + others + hertz_compression(hertz, f) - hertz_compression(hertz, load) + offsets[i])
+                };
+                let solved = if residual(0.0) >= 0.0 {
+                    0.0
+                } else {
+                    let mut high = load.max(1.0);
+                    while residual(high) < 0.0 {
+                        high *= 2.0;
+                    }
+                    let mut low = 0.0;
+                    for _ in 0..200 {
+                        let mid = 0.5 * (low + high);
+                        if mid <= low || mid >= high {
+                            break;
+                        }
+                        if residual(mid) < 0.0 {
+                            low = mid;
+                        } else {
+                            high = mid;
+                        }
+                    }
+                    0.5 * (low + high)
+                };
+                change = change.max((solved - forces[i]).abs());
+                forces[i] = solved;
+            }
+            if n == 1 || change <= 1e-12 * loads.iter().fold(1.0, |a: f64, &b| a.max(b)) {
                 break;
             }
-            if residual(mid) < 0.0 {
-                low = mid;
-            } else {
-                high = mid;
-            }
         }
-        0.5 * (low + high)
+        forces
     }
 
-    /// Contact position at the start, x_c(0) [m] along the track window.
-    fn contact_origin(&self) -> f64 {
-        self.track.contact_position(self.params.contact.position)
-    }
-
-    /// Contact position now [m] along the track window: x_c(0) + s − shifts·a for a moving
-    /// contact, x_c(0) for a stationary one.
+    /// Wheel 1's contact position now [m] along the track window: x₁(0) + s − shifts·a for
+    /// moving contacts, x₁(0) for stationary ones.
     pub fn contact_position(&self) -> f64 {
-        let origin = self.contact_origin();
+        self.contact_position_of(0)
+    }
+
+    /// Wheel i's contact position now [m] along the track window.
+    pub fn contact_position_of(&self, i: usize) -> f64 {
         if self.params.contact.moving {
-            origin + self.state.distance - self.state.shifts as f64 * self.track.support_spacing
+            self.origins[i] + self.state.distance - self.state.shifts as f64 * self.track.support_spacing
         } else {
-            origin
+            self.origins[i]
         }
     }
 
@@ -335,14 +404,22 @@ impl Simulation {
         &self.track
     }
 
-    /// Static flexibility of the track at the contact f₀ [m/N].
+    /// Static flexibility of the track at wheel 1's contact f₀ [m/N].
     pub fn static_flexibility(&self) -> f64 {
-        self.static_flexibility
+        self.static_flexibility[0]
     }
 
-    /// Suspension reference z̄(Q) = Q f₀ + (Q/k_H)^{2/3} [m].
+    /// Static flexibility between the contacts, f₀_ij (N × N, row-major) [m/N].
+    pub fn static_flexibility_matrix(&self) -> &[f64] {
+        &self.static_flexibility
+    }
+
+    /// Wheel 1's suspension reference z̄(Q) = Q f₀ + (Q/k_H)^{2/3} [m] when every wheel carries
+    /// the load Q.
     pub fn suspension_reference(&self, load: f64) -> f64 {
-        load * self.static_flexibility + hertz_compression(self.params.contact.hertz_constant, load)
+        let n = self.count;
+        let sum: f64 = self.static_flexibility[..n].iter().sum();
+        load * sum + hertz_compression(self.params.contact.hertz_constant, load)
     }
 
     /// Current time [s].
@@ -360,22 +437,14 @@ impl Simulation {
         self.track.dof_count()
     }
 
-    /// Which integrator runs, and how many modes (modal) or DOFs (sparse) it advances.
+    /// Which integrator runs, and how many modes (modal), DOFs (sparse) or taps it advances.
     pub fn integrator(&self) -> (Integrator, usize) {
-        match &self.solver {
-            TrackSolver::Sparse(_) => (Integrator::Sparse, self.track.dof_count()),
-            TrackSolver::Modal(m) => (Integrator::Modal, m.mode_count()),
-            TrackSolver::Continuous(c) => (Integrator::Convolution, c.tap_count()),
-        }
+        self.integrator.kind()
     }
 
     /// Factorisations made so far (one per distinct internal step size).
     pub fn factorisations(&self) -> usize {
-        match &self.solver {
-            TrackSolver::Sparse(s) => s.factorisations(),
-            TrackSolver::Modal(m) => m.factorisations(),
-            TrackSolver::Continuous(c) => c.factorisations(),
-        }
+        self.integrator.factorisations()
     }
 
     /// Number of internal steps and their size for a communication interval H [s]:
@@ -412,185 +481,168 @@ impl Simulation {
     /// constant. A bad input or interval is refused before anything changes; a run that
     /// becomes non-finite returns [`ModelError::NonFinite`] after the step (it cannot go on).
     pub fn advance(&mut self, interval: f64, inputs: &Inputs) -> Result<(), ModelError> {
-        inputs.validate()?;
+        let n = self.count;
+        inputs.validate(n)?;
         let (steps, h) = self.substeps(interval)?;
-        match &mut self.solver {
-            TrackSolver::Sparse(s) => s.prepare(h)?,
-            TrackSolver::Modal(m) => m.prepare(h)?,
-            TrackSolver::Continuous(c) => c.prepare(h)?,
-        }
-        let suspension = SuspensionInput {
-            load: inputs.static_load,
-            reference: self.suspension_reference(inputs.static_load),
-            bogie_displacement: inputs.bogie_displacement,
-            bogie_velocity: inputs.bogie_velocity,
-        };
+        self.integrator.prepare(h)?;
+        let suspensions: [SuspensionInput; MAX_WHEELS] = std::array::from_fn(|i| self.suspension_input(i.min(n - 1), inputs));
         let hertz = self.params.contact.hertz_constant;
         let start_distance = self.state.distance;
-        let mut force = self.state.contact_force;
-        let mut deflection = self.state.contact_deflection;
-        let mut wheel = self.state.wheel;
-        let mut irregularity = self.state.irregularity;
         let moving = self.params.contact.moving;
-        let origin = self.contact_origin();
         let spacing = self.track.support_spacing;
         let bay_end = self.contact_range_end;
         let mut shifts = self.state.shifts;
+        let unit = PointVector { entries: [(0, 0.0); 4] };
+        let mut work = Work {
+            free: [0.0; MAX_WHEELS],
+            rail_free: [0.0; MAX_WHEELS],
+            flexibility: [0.0; MAX_WHEELS * MAX_WHEELS],
+            forces: [0.0; MAX_WHEELS],
+            deflections: [0.0; MAX_WHEELS],
+            predictions: [None; MAX_WHEELS],
+            contacts: [unit; MAX_WHEELS],
+        };
+        let mut wheels: [WheelRun; MAX_WHEELS] = [WheelRun::default(); MAX_WHEELS];
+        wheels[..n].copy_from_slice(&self.state.wheels);
+        for i in 0..n {
+            work.forces[i] = wheels[i].contact_force;
+            work.deflections[i] = wheels[i].contact_deflection;
+        }
         for k in 1..=steps {
             let distance = start_distance + inputs.speed * (h * k as f64);
-            irregularity = self.flat.irregularity(distance) + inputs.rail_irregularity;
             if moving {
-                if let TrackSolver::Sparse(s) = &mut self.solver {
-                    let mut x = origin + distance - shifts as f64 * spacing;
-                    while x >= bay_end {
-                        // The state is at the start of this step: its load sits at the previous
-                        // position, which moves one bay back with the window.
-                        let previous = distance - inputs.speed * h;
-                        let back = origin + previous - (shifts + 1) as f64 * spacing;
-                        s.shift_one_bay(force, &self.track.point_vector(back));
-                        shifts += 1;
-                        x = origin + distance - shifts as f64 * spacing;
-                    }
-                    s.set_contact(self.track.point_vector(x));
+                // Wheel 1 has crossed its bay: the window shifts back by one bay (repeatedly at
+                // high speed), carrying the state with the forces at their previous places.
+                let previous = distance - inputs.speed * h;
+                while self.origins[0] + distance - shifts as f64 * spacing >= bay_end {
+                    let at: [PointVector; MAX_WHEELS] = std::array::from_fn(|i| {
+                        if i < n { self.track.point_vector(self.origins[i] + previous - shifts as f64 * spacing) } else { unit }
+                    });
+                    let back: [PointVector; MAX_WHEELS] = std::array::from_fn(|i| {
+                        if i < n { self.track.point_vector(self.origins[i] + previous - (shifts + 1) as f64 * spacing) } else { unit }
+                    });
+                    self.integrator.shift_one_bay(&work.forces[..n], &at[..n], &back[..n]);
+                    shifts += 1;
                 }
+                for i in 0..n {
+                    work.contacts[i] = self.track.point_vector(self.origins[i] + distance - shifts as f64 * spacing);
+                }
+                self.integrator.set_contacts(&work.contacts[..n]);
             }
-            let prediction = self.wheel.predict(&wheel, &suspension, h, self.scheme);
-            let (rail_free, rail_flexibility) = match &mut self.solver {
-                TrackSolver::Sparse(s) => s.predict(),
-                TrackSolver::Modal(m) => m.predict(force),
-                TrackSolver::Continuous(c) => c.predict(force),
-            };
-            let free = prediction.free - rail_free - irregularity;
-            let flexibility = prediction.flexibility + rail_flexibility;
-            (force, deflection) = solve_contact(hertz, free, flexibility, deflection);
-            match &mut self.solver {
-                TrackSolver::Sparse(s) => s.correct(force),
-                TrackSolver::Modal(m) => m.correct(force),
-                TrackSolver::Continuous(c) => c.correct(force),
+            // Free response of wheels and rail, then the N contacts together, then the step's end.
+            self.integrator.predict(&work.forces[..n], &mut work.rail_free[..n], &mut work.flexibility[..n * n]);
+            for i in 0..n {
+                wheels[i].irregularity = self.irregularity(i, distance, &inputs.wheels[i]);
+                let prediction = self.wheels[i].predict(&wheels[i].wheel, &suspensions[i], h, self.scheme);
+                work.free[i] = prediction.free - work.rail_free[i] - wheels[i].irregularity;
+                work.flexibility[i * n + i] += prediction.flexibility;
+                work.predictions[i] = Some(prediction);
             }
-            wheel = Wheel::correct(&prediction, force, h, self.scheme);
+            solve_contacts(hertz, &work.free[..n], &work.flexibility[..n * n], &mut work.forces[..n], &mut work.deflections[..n]);
+            self.integrator.correct(&work.forces[..n]);
+            for i in 0..n {
+                let prediction = work.predictions[i].as_ref().expect("predicted above");
+                wheels[i].wheel = Wheel::correct(prediction, work.forces[i], h, self.scheme);
+                wheels[i].contact_force = work.forces[i];
+                wheels[i].contact_deflection = work.deflections[i];
+            }
         }
         self.state.clock.advance(h, steps);
         self.state.distance = start_distance + inputs.speed * (h * steps as f64);
-        self.state.wheel = wheel;
-        self.state.contact_force = force;
-        self.state.contact_deflection = deflection;
-        self.state.irregularity = irregularity;
+        self.state.wheels.copy_from_slice(&wheels[..n]);
         self.state.inputs = *inputs;
         self.state.shifts = shifts;
         // A run that overflowed is reported, not carried on silently (the track's state has
         // moved with it, so the caller cannot continue from here).
-        if !(force.is_finite() && deflection.is_finite() && wheel.displacement.is_finite() && wheel.velocity.is_finite()) {
-            return Err(ModelError::NonFinite { time: self.time(), contact_force: force });
+        for w in &wheels[..n] {
+            if !(w.contact_force.is_finite() && w.contact_deflection.is_finite() && w.wheel.displacement.is_finite() && w.wheel.velocity.is_finite())
+            {
+                return Err(ModelError::NonFinite { time: self.time(), contact_force: w.contact_force });
+            }
         }
         Ok(())
     }
 
-    /// Rail displacement under the wheel [m].
-    fn rail_displacement(&self) -> f64 {
-        match &self.solver {
-            TrackSolver::Sparse(s) => s.contact().dot(&s.state().displacement),
-            TrackSolver::Modal(m) => m.contact_displacement(),
-            TrackSolver::Continuous(c) => c.contact_displacement(),
-        }
-    }
-
-    /// Displacement [m] and velocity [m/s] of the reported block.
-    fn block_motion(&self) -> (f64, f64) {
-        match &self.solver {
-            TrackSolver::Sparse(s) => {
-                let support =
-                    if self.params.contact.moving { self.track.nearest_support(self.contact_position()) } else { self.reported_support };
-                let dof = self.track.block_dof(support);
-                (s.state().displacement[dof], s.state().velocity[dof])
+    /// Displacement [m] and velocity [m/s] of the block reported for wheel i.
+    fn block_motion(&self, i: usize) -> (f64, f64) {
+        if self.params.contact.moving {
+            let dof = self.track.block_dof(self.track.nearest_support(self.contact_position_of(i)));
+            if let Some(motion) = self.integrator.dof_motion(dof) {
+                return motion;
             }
-            TrackSolver::Modal(m) => m.observed(0),
-            // The block layer directly under the wheel (see crate::continuous).
-            TrackSolver::Continuous(c) => c.block_motion(),
         }
+        self.integrator.observed_motion(i)
     }
 
-    /// Whether the wheel is off the rail now (δ ≤ 0): `outputs().contact_lost` without the
-    /// cost of the other outputs.
+    /// Whether wheel 1 is off the rail now (δ ≤ 0): `outputs().wheels[0].contact_lost` without
+    /// the cost of the other outputs.
     pub fn contact_lost(&self) -> bool {
-        self.state.contact_deflection <= 0.0
+        self.state.wheels[0].contact_deflection <= 0.0
     }
 
-    /// Every output of SPEC §5 for the current state.
+    /// Whether any wheel is off the rail now.
+    pub fn any_contact_lost(&self) -> bool {
+        self.state.wheels.iter().any(|w| w.contact_deflection <= 0.0)
+    }
+
+    /// Every output of SPEC §5 (per wheel, §7.1) for the current state.
     pub fn outputs(&self) -> Outputs {
         let s = &self.state;
-        let inputs = &s.inputs;
-        let suspension = SuspensionInput {
-            load: inputs.static_load,
-            reference: self.suspension_reference(inputs.static_load),
-            bogie_displacement: inputs.bogie_displacement,
-            bogie_velocity: inputs.bogie_velocity,
-        };
-        let (block_displacement, block_velocity) = self.block_motion();
-        Outputs {
-            contact_force: s.contact_force,
-            wheel_displacement: s.wheel.displacement,
-            rail_displacement: self.rail_displacement(),
-            contact_deflection: s.contact_deflection,
-            wheel_velocity: s.wheel.velocity,
-            suspension_force: self.wheel.suspension_force(&s.wheel, &suspension),
-            block_displacement,
-            ballast_force: self.params.ballast.stiffness * block_displacement + self.params.ballast.damping * block_velocity,
-            irregularity: s.irregularity,
-            distance: s.distance,
-            contact_lost: self.contact_lost(),
+        let mut outputs = Outputs { distance: s.distance, ..Outputs::default() };
+        for (i, (run, out)) in s.wheels.iter().zip(outputs.wheels.iter_mut()).enumerate() {
+            let suspension = self.suspension_input(i, &s.inputs);
+            let (block_displacement, block_velocity) = self.block_motion(i);
+            out.contact_force = run.contact_force;
+            out.wheel_displacement = run.wheel.displacement;
+            out.rail_displacement = self.integrator.rail_displacement(i);
+            out.contact_deflection = run.contact_deflection;
+            out.wheel_velocity = run.wheel.velocity;
+            out.suspension_force = self.wheels[i].suspension_force(&run.wheel, &suspension);
+            out.block_displacement = block_displacement;
+            out.ballast_force = self.params.ballast.stiffness * block_displacement + self.params.ballast.damping * block_velocity;
+            out.irregularity = run.irregularity;
+            out.contact_lost = run.contact_deflection <= 0.0;
         }
+        outputs
     }
 
-    fn track_state(&self) -> TrackState {
-        match &self.solver {
-            TrackSolver::Sparse(s) => TrackState::Physical(s.state().clone()),
-            TrackSolver::Modal(m) => TrackState::Modal(m.state().clone()),
-            TrackSolver::Continuous(c) => TrackState::Continuous(c.state()),
-        }
+    /// The support whose block is reported for stationary wheel i.
+    pub fn reported_support(&self, i: usize) -> usize {
+        self.reported_supports[i]
     }
 
     /// A copy of everything that changes during the run.
     pub fn save_state(&self) -> SimulationState {
         let mut state = self.state.clone();
-        state.track = self.track_state();
+        state.track = self.integrator.state();
         state
     }
 
     /// Continues from a saved state of a run with the same parameters and integrator.
     /// A state that does not fit is refused and nothing changes.
     pub fn restore_state(&mut self, state: &SimulationState) -> Result<(), ModelError> {
-        let finite = [
-            state.clock.origin,
-            state.clock.step,
-            state.wheel.displacement,
-            state.wheel.velocity,
-            state.wheel.acceleration,
-            state.contact_force,
-            state.contact_deflection,
-            state.distance,
-            state.irregularity,
-        ]
-        .iter()
-        .all(|x| x.is_finite());
-        if !finite || state.inputs.validate().is_err() {
+        let wheels_finite = state.wheels.iter().all(|w| {
+            [w.wheel.displacement, w.wheel.velocity, w.wheel.acceleration, w.contact_force, w.contact_deflection, w.irregularity]
+                .iter()
+                .all(|x| x.is_finite())
+        });
+        let finite = wheels_finite && [state.clock.origin, state.clock.step, state.distance].iter().all(|x| x.is_finite());
+        if state.wheels.len() != self.count {
+            return Err(ModelError::State { reason: format!("the state has {} wheels, the model {}", state.wheels.len(), self.count) });
+        }
+        if !finite || state.inputs.validate(self.count).is_err() {
             return Err(ModelError::State { reason: "non-finite or out-of-range values".into() });
         }
-        let x = self.contact_origin() + state.distance - state.shifts as f64 * self.track.support_spacing;
-        if self.params.contact.moving && !(self.track.support_position(self.track.central_support()) <= x && x <= self.contact_range_end) {
+        let spacing = self.track.support_spacing;
+        let x = self.origins[0] + state.distance - state.shifts as f64 * spacing;
+        if self.params.contact.moving && !(self.contact_range_start <= x && x <= self.contact_range_end) {
             return Err(ModelError::State { reason: "the moving contact lies outside its bay".into() });
         }
-        let moved = self.track.point_vector(x);
-        match (&mut self.solver, &state.track) {
-            (TrackSolver::Sparse(s), TrackState::Physical(p)) => {
-                s.set_state(p)?;
-                if self.params.contact.moving {
-                    s.set_contact(moved);
-                }
-            }
-            (TrackSolver::Modal(m), TrackState::Modal(q)) => m.set_state(q)?,
-            (TrackSolver::Continuous(c), TrackState::Continuous(q)) => c.set_state(q)?,
-            _ => return Err(ModelError::State { reason: "the state is of another integrator".into() }),
+        self.integrator.set_state(&state.track)?;
+        if self.params.contact.moving {
+            let moved: Vec<PointVector> =
+                self.origins.iter().map(|o| self.track.point_vector(o + state.distance - state.shifts as f64 * spacing)).collect();
+            self.integrator.set_contacts(&moved);
         }
         self.state = state.clone();
         Ok(())
@@ -598,7 +650,7 @@ impl Simulation {
 
     /// Back to static equilibrium at t = 0 under `inputs`.
     pub fn reset(&mut self, inputs: &Inputs) -> Result<(), ModelError> {
-        inputs.validate()?;
+        inputs.validate(self.count)?;
         self.set_static(inputs);
         Ok(())
     }

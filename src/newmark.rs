@@ -20,6 +20,7 @@ use faer::{Conj, MatMut, Par, Side};
 use serde::{Deserialize, Serialize};
 
 use crate::error::ModelError;
+use crate::integrator::{Integrator, TrackIntegrator, TrackState};
 use crate::track::{multiply_add, Entry, PointVector, Track};
 
 /// Newmark's parameters.
@@ -90,40 +91,41 @@ pub struct PhysicalState {
 pub struct SparseStep {
     h: f64,
     values: Vec<f64>,
-    /// ψ = K_eff⁻¹ φ [m/N].
+    /// Stationary contacts: ψ_i = K_eff⁻¹ φ_i, one after another (N × n) [m/N].
     psi: Vec<f64>,
-    /// g = φᵀψ [m/N].
-    flexibility: f64,
-    /// Moving contact: K_eff⁻¹ e_i for every rail DOF i of the contact bay (column-major,
-    /// `window.count` columns of length n) [m/N].
+    /// Stationary contacts: G_ij = φ_iᵀ K_eff⁻¹ φ_j (N × N, row-major) [m/N].
+    flexibility: Vec<f64>,
+    /// Moving contacts: K_eff⁻¹ e_a for every window DOF a (one column of length n after
+    /// another) [m/N].
     columns: Vec<f64>,
-    /// Moving contact: e_iᵀ K_eff⁻¹ e_j for the bay's DOFs [m/N].
+    /// Moving contacts: e_aᵀ K_eff⁻¹ e_b for the window DOFs (row-major) [m/N].
     coupling: Vec<f64>,
 }
 
-/// The rail DOFs a moving contact can touch while it crosses the central bay.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct ContactBay {
-    /// First DOF (deflection of the bay's left node).
-    pub first_dof: usize,
-    /// Number of DOFs (2 per node of the bay).
-    pub count: usize,
+/// The rail DOFs moving contacts can touch between two shifts of the track window, and how
+/// the window shifts.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ContactWindow {
+    /// The DOFs, ascending, without repeats.
+    pub dofs: Vec<usize>,
     /// Rail DOFs one bay shifts by.
     pub shift_dofs: usize,
     /// First block DOF.
     pub first_block: usize,
 }
 
-/// What a window shift needs, built once: static shapes of a unit load at the end of the
-/// contact range and one bay before it [m/N], and the mass matrix's factor.
-struct ShiftData {
-    static_at_end: Vec<f64>,
-    static_one_bay_back: Vec<f64>,
+/// What moving contacts need, built once: where each window DOF sits among the columns, and
+/// the mass and stiffness factors for window shifts.
+struct MovingData {
+    window: ContactWindow,
+    /// Column index of each DOF (usize::MAX outside the window).
+    column_of: Vec<usize>,
     mass_factor: Vec<f64>,
+    stiffness_factor: Vec<f64>,
     scratch: Vec<f64>,
 }
 
-/// Sparse-Cholesky Newmark integrator of the track.
+/// Sparse-Cholesky Newmark integrator of the track with N contacts.
 pub struct SparseNewmark {
     scheme: Newmark,
     n: usize,
@@ -133,9 +135,10 @@ pub struct SparseNewmark {
     /// Triplets of K, C and M together: the effective matrix's pattern.
     pattern: Vec<(usize, usize, [f64; 3])>,
     symbolic: SymbolicCholesky<usize>,
-    contact: PointVector,
-    bay: Option<ContactBay>,
-    shift: Option<ShiftData>,
+    contacts: Vec<PointVector>,
+    moving: Option<MovingData>,
+    /// DOFs whose motion [`TrackIntegrator::observed_motion`] reports.
+    observed: Vec<usize>,
     steps: StepCache<SparseStep>,
     current: usize,
     solve_buffer: MemBuffer,
@@ -143,10 +146,10 @@ pub struct SparseNewmark {
     predicted: Vec<f64>,
     scratch_p: Vec<f64>,
     scratch_q: Vec<f64>,
-    /// Static flexibility f₀ = φᵀK⁻¹φ at the contact [m/N].
-    static_flexibility: f64,
-    /// K⁻¹φ [m/N].
-    static_shape: Vec<f64>,
+    /// K⁻¹φ_i at the construction positions, one after another (N × n) [m/N].
+    static_shapes: Vec<f64>,
+    /// f₀_ij = φ_iᵀK⁻¹φ_j at the construction positions (N × N) [m/N].
+    static_flexibility: Vec<f64>,
 }
 
 fn to_sparse(n: usize, entries: &[Entry]) -> SparseColMat<usize, f64> {
@@ -155,8 +158,9 @@ fn to_sparse(n: usize, entries: &[Entry]) -> SparseColMat<usize, f64> {
 }
 
 impl SparseNewmark {
-    /// Builds the integrator for `track`, contact vector `contact`, in the unloaded state.
-    pub fn new(track: &Track, contact: PointVector, scheme: Newmark) -> Result<Self, ModelError> {
+    /// Builds the integrator for `track` with stationary contacts `contacts`, in the unloaded
+    /// state; `observed` lists DOFs whose motion is reported.
+    pub fn new(track: &Track, contacts: Vec<PointVector>, observed: &[usize], scheme: Newmark) -> Result<Self, ModelError> {
         let n = track.dof_count();
         let mut pattern = Vec::with_capacity(track.stiffness.len() + track.damping.len() + track.mass.len());
         pattern.extend(track.stiffness.iter().map(|e| (e.row, e.col, [e.value, 0.0, 0.0])));
@@ -177,112 +181,48 @@ impl SparseNewmark {
             stiffness,
             pattern,
             symbolic,
-            contact,
-            bay: None,
-            shift: None,
+            contacts,
+            moving: None,
+            observed: observed.to_vec(),
             steps: StepCache::default(),
             current: usize::MAX,
             solve_buffer,
             state: PhysicalState { displacement: zero.clone(), velocity: zero.clone(), acceleration: zero.clone() },
             predicted: zero.clone(),
             scratch_p: zero.clone(),
-            scratch_q: zero.clone(),
-            static_flexibility: 0.0,
-            static_shape: zero,
+            scratch_q: zero,
+            static_shapes: Vec::new(),
+            static_flexibility: Vec::new(),
         };
-        // Static: K⁻¹φ through the same factorisation code with the K-only combination.
+        // Static: K⁻¹φ_i through the same factorisation code with the K-only combination.
         let values = this.factorise([1.0, 0.0, 0.0], 0.0)?;
-        let mut shape = vec![0.0; n];
-        this.contact.add_to(&mut shape, 1.0);
-        this.solve(&values, &mut shape);
-        this.static_flexibility = this.contact.dot(&shape);
-        this.static_shape = shape;
+        let contacts = this.contacts.clone();
+        let mut shapes = vec![0.0; contacts.len() * n];
+        for (contact, shape) in contacts.iter().zip(shapes.chunks_exact_mut(n)) {
+            contact.add_to(shape, 1.0);
+            this.solve(&values, shape);
+        }
+        this.static_flexibility = condensed(&contacts, &shapes, n);
+        this.static_shapes = shapes;
         Ok(this)
     }
 
-    /// Lets the contact move within `bay` (see [`SparseNewmark::set_contact`]); call before
-    /// the first [`SparseNewmark::prepare`].
-    pub fn allow_moving_contact(&mut self, bay: ContactBay) -> Result<(), ModelError> {
-        self.bay = Some(bay);
-        let stiffness = self.factorise([1.0, 0.0, 0.0], 0.0)?;
-        let unit_static = |this: &mut Self, dof: usize| {
-            let mut x = vec![0.0; this.n];
-            x[dof] = 1.0;
-            this.solve(&stiffness, &mut x);
-            x
-        };
-        let end = bay.first_dof + bay.count - 2;
-        let static_at_end = unit_static(self, end);
-        let static_one_bay_back = unit_static(self, end - bay.shift_dofs);
+    /// Lets the contacts move within `window` (see [`SparseNewmark::shift_one_bay`]); call
+    /// before the first [`TrackIntegrator::prepare`].
+    pub fn allow_moving_contacts(&mut self, window: ContactWindow) -> Result<(), ModelError> {
+        let mut column_of = vec![usize::MAX; self.n];
+        for (c, &d) in window.dofs.iter().enumerate() {
+            column_of[d] = c;
+        }
         let mass_factor = self.factorise([0.0, 0.0, 1.0], 0.0)?;
-        self.shift = Some(ShiftData { static_at_end, static_one_bay_back, mass_factor, scratch: vec![0.0; self.n] });
+        let stiffness_factor = self.factorise([1.0, 0.0, 0.0], 0.0)?;
+        self.moving = Some(MovingData { window, column_of, mass_factor, stiffness_factor, scratch: vec![0.0; self.n] });
         Ok(())
     }
 
-    /// Moves the contact to a new shape-function vector inside the contact bay.
-    pub fn set_contact(&mut self, contact: PointVector) {
-        debug_assert!(self.bay.is_some_and(|b| contact.entries.iter().all(|&(i, _)| i >= b.first_dof && i < b.first_dof + b.count)));
-        self.contact = contact;
-    }
-
-    /// The current contact vector.
-    pub fn contact(&self) -> &PointVector {
-        &self.contact
-    }
-
-    /// Shifts the whole track state one bay back (towards the rear of the wheel): what was
-    /// under bay k + 1 is now under bay k, and the bay leaving at the rear is dropped. The
-    /// matrices do not change (the track is periodic), so neither does any factorisation.
-    ///
-    /// The displacement is split into the quasi-static field of the contact force `force` [N]
-    /// and the rest: the rest is shifted (the entering bay starts with none of it), the
-    /// quasi-static field is laid anew for the load one bay back, so the entering bay continues
-    /// the rail's deflection instead of starting from a step (which would ring the whole rail).
-    /// The acceleration is then recomputed from the equation of motion with the load at
-    /// `contact` (its new position), keeping Newmark's state consistent at the window's ends.
-    pub fn shift_one_bay(&mut self, force: f64, contact: &PointVector) {
-        let (Some(bay), Some(mut shift)) = (self.bay, self.shift.take()) else { return };
-        let blocks = bay.first_block;
-        let d = bay.shift_dofs;
-        let shift_vector = |v: &mut [f64]| {
-            v.copy_within(d..blocks, 0);
-            v[blocks - d..blocks].iter_mut().for_each(|x| *x = 0.0);
-            v.copy_within(blocks + 1.., blocks);
-            let last = v.len() - 1;
-            v[last] = 0.0;
-        };
-        let u = &mut self.state.displacement;
-        for (u, s) in u.iter_mut().zip(&shift.static_at_end) {
-            *u -= force * s;
-        }
-        shift_vector(u);
-        for (u, s) in u.iter_mut().zip(&shift.static_one_bay_back) {
-            *u += force * s;
-        }
-        shift_vector(&mut self.state.velocity);
-        // M a = φF − C v − K u.
-        let rhs = &mut shift.scratch;
-        rhs.iter_mut().for_each(|r| *r = 0.0);
-        contact.add_to(rhs, force);
-        sparse_multiply_add_scaled(&self.damping, &self.state.velocity, rhs, -1.0);
-        sparse_multiply_add_scaled(&self.stiffness, &self.state.displacement, rhs, -1.0);
-        self.solve(&shift.mass_factor, rhs);
-        self.state.acceleration.copy_from_slice(rhs);
-        self.shift = Some(shift);
-    }
-
-    /// Static flexibility of the track at the contact, f₀ = φᵀK⁻¹φ [m/N].
-    pub fn static_flexibility(&self) -> f64 {
-        self.static_flexibility
-    }
-
-    /// Puts the track in static equilibrium under a contact load `load` [N] at rest.
-    pub fn set_static(&mut self, load: f64) {
-        for (u, s) in self.state.displacement.iter_mut().zip(&self.static_shape) {
-            *u = s * load;
-        }
-        self.state.velocity.iter_mut().for_each(|v| *v = 0.0);
-        self.state.acceleration.iter_mut().for_each(|a| *a = 0.0);
+    /// The current contact vectors.
+    pub fn contacts(&self) -> &[PointVector] {
+        &self.contacts
     }
 
     /// Numeric factorisation of c₀K + c₁C + c₂M; returns the factor's values.
@@ -320,43 +260,71 @@ impl SparseNewmark {
         );
     }
 
-    /// Makes h the current step size, factorising K_eff(h) when h is new.
-    pub fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
+    /// The physical state.
+    pub fn state(&self) -> &PhysicalState {
+        &self.state
+    }
+
+    /// Strain energy ½uᵀKu [J] plus kinetic energy ½u̇ᵀMu̇ [J] of the track.
+    pub fn energy(&self) -> f64 {
+        let mut ku = vec![0.0; self.n];
+        let mut mv = vec![0.0; self.n];
+        sparse_multiply_add(&self.stiffness, &self.state.displacement, &mut ku);
+        sparse_multiply_add(&self.mass, &self.state.velocity, &mut mv);
+        let strain: f64 = ku.iter().zip(&self.state.displacement).map(|(a, b)| a * b).sum();
+        let kinetic: f64 = mv.iter().zip(&self.state.velocity).map(|(a, b)| a * b).sum();
+        0.5 * (strain + kinetic)
+    }
+
+    /// Builds the data of step size h.
+    fn build_step(&mut self, h: f64) -> Result<SparseStep, ModelError> {
         let Newmark { gamma, beta } = self.scheme;
         let combination = [1.0, gamma / (beta * h), 1.0 / (beta * h * h)];
-        let mut steps = std::mem::take(&mut self.steps);
-        let index = steps.get_or_build(h, || {
-            let mut values = self.factorise(combination, h)?;
-            let mut psi = vec![0.0; self.n];
-            self.contact.add_to(&mut psi, 1.0);
-            let mut values_copy = std::mem::take(&mut values);
-            self.solve(&values_copy, &mut psi);
-            values = std::mem::take(&mut values_copy);
-            let flexibility = self.contact.dot(&psi);
-            let (mut columns, mut coupling) = (Vec::new(), Vec::new());
-            if let Some(bay) = self.bay {
-                columns = vec![0.0; bay.count * self.n];
-                for (i, column) in columns.chunks_exact_mut(self.n).enumerate() {
-                    column[bay.first_dof + i] = 1.0;
-                    self.solve(&values, column);
-                }
-                coupling =
-                    (0..bay.count * bay.count).map(|ij| columns[(ij / bay.count) * self.n + bay.first_dof + ij % bay.count]).collect();
+        let values = self.factorise(combination, h)?;
+        let n = self.n;
+        let contacts = self.contacts.clone();
+        let mut psi = vec![0.0; contacts.len() * n];
+        for (contact, column) in contacts.iter().zip(psi.chunks_exact_mut(n)) {
+            contact.add_to(column, 1.0);
+            self.solve(&values, column);
+        }
+        let flexibility = condensed(&contacts, &psi, n);
+        let (mut columns, mut coupling) = (Vec::new(), Vec::new());
+        if let Some(dofs) = self.moving.as_ref().map(|m| m.window.dofs.clone()) {
+            let count = dofs.len();
+            columns = vec![0.0; count * n];
+            for (&d, column) in dofs.iter().zip(columns.chunks_exact_mut(n)) {
+                column[d] = 1.0;
+                self.solve(&values, column);
             }
-            Ok(SparseStep { h, values, psi, flexibility, columns, coupling })
-        });
+            coupling = (0..count * count).map(|ab| columns[(ab / count) * n + dofs[ab % count]]).collect();
+        }
+        Ok(SparseStep { h, values, psi, flexibility, columns, coupling })
+    }
+}
+
+/// N × N matrix φ_iᵀ x_j of contact vectors and columns x_j (one after another, length n).
+fn condensed(contacts: &[PointVector], columns: &[f64], n: usize) -> Vec<f64> {
+    let count = contacts.len();
+    let mut g = vec![0.0; count * count];
+    for (i, contact) in contacts.iter().enumerate() {
+        for j in 0..count {
+            g[i * count + j] = contact.dot(&columns[j * n..(j + 1) * n]);
+        }
+    }
+    g
+}
+
+impl TrackIntegrator for SparseNewmark {
+    fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
+        let mut steps = std::mem::take(&mut self.steps);
+        let index = steps.get_or_build(h, || self.build_step(h));
         self.steps = steps;
         self.current = index?;
         Ok(())
     }
 
-    /// Number of factorisations made so far (one per distinct step size).
-    pub fn factorisations(&self) -> usize {
-        self.steps.builds
-    }
-
-    /// First half of a step of the current size: returns (w_free [m], g [m/N]).
-    pub fn predict(&mut self) -> (f64, f64) {
+    fn predict(&mut self, _previous: &[f64], free: &mut [f64], flexibility: &mut [f64]) {
         let step = self.steps.get(self.current);
         let h = step.h;
         let Newmark { gamma, beta } = self.scheme;
@@ -380,64 +348,164 @@ impl SparseNewmark {
         self.steps.entries[self.current].1.values = values;
         self.predicted = rhs;
         let step = self.steps.get(self.current);
-        let flexibility = match self.bay {
-            None => step.flexibility,
-            Some(bay) => {
-                let mut g = 0.0;
-                for &(i, wi) in &self.contact.entries {
-                    for &(j, wj) in &self.contact.entries {
-                        g += wi * wj * step.coupling[(i - bay.first_dof) * bay.count + (j - bay.first_dof)];
+        let count = self.contacts.len();
+        for (i, contact) in self.contacts.iter().enumerate() {
+            free[i] = contact.dot(&self.predicted);
+        }
+        match &self.moving {
+            None => flexibility[..count * count].copy_from_slice(&step.flexibility),
+            Some(moving) => {
+                let width = moving.window.dofs.len();
+                for (i, ci) in self.contacts.iter().enumerate() {
+                    for (j, cj) in self.contacts.iter().enumerate() {
+                        let mut g = 0.0;
+                        for &(a, wa) in &ci.entries {
+                            for &(b, wb) in &cj.entries {
+                                g += wa * wb * step.coupling[moving.column_of[a] * width + moving.column_of[b]];
+                            }
+                        }
+                        flexibility[i * count + j] = g;
                     }
-                }
-                g
-            }
-        };
-        (self.contact.dot(&self.predicted), flexibility)
-    }
-
-    /// Second half of the step: completes it with the solved contact force `force` [N].
-    pub fn correct(&mut self, force: f64) {
-        let step = &self.steps.entries[self.current].1;
-        let h = step.h;
-        let Newmark { gamma, beta } = self.scheme;
-        let a0 = 1.0 / (beta * h * h);
-        let a2 = 1.0 / (beta * h);
-        let a3 = 1.0 / (2.0 * beta) - 1.0;
-        let predicted = &self.predicted;
-        let s = &mut self.state;
-        let update = |i: usize, psi: f64, s: &mut PhysicalState| {
-            let u_new = predicted[i] + psi * force;
-            let a_new = a0 * (u_new - s.displacement[i]) - a2 * s.velocity[i] - a3 * s.acceleration[i];
-            s.velocity[i] += h * ((1.0 - gamma) * s.acceleration[i] + gamma * a_new);
-            s.acceleration[i] = a_new;
-            s.displacement[i] = u_new;
-        };
-        match self.bay {
-            None => {
-                for i in 0..self.n {
-                    update(i, step.psi[i], s);
-                }
-            }
-            Some(bay) => {
-                // ψ(x) = Σ_a φ_a K_eff⁻¹ e_a over the contact element's four DOFs.
-                let n = self.n;
-                let [(d0, w0), (d1, w1), (d2, w2), (d3, w3)] = self.contact.entries;
-                let column = |d: usize| &step.columns[(d - bay.first_dof) * n..][..n];
-                let (c0, c1, c2, c3) = (column(d0), column(d1), column(d2), column(d3));
-                for i in 0..n {
-                    update(i, w0 * c0[i] + w1 * c1[i] + w2 * c2[i] + w3 * c3[i], s);
                 }
             }
         }
     }
 
-    /// The physical state.
-    pub fn state(&self) -> &PhysicalState {
-        &self.state
+    fn correct(&mut self, forces: &[f64]) {
+        let step = &self.steps.entries[self.current].1;
+        let h = step.h;
+        let n = self.n;
+        let Newmark { gamma, beta } = self.scheme;
+        let a0 = 1.0 / (beta * h * h);
+        let a2 = 1.0 / (beta * h);
+        let a3 = 1.0 / (2.0 * beta) - 1.0;
+        // u_new = u_free + Σ_i F_i ψ_i, accumulated in `predicted`.
+        let predicted = &mut self.predicted;
+        match &self.moving {
+            None => {
+                for (force, psi) in forces.iter().zip(step.psi.chunks_exact(n)) {
+                    if *force != 0.0 {
+                        predicted.iter_mut().zip(psi).for_each(|(u, p)| *u += force * p);
+                    }
+                }
+            }
+            Some(moving) => {
+                // ψ(x) = Σ_a φ_a K_eff⁻¹ e_a over each contact element's four DOFs.
+                for (force, contact) in forces.iter().zip(&self.contacts) {
+                    if *force == 0.0 {
+                        continue;
+                    }
+                    let column = |d: usize| &step.columns[moving.column_of[d] * n..][..n];
+                    let [(d0, w0), (d1, w1), (d2, w2), (d3, w3)] = contact.entries;
+                    let (c0, c1, c2, c3) = (column(d0), column(d1), column(d2), column(d3));
+                    let (w0, w1, w2, w3) = (force * w0, force * w1, force * w2, force * w3);
+                    for i in 0..n {
+                        predicted[i] += w0 * c0[i] + w1 * c1[i] + w2 * c2[i] + w3 * c3[i];
+                    }
+                }
+            }
+        }
+        let s = &mut self.state;
+        for i in 0..n {
+            let u_new = predicted[i];
+            let a_new = a0 * (u_new - s.displacement[i]) - a2 * s.velocity[i] - a3 * s.acceleration[i];
+            s.velocity[i] += h * ((1.0 - gamma) * s.acceleration[i] + gamma * a_new);
+            s.acceleration[i] = a_new;
+            s.displacement[i] = u_new;
+        }
     }
 
-    /// Replaces the physical state (lengths checked).
-    pub fn set_state(&mut self, state: &PhysicalState) -> Result<(), ModelError> {
+    fn set_static(&mut self, loads: &[f64]) {
+        let n = self.n;
+        let shapes = if self.moving.is_some() { self.static_shapes_now() } else { self.static_shapes.clone() };
+        self.state.displacement.iter_mut().for_each(|u| *u = 0.0);
+        for (load, shape) in loads.iter().zip(shapes.chunks_exact(n)) {
+            self.state.displacement.iter_mut().zip(shape).for_each(|(u, s)| *u += load * s);
+        }
+        self.state.velocity.iter_mut().for_each(|v| *v = 0.0);
+        self.state.acceleration.iter_mut().for_each(|a| *a = 0.0);
+    }
+
+    fn static_flexibility(&self) -> Vec<f64> {
+        self.static_flexibility.clone()
+    }
+
+    fn rail_displacement(&self, contact: usize) -> f64 {
+        self.contacts[contact].dot(&self.state.displacement)
+    }
+
+    fn observed_motion(&self, i: usize) -> (f64, f64) {
+        let dof = self.observed[i];
+        (self.state.displacement[dof], self.state.velocity[dof])
+    }
+
+    fn dof_motion(&self, dof: usize) -> Option<(f64, f64)> {
+        Some((self.state.displacement[dof], self.state.velocity[dof]))
+    }
+
+    fn set_contacts(&mut self, contacts: &[PointVector]) -> bool {
+        let Some(moving) = &self.moving else { return false };
+        debug_assert!(contacts.iter().all(|c| c.entries.iter().all(|&(d, _)| moving.column_of[d] != usize::MAX)));
+        self.contacts.clone_from_slice(contacts);
+        true
+    }
+
+    /// Shifts the whole track state one bay back (towards the rear of the wheels): what was
+    /// under bay k + 1 is now under bay k, and the bay leaving at the rear is dropped. The
+    /// matrices do not change (the track is periodic), so neither does any factorisation.
+    ///
+    /// The displacement is split into the quasi-static field of the contact forces `forces`
+    /// [N] at `at` and the rest: the rest is shifted (the entering bay starts with none of it),
+    /// the quasi-static field is laid anew for the loads at `back` (one bay behind), so the
+    /// entering bay continues the rail's deflection instead of starting from a step (which
+    /// would ring the whole rail). The acceleration is then recomputed from the equation of
+    /// motion with the loads at `back`, keeping Newmark's state consistent at the window's ends.
+    fn shift_one_bay(&mut self, forces: &[f64], at: &[PointVector], back: &[PointVector]) {
+        let Some(mut moving) = self.moving.take() else { return };
+        let blocks = moving.window.first_block;
+        let d = moving.window.shift_dofs;
+        let shift_vector = |v: &mut [f64]| {
+            v.copy_within(d..blocks, 0);
+            v[blocks - d..blocks].iter_mut().for_each(|x| *x = 0.0);
+            v.copy_within(blocks + 1.., blocks);
+            let last = v.len() - 1;
+            v[last] = 0.0;
+        };
+        let quasi_static = |this: &mut Self, moving: &mut MovingData, points: &[PointVector]| {
+            let rhs = &mut moving.scratch;
+            rhs.iter_mut().for_each(|r| *r = 0.0);
+            for (force, point) in forces.iter().zip(points) {
+                point.add_to(rhs, *force);
+            }
+            this.solve(&moving.stiffness_factor, rhs);
+        };
+        quasi_static(self, &mut moving, at);
+        self.state.displacement.iter_mut().zip(&moving.scratch).for_each(|(u, s)| *u -= s);
+        shift_vector(&mut self.state.displacement);
+        quasi_static(self, &mut moving, back);
+        self.state.displacement.iter_mut().zip(&moving.scratch).for_each(|(u, s)| *u += s);
+        shift_vector(&mut self.state.velocity);
+        // M a = Σ φ F − C v − K u.
+        let rhs = &mut moving.scratch;
+        rhs.iter_mut().for_each(|r| *r = 0.0);
+        for (force, point) in forces.iter().zip(back) {
+            point.add_to(rhs, *force);
+        }
+        sparse_multiply_add_scaled(&self.damping, &self.state.velocity, rhs, -1.0);
+        sparse_multiply_add_scaled(&self.stiffness, &self.state.displacement, rhs, -1.0);
+        self.solve(&moving.mass_factor, rhs);
+        self.state.acceleration.copy_from_slice(rhs);
+        self.moving = Some(moving);
+    }
+
+    fn state(&self) -> TrackState {
+        TrackState::Physical(self.state.clone())
+    }
+
+    fn set_state(&mut self, state: &TrackState) -> Result<(), ModelError> {
+        let TrackState::Physical(state) = state else {
+            return Err(ModelError::State { reason: "the state is of another integrator".into() });
+        };
         let ok = [&state.displacement, &state.velocity, &state.acceleration].iter().all(|v| v.len() == self.n);
         if !ok {
             return Err(ModelError::State { reason: format!("track state has the wrong size (expected {} DOFs)", self.n) });
@@ -446,15 +514,30 @@ impl SparseNewmark {
         Ok(())
     }
 
-    /// Strain energy ½uᵀKu [J] plus kinetic energy ½u̇ᵀMu̇ [J] of the track.
-    pub fn energy(&self) -> f64 {
-        let mut ku = vec![0.0; self.n];
-        let mut mv = vec![0.0; self.n];
-        sparse_multiply_add(&self.stiffness, &self.state.displacement, &mut ku);
-        sparse_multiply_add(&self.mass, &self.state.velocity, &mut mv);
-        let strain: f64 = ku.iter().zip(&self.state.displacement).map(|(a, b)| a * b).sum();
-        let kinetic: f64 = mv.iter().zip(&self.state.velocity).map(|(a, b)| a * b).sum();
-        0.5 * (strain + kinetic)
+    fn factorisations(&self) -> usize {
+        self.steps.builds
+    }
+
+    fn kind(&self) -> (Integrator, usize) {
+        (Integrator::Sparse, self.n)
+    }
+}
+
+impl SparseNewmark {
+    /// K⁻¹φ_i at the current contact positions (N × n) [m/N].
+    fn static_shapes_now(&mut self) -> Vec<f64> {
+        let n = self.n;
+        let values = match &self.moving {
+            Some(m) => m.stiffness_factor.clone(),
+            None => return self.static_shapes.clone(),
+        };
+        let contacts = self.contacts.clone();
+        let mut shapes = vec![0.0; contacts.len() * n];
+        for (contact, shape) in contacts.iter().zip(shapes.chunks_exact_mut(n)) {
+            contact.add_to(shape, 1.0);
+            self.solve(&values, shape);
+        }
+        shapes
     }
 }
 

@@ -172,10 +172,73 @@ pub struct Solver {
     pub newmark_beta: f64,
 }
 
+/// Largest number of wheels on one rail.
+pub const MAX_WHEELS: usize = 8;
+
+/// Bays kept clear between a wheel's contact and each end of the track proper, so that every
+/// wheel runs well inside it (the absorbing layers lie beyond).
+pub const WHEEL_MARGIN_BAYS: usize = 2;
+
+/// One wheel of several on the rail (SPEC §7.1): where it runs, and what it has of its own.
+/// A value left `None` is the shared parameter's (`wheel.mass`, `suspension.*`, `flat.*`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "camelCase", default)]
+pub struct WheelSite {
+    /// Distance behind wheel 1 along the direction of travel [m] (wheel 1: 0).
+    pub offset: f64,
+    /// Own wheel mass m_w [kg].
+    pub mass: Option<f64>,
+    /// Own primary suspension stiffness k_r [N/m].
+    pub suspension_stiffness: Option<f64>,
+    /// Own primary suspension damping c_r [N·s/m].
+    pub suspension_damping: Option<f64>,
+    /// Own flat depth d [m] (0: a round wheel).
+    pub flat_depth: Option<f64>,
+    /// Own rolled distance s₀ at which its flat first reaches its contact [m], counted on the
+    /// wheel's own rolled distance s − offset.
+    pub flat_start_distance: Option<f64>,
+}
+
+/// The wheels on the rail.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default)]
+pub struct Wheels {
+    /// Number of wheels N, 1 … [`MAX_WHEELS`] [1].
+    pub count: i32,
+    /// The wheels, the first `count` used; wheel 1 (index 0) leads.
+    pub sites: [WheelSite; MAX_WHEELS],
+}
+
+impl Default for Wheels {
+    fn default() -> Self {
+        Self { count: 1, sites: [WheelSite::default(); MAX_WHEELS] }
+    }
+}
+
+/// Default offsets behind wheel 1 [m] (SPEC §7.1): a coach side (bogie wheelbase 2.5 m, bogie
+/// centres 19 m apart), then the next coach's, 26.4 m behind (coaches 26.4 m over buffers).
+pub const DEFAULT_OFFSETS: [f64; MAX_WHEELS] = [0.0, 2.5, 19.0, 21.5, 26.4, 28.9, 45.4, 47.9];
+
+/// One wheel's values, shared ones filled in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelValues {
+    /// Offset behind wheel 1 [m].
+    pub offset: f64,
+    /// Wheel mass [kg].
+    pub mass: f64,
+    /// Primary suspension stiffness [N/m].
+    pub suspension_stiffness: f64,
+    /// Primary suspension damping [N·s/m].
+    pub suspension_damping: f64,
+    /// The wheel's flat (shape, length and input shared).
+    pub flat: Flat,
+}
+
 /// The whole parameter set (fixed during a run).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "camelCase", default)]
 pub struct Parameters {
+    pub wheels: Wheels,
     pub wheel: Wheel,
     pub suspension: Suspension,
     pub rail: Rail,
@@ -186,6 +249,13 @@ pub struct Parameters {
     pub contact: Contact,
     pub flat: Flat,
     pub solver: Solver,
+}
+
+/// Track proper (supports) that holds wheels spanning `span` [m] with
+/// [`WHEEL_MARGIN_BAYS`] bays to spare at each end, and one more for luck at the rear.
+pub fn default_support_count(span: f64, spacing: f64) -> i32 {
+    let bays = (span / spacing).ceil() as i32;
+    (bays + 2 * WHEEL_MARGIN_BAYS as i32 + 4).max(16)
 }
 
 /// Hertz constant of a wheel of rolling radius `wheel_radius` on a rail head of transverse
@@ -279,6 +349,84 @@ fn non_negative(name: &'static str, value: f64) -> Result<(), ParameterError> {
 }
 
 impl Parameters {
+    /// The default parameter set with `count` wheels (1 … 8) at the default offsets, the
+    /// paper's flat on wheel 1 only, and a track proper long enough for all of them (every
+    /// wheel [`WHEEL_MARGIN_BAYS`] bays or more inside it; one wheel: the stage-one track).
+    pub fn with_wheels(count: usize) -> Self {
+        let mut p = Self::default();
+        p.set_wheel_count(count);
+        p
+    }
+
+    /// Sets the number of wheels (clamped to 1 … 8) with the default offsets, no flat on the
+    /// wheels behind the first, and the default track proper for that many wheels.
+    pub fn set_wheel_count(&mut self, count: usize) {
+        let count = count.clamp(1, MAX_WHEELS);
+        self.wheels.count = count as i32;
+        for (i, site) in self.wheels.sites.iter_mut().enumerate() {
+            *site = WheelSite { offset: DEFAULT_OFFSETS[i], flat_depth: (i > 0).then_some(0.0), ..WheelSite::default() };
+        }
+        if count > 1 {
+            self.track.support_count = default_support_count(DEFAULT_OFFSETS[count - 1], self.track.support_spacing);
+        }
+    }
+
+    /// Number of wheels N.
+    pub fn wheel_count(&self) -> usize {
+        self.wheels.count.clamp(1, MAX_WHEELS as i32) as usize
+    }
+
+    /// Wheel i's values (index from 0), shared ones filled in.
+    pub fn wheel_values(&self, i: usize) -> WheelValues {
+        let site = &self.wheels.sites[i];
+        let mut flat = self.flat;
+        flat.depth = site.flat_depth.unwrap_or(flat.depth);
+        flat.start_distance = site.flat_start_distance.unwrap_or(flat.start_distance);
+        WheelValues {
+            offset: site.offset,
+            mass: site.mass.unwrap_or(self.wheel.mass),
+            suspension_stiffness: site.suspension_stiffness.unwrap_or(self.suspension.stiffness),
+            suspension_damping: site.suspension_damping.unwrap_or(self.suspension.damping),
+            flat,
+        }
+    }
+
+    /// Support of the track (absorbing ones counted) at the left end of wheel 1's bay: the
+    /// central one for one wheel; for several, the group is centred on the track proper.
+    pub fn leading_support(&self) -> usize {
+        let total = self.track.support_count.max(1) as usize + 2 * self.track.absorbing_bays.max(0) as usize;
+        let central = total / 2 - 1;
+        let span = self.wheel_values(self.wheel_count() - 1).offset;
+        central + (span / (2.0 * self.track.support_spacing)).round() as usize
+    }
+
+    /// Checks that every wheel runs at least [`WHEEL_MARGIN_BAYS`] bays inside the track proper
+    /// (its contact bay included, which a moving contact crosses before the window shifts).
+    fn check_wheels_fit(&self) -> Result<(), ParameterError> {
+        let count = self.wheel_count();
+        let a = self.track.support_spacing;
+        let absorbing = self.track.absorbing_bays as usize;
+        let proper = self.track.support_count as usize;
+        let first = self.leading_support();
+        // Wheel 1's bay ends at support first + 1; it must leave WHEEL_MARGIN_BAYS before the end.
+        let last_allowed = absorbing + proper - 1 - WHEEL_MARGIN_BAYS;
+        let span = self.wheel_values(count - 1).offset;
+        // The last wheel's contact starts at least `span` behind the left support of the bay.
+        let rear = (first as f64 + 0.5) * a - span;
+        let rear_allowed = (absorbing + WHEEL_MARGIN_BAYS) as f64 * a + 0.5 * a;
+        if first + 1 > last_allowed || rear < rear_allowed - 1e-9 * a {
+            let needed = default_support_count(span, a);
+            return Err(ParameterError::Unsupported {
+                name: if count > 1 { "wheels.offset" } else { "track.supportCount" },
+                value: span,
+                reason: format!(
+                    "the wheels span {span} m, which does not fit the track proper of {proper} supports with {WHEEL_MARGIN_BAYS} bays to spare at each end: raise track.supportCount to {needed} or more"
+                ),
+            });
+        }
+        Ok(())
+    }
+
     /// Refuses a parameter set the model cannot compute, naming the first bad parameter,
     /// its value and the allowed range.
     pub fn validate(&self) -> Result<(), ParameterError> {
@@ -344,6 +492,7 @@ impl Parameters {
             });
         }
         non_negative("flat.startDistance", self.flat.start_distance)?;
+        self.validate_wheels()?;
         check("solver.timeStep", self.solver.time_step, 1e-8, 1e-2, false)?;
         check("solver.newmarkGamma", self.solver.newmark_gamma, 0.5, 1.0, false)?;
         let gamma = self.solver.newmark_gamma;
@@ -354,6 +503,67 @@ impl Parameters {
                 value: self.solver.newmark_beta,
                 range: format!("[{beta_min}, 0.5] (unconditional stability needs β ≥ (γ + 1/2)²/4)"),
             });
+        }
+        Ok(())
+    }
+
+    fn validate_wheels(&self) -> Result<(), ParameterError> {
+        let count = self.wheels.count;
+        if !(1..=MAX_WHEELS as i32).contains(&count) {
+            return Err(ParameterError::OutOfRange { name: "wheels.count", value: count as f64, range: "[1, 8]".into() });
+        }
+        let count = count as usize;
+        if self.wheels.sites[0].offset != 0.0 {
+            return Err(ParameterError::Unsupported {
+                name: "wheel[1].offset",
+                value: self.wheels.sites[0].offset,
+                reason: "wheel 1 leads and the offsets are measured from it: its offset is 0".into(),
+            });
+        }
+        let mut previous = 0.0;
+        for i in 0..count {
+            let w = self.wheel_values(i);
+            let site = &self.wheels.sites[i];
+            if i > 0 && !(w.offset.is_finite() && w.offset > previous) {
+                return Err(ParameterError::OutOfRange {
+                    name: "wheel[i].offset",
+                    value: w.offset,
+                    range: format!("({previous}, ∞): wheel {} must run behind wheel {}", i + 1, i),
+                });
+            }
+            previous = w.offset;
+            if site.mass.is_some() {
+                positive("wheel[i].mass", w.mass)?;
+            }
+            if site.suspension_stiffness.is_some() {
+                non_negative("wheel[i].suspension.stiffness", w.suspension_stiffness)?;
+            }
+            if site.suspension_damping.is_some() {
+                non_negative("wheel[i].suspension.damping", w.suspension_damping)?;
+            }
+            if site.flat_depth.is_some() {
+                non_negative("wheel[i].flat.depth", w.flat.depth)?;
+                if w.flat.shape == FlatShape::Rounded && w.flat.depth >= self.wheel.radius {
+                    return Err(ParameterError::OutOfRange {
+                        name: "wheel[i].flat.depth",
+                        value: w.flat.depth,
+                        range: format!("[0, {}) (less than wheel.radius)", self.wheel.radius),
+                    });
+                }
+            }
+            if site.flat_start_distance.is_some() {
+                non_negative("wheel[i].flat.startDistance", w.flat.start_distance)?;
+            }
+        }
+        if count > 1 && self.track.model == TrackModel::Continuous {
+            return Err(ParameterError::Unsupported {
+                name: "track.model",
+                value: 2.0,
+                reason: "the continuous (analytical) track carries one wheel; several wheels need the discrete FE track (1)".into(),
+            });
+        }
+        if count > 1 && self.track.model == TrackModel::Discrete {
+            self.check_wheels_fit()?;
         }
         Ok(())
     }

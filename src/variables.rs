@@ -231,6 +231,21 @@ macro_rules! real_output {
             access: Access::Output { get: |o| Value::Real(o.$field) },
         }
     };
+    ($name:literal, $vr:literal, $unit:literal, $desc:literal, wheel $field:ident) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            ty: VarType::Real,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            unit: Some($unit),
+            start: None,
+            min: None,
+            max: None,
+            description: $desc,
+            access: Access::Output { get: |o| Value::Real(o.wheels[0].$field) },
+        }
+    };
 }
 
 macro_rules! real_input {
@@ -247,6 +262,21 @@ macro_rules! real_input {
             max: Some($max),
             description: $desc,
             access: Access::Input { get: |i| i.$field, set: |i, v| i.$field = v },
+        }
+    };
+    ($name:literal, $vr:literal, $unit:literal, $start:expr, $min:expr, $max:expr, $desc:literal, wheel $field:ident) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            ty: VarType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            unit: Some($unit),
+            start: Some(Value::Real($start)),
+            min: Some($min),
+            max: Some($max),
+            description: $desc,
+            access: Access::Input { get: |i| i.wheels[0].$field, set: |i, v| i.wheels[0].$field = v },
         }
     };
 }
@@ -370,20 +400,20 @@ pub static VARIABLES: &[Variable] = &[
         flat.input, FlatInput { 1 => Profile, 2 => Trajectory }),
     // --- inputs ----------------------------------------------------------------------
     real_input!("speed", 100, "m/s", 18.0, 0.0, 150.0, "Train speed v [m/s]", speed),
-    real_input!("staticLoad", 101, "N", 61128.6, 0.0, 1.0e7, "Static wheel load Q on the rail, wheel weight included [N]", static_load),
-    real_input!("bogieDisplacement", 102, "m", 0.0, -1.0, 1.0, "Bogie vertical displacement z_b, downward positive [m]", bogie_displacement),
-    real_input!("bogieVelocity", 103, "m/s", 0.0, -100.0, 100.0, "Bogie vertical velocity, downward positive [m/s]", bogie_velocity),
-    real_input!("railIrregularity", 104, "m", 0.0, -1.0, 1.0, "External irregularity r at the contact, positive = dip [m]", rail_irregularity),
+    real_input!("staticLoad", 101, "N", 61128.6, 0.0, 1.0e7, "Static wheel load Q on the rail, wheel weight included [N]", wheel static_load),
+    real_input!("bogieDisplacement", 102, "m", 0.0, -1.0, 1.0, "Bogie vertical displacement z_b, downward positive [m]", wheel bogie_displacement),
+    real_input!("bogieVelocity", 103, "m/s", 0.0, -100.0, 100.0, "Bogie vertical velocity, downward positive [m/s]", wheel bogie_velocity),
+    real_input!("railIrregularity", 104, "m", 0.0, -1.0, 1.0, "External irregularity r at the contact, positive = dip [m]", wheel rail_irregularity),
     // --- outputs ---------------------------------------------------------------------
-    real_output!("contactForce", 200, "N", "Vertical wheel-rail contact force F_c, compression positive [N]", contact_force),
-    real_output!("wheelDisplacement", 201, "m", "Wheel displacement z_w, downward positive from the unloaded touching position [m]", wheel_displacement),
-    real_output!("railDisplacement", 202, "m", "Rail displacement under the wheel, downward positive [m]", rail_displacement),
-    real_output!("contactDeflection", 203, "m", "Hertz deflection delta, negative while separated [m]", contact_deflection),
-    real_output!("wheelVelocity", 204, "m/s", "Wheel vertical velocity, downward positive [m/s]", wheel_velocity),
-    real_output!("suspensionForce", 205, "N", "Force P of static load and primary suspension on the wheel, downward positive [N]", suspension_force),
-    real_output!("blockDisplacement", 206, "m", "Displacement of the block nearest the contact, downward positive [m]", block_displacement),
-    real_output!("ballastForce", 207, "N", "Force from the block nearest the contact into the ground, compression positive [N]", ballast_force),
-    real_output!("irregularity", 208, "m", "Irregularity seen at the contact now, flat plus railIrregularity [m]", irregularity),
+    real_output!("contactForce", 200, "N", "Vertical wheel-rail contact force F_c, compression positive [N]", wheel contact_force),
+    real_output!("wheelDisplacement", 201, "m", "Wheel displacement z_w, downward positive from the unloaded touching position [m]", wheel wheel_displacement),
+    real_output!("railDisplacement", 202, "m", "Rail displacement under the wheel, downward positive [m]", wheel rail_displacement),
+    real_output!("contactDeflection", 203, "m", "Hertz deflection delta, negative while separated [m]", wheel contact_deflection),
+    real_output!("wheelVelocity", 204, "m/s", "Wheel vertical velocity, downward positive [m/s]", wheel wheel_velocity),
+    real_output!("suspensionForce", 205, "N", "Force P of static load and primary suspension on the wheel, downward positive [N]", wheel suspension_force),
+    real_output!("blockDisplacement", 206, "m", "Displacement of the block nearest the contact, downward positive [m]", wheel block_displacement),
+    real_output!("ballastForce", 207, "N", "Force from the block nearest the contact into the ground, compression positive [N]", wheel ballast_force),
+    real_output!("irregularity", 208, "m", "Irregularity seen at the contact now, flat plus railIrregularity [m]", wheel irregularity),
     real_output!("distance", 209, "m", "Rolled distance s [m]", distance),
     Variable {
         name: "contactLost",
@@ -396,7 +426,7 @@ pub static VARIABLES: &[Variable] = &[
         min: None,
         max: None,
         description: "True while the wheel is in the air (contact force zero)",
-        access: Access::Output { get: |o| Value::Boolean(o.contact_lost) },
+        access: Access::Output { get: |o| Value::Boolean(o.wheels[0].contact_lost) },
     },
 ];
 

@@ -271,7 +271,8 @@ fn a_run_through_the_c_interface_equals_the_library_run() {
             h.real("contactForce")
         })
         .collect();
-    let inputs = Inputs { speed: 20.0, static_load: 55_000.0, ..Inputs::default() };
+    let mut inputs = Inputs { speed: 20.0, ..Inputs::default() };
+    inputs.static_load = 55_000.0;
     let mut sim = Simulation::new(&small_parameters(), &Inputs::default()).unwrap();
     let lib: Vec<f64> = (0..120)
         .map(|_| {

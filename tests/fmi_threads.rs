@@ -234,7 +234,7 @@ fn concurrent_instances_give_the_results_of_separate_runs() {
     let peaks: Vec<f64> = records.iter().map(peak).collect();
     let distinct: std::collections::HashSet<&Record> = records.iter().collect();
     assert_eq!(distinct.len(), INSTANCES, "every instance has its own run");
-    assert!(peaks.iter().all(|&p| p > 1.05 * Inputs::default().static_load), "every run met its flat: {peaks:?}");
+    assert!(peaks.iter().all(|&p| p > 1.05 * Inputs::default().wheels[0].static_load), "every run met its flat: {peaks:?}");
     // Instances really moved between threads.
     let moved = threads_seen.lock().unwrap().iter().filter(|t| t.len() > 1).count();
     assert!(moved > INSTANCES / 2, "only {moved} instances ran on more than one thread");

@@ -7,6 +7,7 @@ use std::f64::consts::PI;
 use common::force_extremes;
 use wheelrail::contact::hertz_compression;
 use wheelrail::newmark::{Newmark, SparseNewmark};
+use wheelrail::integrator::{TrackIntegrator, TrackState};
 use wheelrail::params::hertz_constant;
 use wheelrail::track::element::{euler_bernoulli, timoshenko};
 use wheelrail::track::Track;
@@ -110,8 +111,8 @@ fn dense_supports_approach_the_winkler_beam() {
     assert!((k / 1e6 - 25.42).abs() < 0.01 && (beta - 1.066).abs() < 0.001);
     let track = Track::new(&p);
     let x0 = track.contact_position(p.contact.position);
-    let mut solver = SparseNewmark::new(&track, track.point_vector(x0), Newmark { gamma: 0.5, beta: 0.25 }).unwrap();
-    solver.set_static(Q);
+    let mut solver = SparseNewmark::new(&track, vec![track.point_vector(x0)], &[], Newmark { gamma: 0.5, beta: 0.25 }).unwrap();
+    solver.set_static(&[Q]);
     let u = &solver.state().displacement;
     let winkler = |x: f64| Q * beta / (2.0 * k) * (-beta * x).exp() * ((beta * x).cos() + (beta * x).sin());
     assert!((winkler(0.0) * 1e3 - 1.281).abs() < 0.0005);
@@ -172,27 +173,27 @@ fn average_acceleration_conserves_undamped_energy() {
     p.track.absorbing_bays = 0; // their rail dashpots damp even with no pad or ballast damping
     let track = Track::new(&p);
     let x0 = track.contact_position(0.5);
-    let mut solver = SparseNewmark::new(&track, track.point_vector(x0), Newmark { gamma: 0.5, beta: 0.25 }).unwrap();
+    let mut solver = SparseNewmark::new(&track, vec![track.point_vector(x0)], &[], Newmark { gamma: 0.5, beta: 0.25 }).unwrap();
     // Free vibration from a velocity field with u = 0 (so ü = 0 is consistent with no load).
     let mut start = solver.state().clone();
     start.velocity.iter_mut().enumerate().for_each(|(i, v)| *v = ((i % 7) as f64 - 3.0) * 1e-3);
-    solver.set_state(&start).unwrap();
+    solver.set_state(&TrackState::Physical(start.clone())).unwrap();
     let initial = solver.energy();
     solver.prepare(1e-4).unwrap();
     let mut moved = 0.0f64;
     for _ in 0..5000 {
-        solver.predict();
-        solver.correct(0.0);
+        solver.predict(&[0.0], &mut [0.0], &mut [0.0]);
+        solver.correct(&[0.0]);
         moved = moved.max((solver.energy() - initial).abs());
     }
     assert!(moved <= 1e-10 * initial, "energy drift {moved} of {initial}");
     // With numerical damping (γ > ½) the same run loses energy: the check can fail.
-    let mut damped = SparseNewmark::new(&track, track.point_vector(x0), Newmark { gamma: 0.6, beta: 0.3025 }).unwrap();
-    damped.set_state(&start).unwrap();
+    let mut damped = SparseNewmark::new(&track, vec![track.point_vector(x0)], &[], Newmark { gamma: 0.6, beta: 0.3025 }).unwrap();
+    damped.set_state(&TrackState::Physical(start)).unwrap();
     damped.prepare(1e-4).unwrap();
     for _ in 0..5000 {
-        damped.predict();
-        damped.correct(0.0);
+        damped.predict(&[0.0], &mut [0.0], &mut [0.0]);
+        damped.correct(&[0.0]);
     }
     assert!(damped.energy() < 0.99 * initial);
 }
@@ -391,7 +392,9 @@ fn the_start_is_static_for_any_initial_bogie_position_and_irregularity() {
     let mut p = paper();
     p.flat.depth = 0.0;
     for (bogie, irregularity) in [(2e-3, 0.0), (0.0, 1e-4), (-1e-3, 3e-4), (0.0, 0.05)] {
-        let inputs = Inputs { bogie_displacement: bogie, rail_irregularity: irregularity, ..Inputs::default() };
+        let mut inputs = Inputs::default();
+        inputs.bogie_displacement = bogie;
+        inputs.rail_irregularity = irregularity;
         let mut sim = Simulation::new(&p, &inputs).unwrap();
         let start = sim.outputs();
         // Equilibrium: suspension force equals contact force, and the wheel does not move.

@@ -180,7 +180,7 @@ pub fn deserialize(bytes: &[u8], parameters: &Parameters) -> Result<FmuState, St
     if state.simulation.is_none() && needs_simulation && state.machine != MachineState::Error {
         return Err(StateBlobError::Inconsistent { reason: format!("state {} without a simulation", state.machine) });
     }
-    if !state.start_time.is_finite() || state.inputs.validate().is_err() {
+    if !state.start_time.is_finite() || state.inputs.validate(1).is_err() {
         return Err(StateBlobError::Inconsistent { reason: "non-finite start time or out-of-range inputs".into() });
     }
     Ok(state)

@@ -517,7 +517,7 @@ impl Instance {
             }
         }
         if inputs_changed {
-            if let Err(e) = inputs.validate() {
+            if let Err(e) = inputs.validate(1) {
                 return self.refuse(f, e);
             }
         }

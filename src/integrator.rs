@@ -1,0 +1,99 @@
+//! What every track integrator does, so that [`crate::model::Simulation`]'s step loop reads
+//! like SPEC §2.6 and a new integrator is a new file implementing [`TrackIntegrator`].
+//!
+//! The linear track M ü + C u̇ + K u = Σ φ_i F_i is advanced one step at a time with the N
+//! contact forces F_i unknown until the contacts are solved, so each step is split in two:
+//!
+//! 1. [`TrackIntegrator::predict`]: the rail displacement at each contact that the step would
+//!    end with if the contact forces at its end were zero (w_free), and the step's flexibility
+//!    matrix G at the contacts, so that w_i = w_free,i + Σ_j G_ij F_j for the unknown F;
+//! 2. the caller solves the N Hertz laws together ([`crate::contact::solve_contacts`]);
+//! 3. [`TrackIntegrator::correct`] completes the step with the solved forces.
+//!
+//! Moving contacts ([`TrackIntegrator::set_contacts`], [`TrackIntegrator::shift_one_bay`])
+//! are placed by the caller, which knows the track's geometry.
+
+use serde::{Deserialize, Serialize};
+
+use crate::continuous::ContinuousState;
+use crate::error::ModelError;
+use crate::modal::ModalState;
+use crate::newmark::PhysicalState;
+use crate::track::PointVector;
+
+/// Which integrator advances the track.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Integrator {
+    /// Modal for average acceleration (γ = ½, β = ¼) with stationary contacts, sparse otherwise.
+    Auto,
+    /// Sparse-Cholesky Newmark (the reference; any γ, β; stationary or moving contacts).
+    Sparse,
+    /// Modal trapezoidal (average acceleration, stationary contacts).
+    Modal,
+    /// Convolution with the impulse response: the continuous track's (`track.model` = 2), which
+    /// uses it whatever integrator is asked for.
+    Convolution,
+}
+
+/// The track part of a saved state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum TrackState {
+    Physical(PhysicalState),
+    Modal(ModalState),
+    Continuous(ContinuousState),
+}
+
+/// A time integrator of the linear track with N contacts (see the module docs).
+pub trait TrackIntegrator: std::fmt::Debug + Send {
+    /// Makes h [s] the step size of the following steps, factorising when h is new.
+    fn prepare(&mut self, h: f64) -> Result<(), ModelError>;
+
+    /// First half of a step: writes w_free [m] (N values) and G [m/N] (N × N, row-major).
+    /// `previous` are the contact forces at the start of the step [N].
+    fn predict(&mut self, previous: &[f64], free: &mut [f64], flexibility: &mut [f64]);
+
+    /// Second half of the step with the solved contact forces [N].
+    fn correct(&mut self, forces: &[f64]);
+
+    /// Static equilibrium under the contact loads `loads` [N] at rest.
+    fn set_static(&mut self, loads: &[f64]);
+
+    /// Static flexibility f₀_ij = φ_iᵀK⁻¹φ_j between the contacts at their start positions
+    /// (N × N, row-major) [m/N].
+    fn static_flexibility(&self) -> Vec<f64>;
+
+    /// Rail displacement under contact i now [m].
+    fn rail_displacement(&self, contact: usize) -> f64;
+
+    /// Displacement [m] and velocity [m/s] of the i-th DOF observed at construction (the block
+    /// nearest each stationary contact).
+    fn observed_motion(&self, i: usize) -> (f64, f64);
+
+    /// Displacement [m] and velocity [m/s] of any DOF, for integrators that keep the physical
+    /// state (moving contacts report the block nearest where the contact is now).
+    fn dof_motion(&self, _dof: usize) -> Option<(f64, f64)> {
+        None
+    }
+
+    /// Moves the contacts to new shape-function vectors inside the contact window; false when
+    /// this integrator's contacts are stationary.
+    fn set_contacts(&mut self, _contacts: &[PointVector]) -> bool {
+        false
+    }
+
+    /// Shifts the track state one bay back, the contact forces `forces` [N] moving from `at`
+    /// to `back` (one bay behind) with it.
+    fn shift_one_bay(&mut self, _forces: &[f64], _at: &[PointVector], _back: &[PointVector]) {}
+
+    /// A copy of the state.
+    fn state(&self) -> TrackState;
+
+    /// Replaces the state (kind and sizes checked; nothing changes on refusal).
+    fn set_state(&mut self, state: &TrackState) -> Result<(), ModelError>;
+
+    /// Factorisations (or per-step-size preparations) made so far.
+    fn factorisations(&self) -> usize;
+
+    /// Which integrator this is, and how many modes, DOFs or taps it advances.
+    fn kind(&self) -> (Integrator, usize);
+}
