@@ -1,7 +1,9 @@
-//! Criterion benchmarks: one internal step, and a whole 1 s paper-case run, for the modal
-//! (default) and sparse (reference) integrators and three track sizes.
+//! Criterion benchmarks: one internal step for one, four and eight wheels, stationary and
+//! moving (the default integrator, and the sparse reference); the modal (default) and sparse
+//! (reference) integrators at three track sizes; and a whole 1 s paper-case run.
 //!
-//! `cargo bench --bench step` prints the figures the README quotes.
+//! `cargo bench --bench step` prints the figures the README quotes
+//! (`cargo bench --bench step -- wheels` for the first group only).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use wheelrail::{Inputs, Integrator, Parameters, Simulation};
@@ -10,6 +12,36 @@ fn parameters(supports: i32) -> Parameters {
     let mut p = Parameters::default();
     p.track.support_count = supports;
     p
+}
+
+fn wheels(c: &mut Criterion) {
+    let mut group = c.benchmark_group("wheels");
+    let inputs = Inputs::default();
+    for count in [1, 4, 8] {
+        for moving in [false, true] {
+            let mut references = vec![Integrator::Auto];
+            if count < 8 && moving {
+                references.push(Integrator::Sparse);
+            }
+            for integrator in references {
+                let mut p = Parameters::with_wheels(count);
+                p.contact.moving = moving;
+                let mut sim = Simulation::with_integrator(&p, &inputs, integrator).unwrap();
+                // Past the flat's first passage, so every step solves a live contact.
+                sim.advance(6e-3, &inputs).unwrap();
+                let (kind, size) = sim.integrator();
+                let label = format!("{count} {} {kind:?} {size} ({} DOF)", if moving { "moving" } else { "stationary" }, sim.dof_count());
+                // Each step as a host runs it: advance, then read every output.
+                group.bench_function(label, |b| {
+                    b.iter(|| {
+                        sim.advance(1e-4, &inputs).unwrap();
+                        sim.outputs()
+                    })
+                });
+            }
+        }
+    }
+    group.finish();
 }
 
 fn one_step(c: &mut Criterion) {
@@ -21,30 +53,11 @@ fn one_step(c: &mut Criterion) {
             let p = parameters(supports);
             let mut sim = Simulation::with_integrator(&p, &inputs, integrator).unwrap();
             let dofs = sim.dof_count();
-            // Past the flat's first passage, so every step solves a live contact.
             sim.advance(6e-3, &inputs).unwrap();
             group.bench_with_input(BenchmarkId::new(name, format!("{supports}x4 ({dofs} DOF)")), &(), |b, _| {
                 b.iter(|| sim.advance(1e-4, &inputs).unwrap())
             });
         }
-    }
-    group.finish();
-}
-
-fn moving_step(c: &mut Criterion) {
-    let mut group = c.benchmark_group("moving");
-    let inputs = Inputs::default();
-    // Both carry the same absorbing end layers (`track.absorbingBays`), so the same
-    // supportCount gives the same DOF count moving or not.
-    for (moving, supports) in [(false, 16), (true, 16)] {
-        let mut p = Parameters::default();
-        p.contact.moving = moving;
-        p.track.support_count = supports;
-        let mut sim = Simulation::with_integrator(&p, &inputs, Integrator::Sparse).unwrap();
-        let dofs = sim.dof_count();
-        sim.advance(6e-3, &inputs).unwrap();
-        let name = if moving { "sparse-moving" } else { "sparse-stationary" };
-        group.bench_function(format!("{name} ({dofs} DOF)"), |b| b.iter(|| sim.advance(1e-4, &inputs).unwrap()));
     }
     group.finish();
 }
@@ -74,5 +87,19 @@ fn whole_run(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, one_step, moving_step, whole_run);
+fn setup(c: &mut Criterion) {
+    let mut group = c.benchmark_group("setup");
+    group.sample_size(10);
+    let inputs = Inputs::default();
+    for (count, moving) in [(1, true), (4, false), (4, true)] {
+        let mut p = Parameters::with_wheels(count);
+        p.contact.moving = moving;
+        group.bench_function(format!("{count} {}", if moving { "moving" } else { "stationary" }), |b| {
+            b.iter(|| Simulation::new(&p, &inputs).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, wheels, one_step, whole_run, setup);
 criterion_main!(benches);

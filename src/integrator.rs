@@ -20,16 +20,23 @@ use crate::error::ModelError;
 use crate::modal::ModalState;
 use crate::newmark::PhysicalState;
 use crate::track::PointVector;
+use crate::truncated::TruncatedState;
 
 /// Which integrator advances the track.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Integrator {
-    /// Modal for average acceleration (γ = ½, β = ¼) with stationary contacts, sparse otherwise.
+    /// For average acceleration (γ = ½, β = ¼): modal for one stationary contact (the paper's
+    /// case, exact), truncated modal for moving contacts and for several wheels; sparse for
+    /// any other Newmark scheme.
     Auto,
     /// Sparse-Cholesky Newmark (the reference; any γ, β; stationary or moving contacts).
     Sparse,
-    /// Modal trapezoidal (average acceleration, stationary contacts).
+    /// Modal trapezoidal (average acceleration, stationary contacts; every mode, exact).
     Modal,
+    /// Truncated modal trapezoidal with a residual-flexibility correction (average
+    /// acceleration; stationary or moving contacts; measured against the sparse one in
+    /// tests/truncated.rs).
+    Truncated,
     /// Convolution with the impulse response: the continuous track's (`track.model` = 2), which
     /// uses it whatever integrator is asked for.
     Convolution,
@@ -40,6 +47,7 @@ pub enum Integrator {
 pub enum TrackState {
     Physical(PhysicalState),
     Modal(ModalState),
+    Truncated(TruncatedState),
     Continuous(ContinuousState),
 }
 

@@ -8,13 +8,14 @@
 //! The physics ([`model::Simulation`] and the modules it uses) knows nothing of FMI; the FMI
 //! 2.0 Co-Simulation layer lives in [`fmi`] and translates.
 
+pub mod banded;
 pub mod contact;
 pub mod continuous;
 pub mod docs;
 pub mod error;
 pub mod flat;
-pub mod integrator;
 pub mod fmi;
+pub mod integrator;
 pub mod io;
 pub mod modal;
 pub mod model;
@@ -22,6 +23,7 @@ pub mod newmark;
 pub mod params;
 pub mod receptance;
 pub mod track;
+pub mod truncated;
 pub mod variables;
 pub mod wheel;
 

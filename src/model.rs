@@ -10,13 +10,14 @@ use crate::contact::{hertz_compression, solve_contacts};
 use crate::continuous::ContinuousTrack;
 use crate::error::{ModelError, ParameterError};
 use crate::flat::WheelFlat;
-pub use crate::integrator::{Integrator, TrackState};
 use crate::integrator::TrackIntegrator;
+pub use crate::integrator::{Integrator, TrackState};
 use crate::io::{Inputs, Outputs, WheelInputs};
 use crate::modal::ModalNewmark;
 use crate::newmark::{ContactWindow, Newmark, SparseNewmark};
 use crate::params::{Parameters, TrackModel, MAX_WHEELS};
 use crate::track::{PointVector, Track};
+use crate::truncated::{TruncatedModal, CUTOFF as TRUNCATION_CUTOFF};
 use crate::wheel::{SuspensionInput, Wheel, WheelPrediction, WheelState};
 
 /// Largest number of internal steps one call to [`Simulation::advance`] may take.
@@ -141,6 +142,13 @@ impl Simulation {
 
     /// A run in static equilibrium with chosen [`Options`].
     pub fn with_options(params: &Parameters, inputs: &Inputs, options: Options) -> Result<Self, ModelError> {
+        Self::with_truncation(params, inputs, options, TRUNCATION_CUTOFF)
+    }
+
+    /// A run with chosen [`Options`] whose truncated modal integrator (when one is used) keeps
+    /// the modes up to ω_c = `cutoff`/Δt (the default is [`crate::truncated::CUTOFF`]); for
+    /// measuring the truncation against the exact integrators.
+    pub fn with_truncation(params: &Parameters, inputs: &Inputs, options: Options, cutoff: f64) -> Result<Self, ModelError> {
         let Options { integrator, contact_bays } = options;
         params.validate()?;
         let count = params.wheel_count();
@@ -158,28 +166,45 @@ impl Simulation {
         let bays = contact_bays.clamp(1, track.support_count - 1 - first);
         let contact_range_end = track.support_position(first + bays);
         let track_support_first = track.support_position(first);
-        let use_modal = match integrator {
-            Integrator::Auto => scheme.is_average_acceleration() && !moving,
+        enum Choice {
+            Modal,
+            Truncated,
+            Sparse,
+        }
+        let average = scheme.is_average_acceleration();
+        let needs_average = |name: &str| -> Result<(), ModelError> {
+            if average {
+                return Ok(());
+            }
+            Err(ParameterError::Unsupported {
+                name: "solver.newmarkBeta",
+                value: params.solver.newmark_beta,
+                reason: format!("the {name} integrator needs average acceleration (gamma 1/2, beta 1/4)"),
+            }
+            .into())
+        };
+        let choice = match integrator {
+            Integrator::Auto if !average => Choice::Sparse,
+            Integrator::Auto if count == 1 && !moving => Choice::Modal,
+            Integrator::Auto => Choice::Truncated,
             Integrator::Modal if moving => {
                 return Err(ParameterError::Unsupported {
                     name: "contact.moving",
                     value: 1.0,
-                    reason: "the modal integrator is for stationary contacts; moving contacts use the sparse one".into(),
+                    reason: "the modal integrator is for stationary contacts; moving contacts use the truncated modal or the sparse one"
+                        .into(),
                 }
                 .into());
             }
             Integrator::Modal => {
-                if !scheme.is_average_acceleration() {
-                    return Err(ParameterError::Unsupported {
-                        name: "solver.newmarkBeta",
-                        value: params.solver.newmark_beta,
-                        reason: "the modal integrator needs average acceleration (gamma 1/2, beta 1/4)".into(),
-                    }
-                    .into());
-                }
-                true
+                needs_average("modal")?;
+                Choice::Modal
             }
-            Integrator::Sparse => false,
+            Integrator::Truncated => {
+                needs_average("truncated modal")?;
+                Choice::Truncated
+            }
+            Integrator::Sparse => Choice::Sparse,
             Integrator::Convolution if params.track.model == TrackModel::Discrete => {
                 return Err(ParameterError::Unsupported {
                     name: "track.model",
@@ -188,32 +213,55 @@ impl Simulation {
                 }
                 .into());
             }
-            Integrator::Convolution => false,
+            Integrator::Convolution => Choice::Sparse,
         };
+        // Moving contacts: the rail DOFs the contacts can touch before the window shifts, and
+        // the blocks nearest them (whose motion is reported).
+        let window = moving.then(|| {
+            let mut dofs = Vec::new();
+            let l = track.element_length;
+            let last_element = track.element_count() - 1;
+            for &o in &offsets {
+                // Two elements before the range too: the forces of the step before a shift land
+                // there, one bay behind where they were.
+                let from = ((track.support_position(first) - o) / l - 2.0).floor().max(0.0) as usize;
+                let to = (((contact_range_end - o) / l).floor() as usize + 1).min(last_element);
+                dofs.extend(2 * from..2 * (to + 1) + 2);
+            }
+            dofs.sort_unstable();
+            dofs.dedup();
+            ContactWindow { dofs, shift_dofs: 2 * track.elements_per_bay, first_block: track.block_dof(0) }
+        });
         let integrator: Box<dyn TrackIntegrator> = if params.track.model == TrackModel::Continuous {
             Box::new(ContinuousTrack::new(params)?)
-        } else if use_modal {
-            Box::new(ModalNewmark::new(&track, &contacts, &blocks)?)
         } else {
-            let mut sparse = SparseNewmark::new(&track, contacts, &blocks, scheme)?;
-            if moving {
-                let mut dofs = Vec::new();
-                let l = track.element_length;
-                let last_element = track.element_count() - 1;
-                for &o in &offsets {
-                    let from = ((track.support_position(first) - o) / l).floor().max(0.0) as usize;
-                    let to = (((contact_range_end - o) / l).floor() as usize + 1).min(last_element);
-                    dofs.extend(2 * from..2 * (to + 1) + 2);
+            match choice {
+                Choice::Modal => Box::new(ModalNewmark::new(&track, &contacts, &blocks)?),
+                Choice::Truncated => {
+                    let mut extra = Vec::new();
+                    if moving {
+                        for &o in &offsets {
+                            let (from, to) = (track_support_first - o, contact_range_end - o);
+                            let samples = 4 * bays + 1;
+                            for s in 0..=samples {
+                                let x = from + (to - from) * s as f64 / samples as f64;
+                                extra.push(track.block_dof(track.nearest_support(x)));
+                            }
+                        }
+                        extra.sort_unstable();
+                        extra.dedup();
+                    }
+                    let cutoff = cutoff / params.solver.time_step;
+                    Box::new(TruncatedModal::new(&track, &contacts, window.as_ref(), &blocks, &extra, cutoff)?)
                 }
-                dofs.sort_unstable();
-                dofs.dedup();
-                sparse.allow_moving_contacts(ContactWindow {
-                    dofs,
-                    shift_dofs: 2 * track.elements_per_bay,
-                    first_block: track.block_dof(0),
-                })?;
+                Choice::Sparse => {
+                    let mut sparse = SparseNewmark::new(&track, contacts, &blocks, scheme)?;
+                    if let Some(window) = window {
+                        sparse.allow_moving_contacts(window)?;
+                    }
+                    Box::new(sparse)
+                }
             }
-            Box::new(sparse)
         };
         let static_flexibility = integrator.static_flexibility();
         let wheels = (0..count)
@@ -516,10 +564,18 @@ impl Simulation {
                 let previous = distance - inputs.speed * h;
                 while self.origins[0] + distance - shifts as f64 * spacing >= bay_end {
                     let at: [PointVector; MAX_WHEELS] = std::array::from_fn(|i| {
-                        if i < n { self.track.point_vector(self.origins[i] + previous - shifts as f64 * spacing) } else { unit }
+                        if i < n {
+                            self.track.point_vector(self.origins[i] + previous - shifts as f64 * spacing)
+                        } else {
+                            unit
+                        }
                     });
                     let back: [PointVector; MAX_WHEELS] = std::array::from_fn(|i| {
-                        if i < n { self.track.point_vector(self.origins[i] + previous - (shifts + 1) as f64 * spacing) } else { unit }
+                        if i < n {
+                            self.track.point_vector(self.origins[i] + previous - (shifts + 1) as f64 * spacing)
+                        } else {
+                            unit
+                        }
                     });
                     self.integrator.shift_one_bay(&work.forces[..n], &at[..n], &back[..n]);
                     shifts += 1;
@@ -555,7 +611,10 @@ impl Simulation {
         // A run that overflowed is reported, not carried on silently (the track's state has
         // moved with it, so the caller cannot continue from here).
         for w in &wheels[..n] {
-            if !(w.contact_force.is_finite() && w.contact_deflection.is_finite() && w.wheel.displacement.is_finite() && w.wheel.velocity.is_finite())
+            if !(w.contact_force.is_finite()
+                && w.contact_deflection.is_finite()
+                && w.wheel.displacement.is_finite()
+                && w.wheel.velocity.is_finite())
             {
                 return Err(ModelError::NonFinite { time: self.time(), contact_force: w.contact_force });
             }

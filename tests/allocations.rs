@@ -45,8 +45,14 @@ fn steps_do_not_allocate() {
     let mut p = Parameters::default();
     assert_eq!(allocations_in_steps(&p, Integrator::Modal), 0, "modal");
     assert_eq!(allocations_in_steps(&p, Integrator::Sparse), 0, "sparse");
+    assert_eq!(allocations_in_steps(&p, Integrator::Truncated), 0, "truncated");
     p.contact.moving = true; // 0.3 s: the window shifts 8 times
     assert_eq!(allocations_in_steps(&p, Integrator::Sparse), 0, "moving");
+    assert_eq!(allocations_in_steps(&p, Integrator::Truncated), 0, "truncated moving");
+    let mut four = Parameters::with_wheels(4);
+    assert_eq!(allocations_in_steps(&four, Integrator::Truncated), 0, "four wheels");
+    four.contact.moving = true;
+    assert_eq!(allocations_in_steps(&four, Integrator::Truncated), 0, "four wheels moving");
     // The counter does see allocations (the check can fail).
     let before = ALLOCATIONS.load(Ordering::Relaxed);
     std::hint::black_box(vec![1u8; 16]);

@@ -85,7 +85,8 @@ fn a_600_m_run_keeps_the_same_state_size() {
     let mut sim = Simulation::new(&p, &inputs).unwrap();
     let size = |sim: &Simulation| match &sim.save_state().track {
         TrackState::Physical(s) => s.displacement.len() + s.velocity.len() + s.acceleration.len(),
-        _ => unreachable!("moving contact runs on the sparse integrator"),
+        TrackState::Truncated(s) => s.re.len() + s.im.len() + s.forces.len(),
+        _ => unreachable!("moving contacts run on the truncated modal or the sparse integrator"),
     };
     let start = size(&sim);
     sim.advance(1.0 / 30.0, &inputs).unwrap(); // 1 m

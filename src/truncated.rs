@@ -1,0 +1,1095 @@
+//! Average-acceleration Newmark of the track in a truncated complex modal basis with a
+//! residual-flexibility (static) correction, for N stationary or moving contacts.
+//!
+//! WHY-PARAGRAPH
+//!
+//! # The method
+//!
+//! 1. The undamped modes K φ = ω² M φ below ω_c = [`CUTOFF`]/Δt are found from Sturm counts
+//!    and inverse iteration on the banded K − σM ([`crate::banded::lowest_modes`]); no dense
+//!    eigenproblem of the whole track is solved.
+//! 2. The damped track reduced to them, η̈ + D η̇ + Ω² η = Φᵀf with D = ΦᵀCΦ, is diagonalised
+//!    (the 2m × 2m first-order matrix in energy coordinates). The system is symmetric, so its
+//!    complex modes ψ_k (physical shapes Φψ̃_k) are their own left eigenvectors:
+//!    u = Σ_k Re(w_k ψ_k y_k), ẏ_k = μ_k y_k + ψ_kᵀf / a_k with a_k = ψ̃_kᵀ(2μ_k I + D)ψ̃_k
+//!    (w_k = 2 for a conjugate pair kept once, 1 for a real mode). The trapezoidal rule, which
+//!    is Newmark's average acceleration, advances every mode on its own:
+//!    y_k ← λ_k y_k + β_k (p_k,n + p_k,n+1), p_k = ψ_kᵀ f, with
+//!    λ_k = (1 + hμ_k/2)/(1 − hμ_k/2) and β_k = (h/2)(w_k/a_k)/(1 − hμ_k/2).
+//! 3. The modes above ω_c are taken as static: the rail displacement adds R f with the
+//!    residual flexibility R = K⁻¹ − Σ_k Re(w_k ψ_k ψ_kᵀ/(−a_k μ_k)), which is K⁻¹ minus
+//!    the kept modes' static part. The static deflection is therefore exactly K⁻¹f.
+//! 4. A contact at x loads (and sees) the rail through the beam's shape functions φ(x) at the
+//!    four DOFs of its element, so ψ_kᵀφ(x) = Σ_a φ_a(x) ψ_k,a: the mode shapes are kept at
+//!    the DOFs the moving contacts can touch, and every step projects each contact onto the
+//!    modes with four multiply-adds per mode.
+//! 5. The window shift of moving contacts (see [`crate::newmark::SparseNewmark`]) is a fixed
+//!    linear map of the modal state, precomputed: the dynamic part of the state (the state
+//!    less the quasi-static field of the contact forces) is shifted by one bay in physical
+//!    space and projected back onto the kept modes (Φᵀ M P Φ), and the quasi-static field is
+//!    laid anew for the forces one bay behind.
+
+use faer::{c64, Mat};
+use serde::{Deserialize, Serialize};
+
+use crate::banded::{lowest_modes, Banded, Fold, Ordering};
+use crate::error::ModelError;
+use crate::integrator::{Integrator, TrackIntegrator, TrackState};
+use crate::newmark::{ContactWindow, StepCache};
+use crate::track::{PointVector, Track};
+
+/// Modes are kept up to ω_c = CUTOFF/Δt [rad/s], Δt the design step (`solver.timeStep`):
+/// ω_c·Δt = 6 is 9.5 kHz at Δt = 0.1 ms, where Newmark's phase error per step is 100° and the
+/// mode responds quasi-statically to a contact force that changes over milliseconds.
+pub const CUTOFF: f64 = 6.0;
+
+/// Modes are padded to a multiple of this, so that every loop runs in whole SIMD blocks.
+const LANES: usize = 8;
+
+/// The saved state: the kept modes' coordinates and the contact forces at the end of the last
+/// step (whose quasi-static residual field belongs to the rail displacement).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TruncatedState {
+    pub re: Vec<f64>,
+    pub im: Vec<f64>,
+    pub forces: Vec<f64>,
+}
+
+/// Per-step-size coefficients.
+#[derive(Debug, Clone)]
+struct Step {
+    lambda_re: Vec<f64>,
+    lambda_im: Vec<f64>,
+    beta_re: Vec<f64>,
+    beta_im: Vec<f64>,
+    /// One step's flexibility between the window DOFs, Σ_k Re(ψ_ka β_k ψ_kb) + R_ab (W × W)
+    /// [m/N].
+    coupling: Vec<f64>,
+}
+
+/// A DOF whose motion is reported: its modal rows and its residual flexibility against the
+/// window DOFs.
+#[derive(Debug, Clone)]
+struct Row {
+    /// ψ_k at the DOF: m_p real parts, then m_p imaginary ones.
+    displacement: Vec<f64>,
+    /// μ_k ψ_k at the DOF, the same way.
+    velocity: Vec<f64>,
+    /// R between the DOF and each window DOF [m/N].
+    residual: Vec<f64>,
+}
+
+/// The precomputed window shift.
+#[derive(Debug, Clone)]
+struct Shift {
+    /// (2m_p × 2m_p, row-major) on (Re y, Im y).
+    matrix: Vec<f64>,
+    scratch: Vec<f64>,
+    projection: Vec<f64>,
+}
+
+/// The truncated modal integrator (see the module docs).
+#[derive(Clone)]
+pub struct TruncatedModal {
+    arch: pulp::Arch,
+    /// Kept complex modes m_c and their padded count m_p.
+    modes: usize,
+    padded: usize,
+    /// Undamped modes the basis was built from.
+    undamped: usize,
+    mu: Vec<c64>,
+    /// w_k / a_k.
+    gain: Vec<c64>,
+    /// Window DOFs, ascending, and the column of each DOF (usize::MAX outside the window).
+    window: Vec<usize>,
+    column_of: Vec<usize>,
+    /// ψ_k at each window DOF: per DOF m_p real parts then m_p imaginary ones.
+    columns: Vec<f64>,
+    /// Residual flexibility between the window DOFs (W × W) [m/N].
+    residual: Vec<f64>,
+    /// K⁻¹ between the window DOFs (W × W) [m/N].
+    static_window: Vec<f64>,
+    /// Reported DOFs: the construction's observed ones first, then the extra ones.
+    rows: Vec<Row>,
+    row_of: Vec<usize>,
+    moving: bool,
+    shift: Option<Shift>,
+    contacts: Vec<PointVector>,
+    /// The projections π_ik = ψ_kᵀφ_i of the contacts (N × 2m_p) and of the contacts of the
+    /// previous step, where the last forces act.
+    projections: Vec<f64>,
+    previous_projections: Vec<f64>,
+    /// Whether `projections` is out of date with `contacts`.
+    stale: bool,
+    steps: StepCache<Step>,
+    current: usize,
+    y_re: Vec<f64>,
+    y_im: Vec<f64>,
+    z_re: Vec<f64>,
+    z_im: Vec<f64>,
+    p_re: Vec<f64>,
+    p_im: Vec<f64>,
+    /// Contact forces of the last step [N] and the rail displacement under each contact [m].
+    forces: Vec<f64>,
+    rail: Vec<f64>,
+    /// Whether `rail` needs recomputing (after a restored state).
+    rail_stale: bool,
+    free: Vec<f64>,
+    flexibility: Vec<f64>,
+    /// Whether `flexibility` holds the current contacts' step flexibility.
+    flexibility_valid: bool,
+    static_flexibility: Vec<f64>,
+}
+
+impl std::fmt::Debug for TruncatedModal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TruncatedModal")
+            .field("modes", &self.modes)
+            .field("undamped", &self.undamped)
+            .field("window", &self.window.len())
+            .field("moving", &self.moving)
+            .finish()
+    }
+}
+
+fn pad(m: usize) -> usize {
+    m.div_ceil(LANES) * LANES
+}
+
+impl TruncatedModal {
+    /// Builds the integrator of `track` with contacts `contacts`, keeping the modes up to
+    /// `cutoff` [rad/s]. With `window` the contacts may move inside it (and the track
+    /// shifts); `observed` are the DOFs [`TrackIntegrator::observed_motion`] reports and
+    /// `extra` further DOFs [`TrackIntegrator::dof_motion`] reports.
+    pub fn new(
+        track: &Track,
+        contacts: &[PointVector],
+        window: Option<&ContactWindow>,
+        observed: &[usize],
+        extra: &[usize],
+        cutoff: f64,
+    ) -> Result<Self, ModelError> {
+        let failure = || ModelError::Factorisation { time_step: 0.0 };
+        let n = track.dof_count();
+        let ordering = Ordering::along_rail(track);
+        let stiffness = Banded::combination(n, &ordering, &[(&track.stiffness, 1.0)]);
+        // The symmetric and the antisymmetric modes apart (see [`Fold`]): two half-size
+        // problems, and the damped one splits too, since C is mirror-symmetric as well.
+        let mut classes = Vec::new();
+        for sign in [1.0, -1.0] {
+            let fold = Fold::new(track, sign);
+            let k_f = fold.banded(&[(&track.stiffness, 1.0)]);
+            let m_f = fold.banded(&[(&track.mass, 1.0)]);
+            let (omega2, folded) = lowest_modes(&k_f, &m_f, cutoff * cutoff)?;
+            let mut phi = Mat::<f64>::zeros(n, omega2.len());
+            let mut column = vec![0.0; fold.len];
+            let mut physical = vec![0.0; n];
+            for j in 0..omega2.len() {
+                for i in 0..fold.len {
+                    column[i] = folded[(i, j)];
+                }
+                fold.unfold(&column, &mut physical);
+                for dof in 0..n {
+                    phi[(dof, j)] = physical[dof];
+                }
+            }
+            classes.push((omega2, phi));
+        }
+        // Global undamped basis Φ = [Φ_sym, Φ_anti] (n × m); D = ΦᵀCΦ is block diagonal.
+        let m = classes.iter().map(|c| c.0.len()).sum::<usize>();
+        let mut phi = Mat::<f64>::zeros(n, m);
+        let mut omega2 = Vec::with_capacity(m);
+        {
+            let mut j0 = 0;
+            for (w2, p) in &classes {
+                for j in 0..w2.len() {
+                    for dof in 0..n {
+                        phi[(dof, j0 + j)] = p[(dof, j)];
+                    }
+                }
+                omega2.extend_from_slice(w2);
+                j0 += w2.len();
+            }
+        }
+        let omega: Vec<f64> = omega2.iter().map(|w| w.max(0.0).sqrt()).collect();
+        let mut c_phi = Mat::<f64>::zeros(n, m);
+        for e in &track.damping {
+            for j in 0..m {
+                c_phi[(e.row, j)] += e.value * phi[(e.col, j)];
+            }
+        }
+        let mut d = phi.transpose() * &c_phi;
+        // Symmetrise, and drop the round-off coupling between the classes.
+        let m_sym = classes[0].0.len();
+        for i in 0..m {
+            for j in 0..i {
+                let same = (i < m_sym) == (j < m_sym);
+                let v = if same { 0.5 * (d[(i, j)] + d[(j, i)]) } else { 0.0 };
+                d[(i, j)] = v;
+                d[(j, i)] = v;
+            }
+        }
+        // Each class: the first-order matrix in energy coordinates (Ωη, η̇), diagonalised.
+        let mut mu = Vec::new();
+        let mut gain: Vec<c64> = Vec::new();
+        // ψ̃ of each kept mode, over the global undamped modes (zero outside its class).
+        let mut shapes: Vec<Vec<c64>> = Vec::new();
+        for (first, size) in [(0, m_sym), (m_sym, m - m_sym)] {
+            if size == 0 {
+                continue;
+            }
+            let mut s = Mat::<f64>::zeros(2 * size, 2 * size);
+            for i in 0..size {
+                s[(i, size + i)] = omega[first + i];
+                s[(size + i, i)] = -omega[first + i];
+                for j in 0..size {
+                    s[(size + i, size + j)] = -d[(first + i, first + j)];
+                }
+            }
+            let eigen = s.eigen().map_err(|_| failure())?;
+            let values = eigen.S().column_vector();
+            let u = eigen.U();
+            // D ψ̃ for all the class's eigenvectors at once (top half / Ω).
+            let block = d.as_ref().submatrix(first, first, size, size);
+            let top_re = Mat::<f64>::from_fn(size, 2 * size, |j, k| u[(j, k)].re / omega[first + j]);
+            let top_im = Mat::<f64>::from_fn(size, 2 * size, |j, k| u[(j, k)].im / omega[first + j]);
+            let d_re = block * &top_re;
+            let d_im = block * &top_im;
+            for k in 0..2 * size {
+                let value = values[k];
+                let tol = 1e-12 * value.norm();
+                // Keep one of each conjugate pair (weight 2) and the real modes (weight 1).
+                let weight = if value.im > tol {
+                    2.0
+                } else if value.im < -tol {
+                    continue;
+                } else {
+                    1.0
+                };
+                // a = ψ̃ᵀ(2μ I + D)ψ̃ (no conjugation).
+                let mut a = c64::new(0.0, 0.0);
+                for j in 0..size {
+                    let psi = c64::new(top_re[(j, k)], top_im[(j, k)]);
+                    a += psi * (psi * value * 2.0 + c64::new(d_re[(j, k)], d_im[(j, k)]));
+                }
+                if !(a.norm() > 0.0 && a.norm().is_finite()) {
+                    return Err(failure());
+                }
+                let mut shape = vec![c64::new(0.0, 0.0); m];
+                for j in 0..size {
+                    shape[first + j] = c64::new(top_re[(j, k)], top_im[(j, k)]);
+                }
+                mu.push(value);
+                gain.push(c64::new(weight, 0.0) / a);
+                shapes.push(shape);
+            }
+        }
+        let modes = mu.len();
+        let padded = pad(modes);
+        // Physical mode shapes Ψ = Φ Ψ̃ (n × m_c), real and imaginary parts.
+        let shapes_re = Mat::<f64>::from_fn(m, modes, |j, k| shapes[k][j].re);
+        let shapes_im = Mat::<f64>::from_fn(m, modes, |j, k| shapes[k][j].im);
+        let psi_re = &phi * &shapes_re;
+        let psi_im = &phi * &shapes_im;
+        let k_factor = stiffness.factorise();
+        if k_factor.negative_pivots() > 0 {
+            return Err(failure());
+        }
+        let shape_at = |dof: usize| -> Vec<c64> { (0..modes).map(|k| c64::new(psi_re[(dof, k)], psi_im[(dof, k)])).collect() };
+        let split = |values: &[c64]| -> Vec<f64> {
+            let mut out = vec![0.0; 2 * padded];
+            for (k, v) in values.iter().enumerate() {
+                out[k] = v.re;
+                out[padded + k] = v.im;
+            }
+            out
+        };
+        // Window DOFs: the moving window, or the stationary contacts' own.
+        let window_dofs: Vec<usize> = match window {
+            Some(w) => w.dofs.clone(),
+            None => {
+                let mut dofs: Vec<usize> = contacts.iter().flat_map(|c| c.entries.iter().map(|&(d, _)| d)).collect();
+                dofs.sort_unstable();
+                dofs.dedup();
+                dofs
+            }
+        };
+        let width = window_dofs.len();
+        let mut column_of = vec![usize::MAX; n];
+        for (c, &d) in window_dofs.iter().enumerate() {
+            column_of[d] = c;
+        }
+        let window_shapes: Vec<Vec<c64>> = window_dofs.iter().map(|&d| shape_at(d)).collect();
+        let columns: Vec<f64> = window_shapes.iter().flat_map(|s| split(s)).collect();
+        // Static: g_k = −(w_k/a_k)/μ_k, modal static flexibility Σ Re(ψ_a g ψ_b).
+        let static_gain: Vec<c64> = mu.iter().zip(&gain).map(|(m, g)| -g / m).collect();
+        let modal_static = |a: &[c64], b: &[c64]| -> f64 { (0..modes).map(|k| (a[k] * b[k] * static_gain[k]).re).sum() };
+        // K⁻¹ columns at the window and reported DOFs.
+        let inverse_column = |dof: usize| -> Vec<f64> {
+            let mut x = vec![0.0; n];
+            x[ordering.position[dof]] = 1.0;
+            k_factor.solve(&mut x);
+            (0..n).map(|d| x[ordering.position[d]]).collect()
+        };
+        let mut static_window = vec![0.0; width * width];
+        let mut residual = vec![0.0; width * width];
+        for (a, &da) in window_dofs.iter().enumerate() {
+            let column = inverse_column(da);
+            for (b, &db) in window_dofs.iter().enumerate() {
+                static_window[a * width + b] = column[db];
+                residual[a * width + b] = column[db] - modal_static(&window_shapes[a], &window_shapes[b]);
+            }
+        }
+        // Reported rows.
+        let mut row_of = vec![usize::MAX; n];
+        let mut rows = Vec::new();
+        for &dof in observed.iter().chain(extra) {
+            let shape = shape_at(dof);
+            let velocity: Vec<c64> = shape.iter().zip(&mu).map(|(s, m)| s * m).collect();
+            let column = inverse_column(dof);
+            let residual = window_dofs.iter().zip(&window_shapes).map(|(&db, sb)| column[db] - modal_static(&shape, sb)).collect();
+            if row_of[dof] == usize::MAX {
+                row_of[dof] = rows.len();
+            }
+            rows.push(Row { displacement: split(&shape), velocity: split(&velocity), residual });
+        }
+        let shift = match window {
+            Some(w) => Some(shift_map(track, w, &phi, &d, &omega, &mu, &gain, &shapes, padded)?),
+            None => None,
+        };
+        let count = contacts.len();
+        let mut this = Self {
+            arch: pulp::Arch::new(),
+            modes,
+            padded,
+            undamped: m,
+            mu,
+            gain,
+            window: window_dofs,
+            column_of,
+            columns,
+            residual,
+            static_window,
+            rows,
+            row_of,
+            moving: window.is_some(),
+            shift,
+            contacts: contacts.to_vec(),
+            projections: vec![0.0; count * 2 * padded],
+            previous_projections: vec![0.0; count * 2 * padded],
+            stale: true,
+            steps: StepCache::default(),
+            current: usize::MAX,
+            y_re: vec![0.0; padded],
+            y_im: vec![0.0; padded],
+            z_re: vec![0.0; padded],
+            z_im: vec![0.0; padded],
+            p_re: vec![0.0; padded],
+            p_im: vec![0.0; padded],
+            forces: vec![0.0; count],
+            rail: vec![0.0; count],
+            rail_stale: false,
+            free: vec![0.0; count],
+            flexibility: vec![0.0; count * count],
+            flexibility_valid: false,
+            static_flexibility: Vec::new(),
+        };
+        this.refresh_projections();
+        this.previous_projections.copy_from_slice(&this.projections);
+        this.static_flexibility = this.window_form(&this.static_window);
+        Ok(this)
+    }
+
+    /// Number of complex modes advanced per step.
+    pub fn mode_count(&self) -> usize {
+        self.modes
+    }
+
+    /// Number of undamped modes below the cutoff the basis was built from.
+    pub fn undamped_modes(&self) -> usize {
+        self.undamped
+    }
+
+    /// The DOFs the contacts may touch.
+    pub fn window(&self) -> &[usize] {
+        &self.window
+    }
+
+    /// N × N form φ_iᵀ A φ_j of a W × W window matrix A at the current contacts.
+    fn window_form(&self, matrix: &[f64]) -> Vec<f64> {
+        let count = self.contacts.len();
+        let mut out = vec![0.0; count * count];
+        self.window_form_into(matrix, &mut out);
+        out
+    }
+
+    fn window_form_into(&self, matrix: &[f64], out: &mut [f64]) {
+        let count = self.contacts.len();
+        let width = self.window.len();
+        // (The window matrices are symmetric.)
+        for (i, ci) in self.contacts.iter().enumerate() {
+            for (j, cj) in self.contacts.iter().enumerate().skip(i) {
+                let mut g = 0.0;
+                for &(a, wa) in &ci.entries {
+                    let row = &matrix[self.column_of[a] * width..][..width];
+                    for &(b, wb) in &cj.entries {
+                        g += wa * wb * row[self.column_of[b]];
+                    }
+                }
+                out[i * count + j] = g;
+                out[j * count + i] = g;
+            }
+        }
+    }
+
+    /// π_i = Σ_a φ_ia ψ_a for the current contacts.
+    fn refresh_projections(&mut self) {
+        let mut out = std::mem::take(&mut self.projections);
+        self.project_into(&self.contacts, &mut out);
+        self.projections = out;
+        self.stale = false;
+    }
+
+    /// The projections of `contacts`, one after another (2m_p values each).
+    fn project_into(&self, contacts: &[PointVector], out: &mut [f64]) {
+        self.arch.dispatch(Simd(Project { columns: &self.columns, column_of: &self.column_of, contacts, out }));
+    }
+
+    /// The residual displacement at row r from the current forces at the current contacts.
+    fn row_residual(&self, row: &Row) -> f64 {
+        let mut sum = 0.0;
+        for (force, contact) in self.forces.iter().zip(&self.contacts) {
+            for &(a, w) in &contact.entries {
+                sum += force * w * row.residual[self.column_of[a]];
+            }
+        }
+        sum
+    }
+
+    fn row_motion(&self, row: &Row) -> (f64, f64) {
+        let mp = self.padded;
+        let (y_re, y_im) = (&self.y_re[..], &self.y_im[..]);
+        let (displacement, velocity) = self.arch.dispatch(Simd(RowMotion { row, y: (y_re, y_im), mp }));
+        (displacement + self.row_residual(row), velocity)
+    }
+
+    /// Rail displacement under contact i from the state (used after a restored state).
+    fn rail_from_state(&self, i: usize) -> f64 {
+        let mp = self.padded;
+        let mut projection = vec![0.0; 2 * mp];
+        self.project_into(std::slice::from_ref(&self.contacts[i]), &mut projection);
+        let modal = real_dot(&projection[..mp], &projection[mp..], &self.y_re, &self.y_im);
+        let width = self.window.len();
+        let mut residual = 0.0;
+        for &(a, wa) in &self.contacts[i].entries {
+            for (force, contact) in self.forces.iter().zip(&self.contacts) {
+                for &(b, wb) in &contact.entries {
+                    residual += wa * wb * force * self.residual[self.column_of[a] * width + self.column_of[b]];
+                }
+            }
+        }
+        modal + residual
+    }
+
+    fn build_step(&self, h: f64) -> Step {
+        let mp = self.padded;
+        let mut step = Step {
+            lambda_re: vec![0.0; mp],
+            lambda_im: vec![0.0; mp],
+            beta_re: vec![0.0; mp],
+            beta_im: vec![0.0; mp],
+            coupling: self.residual.clone(),
+        };
+        let one = c64::new(1.0, 0.0);
+        for k in 0..self.modes {
+            let half = self.mu[k] * (0.5 * h);
+            let denominator = one - half;
+            let lambda = (one + half) / denominator;
+            let beta = self.gain[k] * (0.5 * h) / denominator;
+            step.lambda_re[k] = lambda.re;
+            step.lambda_im[k] = lambda.im;
+            step.beta_re[k] = beta.re;
+            step.beta_im[k] = beta.im;
+        }
+        let width = self.window.len();
+        for a in 0..width {
+            let ca = &self.columns[a * 2 * mp..(a + 1) * 2 * mp];
+            for b in a..width {
+                let cb = &self.columns[b * 2 * mp..(b + 1) * 2 * mp];
+                let mut g = 0.0;
+                for k in 0..self.modes {
+                    // Re(ψ_a β ψ_b).
+                    let (pr, pi) = (ca[k] * cb[k] - ca[mp + k] * cb[mp + k], ca[k] * cb[mp + k] + ca[mp + k] * cb[k]);
+                    g += pr * step.beta_re[k] - pi * step.beta_im[k];
+                }
+                step.coupling[a * width + b] += g;
+                if b != a {
+                    step.coupling[b * width + a] += g;
+                }
+            }
+        }
+        step
+    }
+}
+
+/// Σ_k Re((a_re + i a_im)(y_re + i y_im)) in LANES interleaved partial sums.
+#[inline(always)]
+fn real_dot(a_re: &[f64], a_im: &[f64], y_re: &[f64], y_im: &[f64]) -> f64 {
+    let mut sums = [0.0f64; LANES];
+    for (((ar, ai), yr), yi) in
+        a_re.chunks_exact(LANES).zip(a_im.chunks_exact(LANES)).zip(y_re.chunks_exact(LANES)).zip(y_im.chunks_exact(LANES))
+    {
+        for l in 0..LANES {
+            sums[l] += ar[l] * yr[l] - ai[l] * yi[l];
+        }
+    }
+    sums.iter().sum()
+}
+
+/// p = Σ_i F_i π_i.
+#[inline(always)]
+fn accumulate(p_re: &mut [f64], p_im: &mut [f64], forces: &[f64], projections: &[f64], mp: usize) {
+    p_re.iter_mut().for_each(|p| *p = 0.0);
+    p_im.iter_mut().for_each(|p| *p = 0.0);
+    for (i, &f) in forces.iter().enumerate() {
+        if f == 0.0 {
+            continue;
+        }
+        let (pr, pi) = projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp);
+        for k in 0..mp {
+            p_re[k] += f * pr[k];
+            p_im[k] += f * pi[k];
+        }
+    }
+}
+
+/// A kernel compiled for the best SIMD instruction set of the CPU (AVX2 and FMA on x86-64,
+/// chosen at run time): its body is inlined into [`pulp`]'s dispatched function. The loops
+/// run over whole SIMD vectors only, since the modes are padded to [`LANES`].
+trait Kernel {
+    type Output;
+    fn run<S: pulp::Simd>(self, simd: S) -> Self::Output;
+}
+
+struct Simd<K>(K);
+
+impl<K: Kernel> pulp::WithSimd for Simd<K> {
+    type Output = K::Output;
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, simd: S) -> K::Output {
+        self.0.run(simd)
+    }
+}
+
+type Pair<'a> = (&'a [f64], &'a [f64]);
+type PairMut<'a> = (&'a mut [f64], &'a mut [f64]);
+
+/// The SIMD vectors of a slice (its length a multiple of [`LANES`]).
+#[inline(always)]
+fn vectors<S: pulp::Simd>(x: &[f64]) -> &[S::f64s] {
+    S::as_simd_f64s(x).0
+}
+
+#[inline(always)]
+fn vectors_mut<S: pulp::Simd>(x: &mut [f64]) -> &mut [S::f64s] {
+    S::as_mut_simd_f64s(x).0
+}
+
+/// p = Σ_i F_i π_i (π_i: real parts then imaginary parts, 2m_p values each).
+#[inline(always)]
+fn accumulate_simd<S: pulp::Simd>(simd: S, p: PairMut<'_>, forces: &[f64], projections: &[f64]) {
+    let mp = p.0.len();
+    let (pr, pi) = (vectors_mut::<S>(p.0), vectors_mut::<S>(p.1));
+    for (i, &force) in forces.iter().enumerate() {
+        let (qr, qi) = projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp);
+        let (qr, qi) = (vectors::<S>(qr), vectors::<S>(qi));
+        let f = simd.splat_f64s(force);
+        if i == 0 {
+            for k in 0..pr.len() {
+                pr[k] = simd.mul_f64s(f, qr[k]);
+                pi[k] = simd.mul_f64s(f, qi[k]);
+            }
+        } else {
+            for k in 0..pr.len() {
+                pr[k] = simd.mul_add_e_f64s(f, qr[k], pr[k]);
+                pi[k] = simd.mul_add_e_f64s(f, qi[k], pi[k]);
+            }
+        }
+    }
+    if forces.is_empty() {
+        let zero = simd.splat_f64s(0.0);
+        pr.iter_mut().chain(pi.iter_mut()).for_each(|v| *v = zero);
+    }
+}
+
+/// Σ_k Re(a_k y_k) with four partial sums.
+#[inline(always)]
+fn real_dot_simd<S: pulp::Simd>(simd: S, a: Pair<'_>, y: Pair<'_>) -> f64 {
+    let (ar, ai, yr, yi) = (vectors::<S>(a.0), vectors::<S>(a.1), vectors::<S>(y.0), vectors::<S>(y.1));
+    let zero = simd.splat_f64s(0.0);
+    let (mut s0, mut s1, mut t0, mut t1) = (zero, zero, zero, zero);
+    let pairs = ar.len() / 2;
+    for k in 0..pairs {
+        let (j0, j1) = (2 * k, 2 * k + 1);
+        s0 = simd.mul_add_e_f64s(ar[j0], yr[j0], s0);
+        s1 = simd.mul_add_e_f64s(ar[j1], yr[j1], s1);
+        t0 = simd.mul_add_e_f64s(ai[j0], yi[j0], t0);
+        t1 = simd.mul_add_e_f64s(ai[j1], yi[j1], t1);
+    }
+    if ar.len() % 2 == 1 {
+        let j = ar.len() - 1;
+        s0 = simd.mul_add_e_f64s(ar[j], yr[j], s0);
+        t0 = simd.mul_add_e_f64s(ai[j], yi[j], t0);
+    }
+    simd.reduce_sum_f64s(simd.sub_f64s(simd.add_f64s(s0, s1), simd.add_f64s(t0, t1)))
+}
+
+/// out = Σ_a φ_a ψ_a over the contact's four DOFs (2m_p values: real parts, imaginary parts).
+/// Every projection goes through this one function, so that a restored state continues with
+/// the same round-off as the run it was saved from.
+#[inline(always)]
+fn project_simd<S: pulp::Simd>(simd: S, columns: &[f64], column_of: &[usize], contact: &PointVector, out: &mut [f64]) {
+    let size = out.len();
+    let column = |d: usize| vectors::<S>(&columns[column_of[d] * size..(column_of[d] + 1) * size]);
+    let [(d0, w0), (d1, w1), (d2, w2), (d3, w3)] = contact.entries;
+    let (c0, c1, c2, c3) = (column(d0), column(d1), column(d2), column(d3));
+    let (w0, w1, w2, w3) = (simd.splat_f64s(w0), simd.splat_f64s(w1), simd.splat_f64s(w2), simd.splat_f64s(w3));
+    let out = vectors_mut::<S>(out);
+    for k in 0..out.len() {
+        let v = simd.mul_add_e_f64s(w0, c0[k], simd.mul_f64s(w1, c1[k]));
+        out[k] = simd.mul_add_e_f64s(w2, c2[k], simd.mul_add_e_f64s(w3, c3[k], v));
+    }
+}
+
+/// The projections of several contacts.
+struct Project<'a> {
+    columns: &'a [f64],
+    column_of: &'a [usize],
+    contacts: &'a [PointVector],
+    out: &'a mut [f64],
+}
+
+impl Kernel for Project<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<S: pulp::Simd>(self, simd: S) {
+        let size = self.out.len() / self.contacts.len().max(1);
+        for (contact, out) in self.contacts.iter().zip(self.out.chunks_exact_mut(size.max(1))) {
+            project_simd(simd, self.columns, self.column_of, contact, out);
+        }
+    }
+}
+
+/// p = Σ_i F_i π_i(previous), z = λy + βp, then (moving contacts) the new projections π_i and
+/// w_free,i = Σ_k Re(π_ik z_k).
+struct Predict<'a> {
+    lambda: Pair<'a>,
+    beta: Pair<'a>,
+    y: Pair<'a>,
+    z: PairMut<'a>,
+    p: PairMut<'a>,
+    previous: &'a [f64],
+    previous_projections: &'a [f64],
+    projections: &'a mut [f64],
+    columns: &'a [f64],
+    column_of: &'a [usize],
+    contacts: &'a [PointVector],
+    fresh: bool,
+    free: &'a mut [f64],
+}
+
+impl Kernel for Predict<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<S: pulp::Simd>(self, simd: S) {
+        let mp = self.y.0.len();
+        let (pr, pi) = self.p;
+        accumulate_simd(simd, (&mut *pr, &mut *pi), self.previous, self.previous_projections);
+        {
+            let (lr, li, br, bi) =
+                (vectors::<S>(self.lambda.0), vectors::<S>(self.lambda.1), vectors::<S>(self.beta.0), vectors::<S>(self.beta.1));
+            let (yr, yi, pr, pi) = (vectors::<S>(self.y.0), vectors::<S>(self.y.1), vectors::<S>(pr), vectors::<S>(pi));
+            let (zr, zi) = (vectors_mut::<S>(&mut *self.z.0), vectors_mut::<S>(&mut *self.z.1));
+            for k in 0..zr.len() {
+                // z = λy + βp (complex).
+                let re = simd.mul_add_e_f64s(lr[k], yr[k], simd.mul_f64s(br[k], pr[k]));
+                let re_minus = simd.mul_add_e_f64s(li[k], yi[k], simd.mul_f64s(bi[k], pi[k]));
+                zr[k] = simd.sub_f64s(re, re_minus);
+                let im = simd.mul_add_e_f64s(lr[k], yi[k], simd.mul_f64s(li[k], yr[k]));
+                zi[k] = simd.mul_add_e_f64s(br[k], pi[k], simd.mul_add_e_f64s(bi[k], pr[k], im));
+            }
+        }
+        let z: Pair<'_> = (&*self.z.0, &*self.z.1);
+        for (i, contact) in self.contacts.iter().enumerate() {
+            let out = &mut self.projections[i * 2 * mp..(i + 1) * 2 * mp];
+            if self.fresh {
+                project_simd(simd, self.columns, self.column_of, contact, out);
+            }
+            let (qr, qi) = self.projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp);
+            self.free[i] = real_dot_simd(simd, (qr, qi), z);
+        }
+    }
+}
+
+/// p = Σ_i F_i π_i, y = z + βp.
+struct Correct<'a> {
+    beta: Pair<'a>,
+    z: Pair<'a>,
+    y: PairMut<'a>,
+    p: PairMut<'a>,
+    forces: &'a [f64],
+    projections: &'a [f64],
+}
+
+impl Kernel for Correct<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<S: pulp::Simd>(self, simd: S) {
+        let (pr, pi) = self.p;
+        accumulate_simd(simd, (&mut *pr, &mut *pi), self.forces, self.projections);
+        let (br, bi, zr, zi) = (vectors::<S>(self.beta.0), vectors::<S>(self.beta.1), vectors::<S>(self.z.0), vectors::<S>(self.z.1));
+        let (pr, pi) = (vectors::<S>(pr), vectors::<S>(pi));
+        let (yr, yi) = (vectors_mut::<S>(self.y.0), vectors_mut::<S>(self.y.1));
+        for k in 0..yr.len() {
+            yr[k] = simd.mul_add_e_f64s(br[k], pr[k], simd.sub_f64s(zr[k], simd.mul_f64s(bi[k], pi[k])));
+            yi[k] = simd.mul_add_e_f64s(br[k], pi[k], simd.mul_add_e_f64s(bi[k], pr[k], zi[k]));
+        }
+    }
+}
+
+/// The modal parts of a reported DOF's displacement and velocity.
+struct RowMotion<'a> {
+    row: &'a Row,
+    y: Pair<'a>,
+    mp: usize,
+}
+
+impl Kernel for RowMotion<'_> {
+    type Output = (f64, f64);
+    #[inline(always)]
+    fn run<S: pulp::Simd>(self, simd: S) -> (f64, f64) {
+        let mp = self.mp;
+        let (d, v) = (&self.row.displacement, &self.row.velocity);
+        let (dr, di, vr, vi) = (vectors::<S>(&d[..mp]), vectors::<S>(&d[mp..]), vectors::<S>(&v[..mp]), vectors::<S>(&v[mp..]));
+        let (yr, yi) = (vectors::<S>(self.y.0), vectors::<S>(self.y.1));
+        let zero = simd.splat_f64s(0.0);
+        let (mut d0, mut d1, mut v0, mut v1) = (zero, zero, zero, zero);
+        for k in 0..dr.len() {
+            d0 = simd.mul_add_e_f64s(dr[k], yr[k], d0);
+            d1 = simd.mul_add_e_f64s(di[k], yi[k], d1);
+            v0 = simd.mul_add_e_f64s(vr[k], yr[k], v0);
+            v1 = simd.mul_add_e_f64s(vi[k], yi[k], v1);
+        }
+        (simd.reduce_sum_f64s(simd.sub_f64s(d0, d1)), simd.reduce_sum_f64s(simd.sub_f64s(v0, v1)))
+    }
+}
+
+/// (Re y, Im y) ← matrix · x.
+struct MatVec<'a> {
+    matrix: &'a [f64],
+    x: &'a [f64],
+    y: PairMut<'a>,
+    size: usize,
+    mp: usize,
+}
+
+impl Kernel for MatVec<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run<S: pulp::Simd>(self, simd: S) {
+        let (size, mp) = (self.size, self.mp);
+        let (y_re, y_im) = self.y;
+        let x = vectors::<S>(self.x);
+        for i in 0..size {
+            let row = vectors::<S>(&self.matrix[i * size..(i + 1) * size]);
+            let (mut s0, mut s1) = (simd.splat_f64s(0.0), simd.splat_f64s(0.0));
+            for k in 0..row.len() / 2 {
+                s0 = simd.mul_add_e_f64s(row[2 * k], x[2 * k], s0);
+                s1 = simd.mul_add_e_f64s(row[2 * k + 1], x[2 * k + 1], s1);
+            }
+            if row.len() % 2 == 1 {
+                s0 = simd.mul_add_e_f64s(row[row.len() - 1], x[row.len() - 1], s0);
+            }
+            let v = simd.reduce_sum_f64s(simd.add_f64s(s0, s1));
+            if i < mp {
+                y_re[i] = v;
+            } else {
+                y_im[i - mp] = v;
+            }
+        }
+    }
+}
+
+/// The window shift as a map of (Re y, Im y) (see the module docs).
+#[allow(clippy::too_many_arguments)]
+fn shift_map(
+    track: &Track,
+    window: &ContactWindow,
+    phi: &Mat<f64>,
+    d: &Mat<f64>,
+    omega: &[f64],
+    mu: &[c64],
+    gain: &[c64],
+    shapes: &[Vec<c64>],
+    padded: usize,
+) -> Result<Shift, ModelError> {
+    let (n, m) = (phi.nrows(), phi.ncols());
+    let _ = omega;
+    let modes = mu.len();
+    let (blocks, sd) = (window.first_block, window.shift_dofs);
+    // P Φ: what was under DOF d + shift is now under d; entering DOFs start at zero.
+    let mut shifted = Mat::<f64>::zeros(n, m);
+    for j in 0..m {
+        for dof in 0..blocks - sd {
+            shifted[(dof, j)] = phi[(dof + sd, j)];
+        }
+        for dof in blocks..n - 1 {
+            shifted[(dof, j)] = phi[(dof + 1, j)];
+        }
+    }
+    let mut m_shifted = Mat::<f64>::zeros(n, m);
+    for e in &track.mass {
+        for j in 0..m {
+            m_shifted[(e.row, j)] += e.value * shifted[(e.col, j)];
+        }
+    }
+    let t = phi.transpose() * &m_shifted;
+    // E: (η; η̇) from r = (Re y, Im y): η = Σ Re(ψ̃ y), η̇ = Σ Re(μψ̃ y).
+    let mut e = Mat::<f64>::zeros(2 * m, 2 * padded);
+    for k in 0..modes {
+        for j in 0..m {
+            let s = shapes[k][j];
+            let v = s * mu[k];
+            e[(j, k)] = s.re;
+            e[(j, padded + k)] = -s.im;
+            e[(m + j, k)] = v.re;
+            e[(m + j, padded + k)] = -v.im;
+        }
+    }
+    // F: y_k = (w/a) ψ̃ᵀ((D + μI)η + η̇), split into real and imaginary rows.
+    let shapes_re = Mat::<f64>::from_fn(m, modes, |j, k| shapes[k][j].re);
+    let shapes_im = Mat::<f64>::from_fn(m, modes, |j, k| shapes[k][j].im);
+    let (d_re, d_im) = (d * &shapes_re, d * &shapes_im);
+    let mut f = Mat::<f64>::zeros(2 * padded, 2 * m);
+    for k in 0..modes {
+        for j in 0..m {
+            let dpsi = c64::new(d_re[(j, k)], d_im[(j, k)]);
+            let on_eta = (dpsi + shapes[k][j] * mu[k]) * gain[k];
+            let on_rate = shapes[k][j] * gain[k];
+            f[(k, j)] = on_eta.re;
+            f[(padded + k, j)] = on_eta.im;
+            f[(k, m + j)] = on_rate.re;
+            f[(padded + k, m + j)] = on_rate.im;
+        }
+    }
+    // blkdiag(T, T) · E.
+    let mut te = Mat::<f64>::zeros(2 * m, 2 * padded);
+    let top = &t * e.as_ref().subrows(0, m);
+    let bottom = &t * e.as_ref().subrows(m, m);
+    for i in 0..m {
+        for j in 0..2 * padded {
+            te[(i, j)] = top[(i, j)];
+            te[(m + i, j)] = bottom[(i, j)];
+        }
+    }
+    let map = &f * &te;
+    let size = 2 * padded;
+    let matrix: Vec<f64> = (0..size * size).map(|ij| map[(ij / size, ij % size)]).collect();
+    if matrix.iter().any(|v| !v.is_finite()) {
+        return Err(ModelError::Factorisation { time_step: 0.0 });
+    }
+    Ok(Shift { matrix, scratch: vec![0.0; size], projection: vec![0.0; size] })
+}
+
+impl TrackIntegrator for TruncatedModal {
+    fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
+        let mut steps = std::mem::take(&mut self.steps);
+        let index = steps.get_or_build(h, || Ok(self.build_step(h)));
+        self.steps = steps;
+        let index = index?;
+        if index != self.current {
+            self.flexibility_valid = false;
+        }
+        self.current = index;
+        Ok(())
+    }
+
+    fn predict(&mut self, previous: &[f64], free: &mut [f64], flexibility: &mut [f64]) {
+        let mp = self.padded;
+        let count = self.contacts.len();
+        let fresh = self.stale;
+        let step = self.steps.get(self.current);
+        let arch = self.arch;
+        // (Stationary contacts: both projections are the same, and never stale.)
+        let Self { y_re, y_im, z_re, z_im, p_re, p_im, previous_projections, projections, columns, column_of, contacts, .. } = self;
+        arch.dispatch(Simd(Predict {
+            lambda: (&step.lambda_re[..mp], &step.lambda_im[..mp]),
+            beta: (&step.beta_re[..mp], &step.beta_im[..mp]),
+            y: (&y_re[..mp], &y_im[..mp]),
+            z: (&mut z_re[..mp], &mut z_im[..mp]),
+            p: (&mut p_re[..mp], &mut p_im[..mp]),
+            previous,
+            previous_projections,
+            projections,
+            columns,
+            column_of,
+            contacts,
+            fresh,
+            free,
+        }));
+        self.stale = false;
+        if !self.flexibility_valid || self.moving {
+            let mut g = std::mem::take(&mut self.flexibility);
+            self.window_form_into(&self.steps.get(self.current).coupling, &mut g);
+            self.flexibility = g;
+            self.flexibility_valid = !self.moving;
+        }
+        flexibility[..count * count].copy_from_slice(&self.flexibility);
+        self.free[..count].copy_from_slice(&free[..count]);
+    }
+
+    fn correct(&mut self, forces: &[f64]) {
+        let mp = self.padded;
+        let count = self.contacts.len();
+        let step = self.steps.get(self.current);
+        let arch = self.arch;
+        let Self { y_re, y_im, z_re, z_im, p_re, p_im, projections, .. } = self;
+        arch.dispatch(Simd(Correct {
+            beta: (&step.beta_re[..mp], &step.beta_im[..mp]),
+            z: (&z_re[..mp], &z_im[..mp]),
+            y: (&mut y_re[..mp], &mut y_im[..mp]),
+            p: (&mut p_re[..mp], &mut p_im[..mp]),
+            forces,
+            projections,
+        }));
+        self.forces.copy_from_slice(forces);
+        for i in 0..count {
+            let coupled: f64 = (0..count).map(|j| self.flexibility[i * count + j] * forces[j]).sum();
+            self.rail[i] = self.free[i] + coupled;
+        }
+        self.rail_stale = false;
+    }
+
+    /// Static equilibrium: y_k = −(w_k/a_k) p_k/μ_k, and the residual field of the loads.
+    fn set_static(&mut self, loads: &[f64]) {
+        if self.stale {
+            self.refresh_projections();
+        }
+        let mp = self.padded;
+        accumulate(&mut self.p_re, &mut self.p_im, loads, &self.projections, mp);
+        for k in 0..mp {
+            let y = if k < self.modes {
+                c64::new(0.0, 0.0) - self.gain[k] / self.mu[k] * c64::new(self.p_re[k], self.p_im[k])
+            } else {
+                c64::new(0.0, 0.0)
+            };
+            self.y_re[k] = y.re;
+            self.y_im[k] = y.im;
+        }
+        self.previous_projections.copy_from_slice(&self.projections);
+        self.forces.copy_from_slice(loads);
+        let f0 = self.window_form(&self.static_window);
+        let count = loads.len();
+        for i in 0..count {
+            self.rail[i] = (0..count).map(|j| f0[i * count + j] * loads[j]).sum();
+        }
+        self.rail_stale = false;
+    }
+
+    fn static_flexibility(&self) -> Vec<f64> {
+        self.static_flexibility.clone()
+    }
+
+    fn rail_displacement(&self, contact: usize) -> f64 {
+        if self.rail_stale {
+            self.rail_from_state(contact)
+        } else {
+            self.rail[contact]
+        }
+    }
+
+    fn observed_motion(&self, i: usize) -> (f64, f64) {
+        self.row_motion(&self.rows[i])
+    }
+
+    fn dof_motion(&self, dof: usize) -> Option<(f64, f64)> {
+        let r = *self.row_of.get(dof)?;
+        (r != usize::MAX).then(|| self.row_motion(&self.rows[r]))
+    }
+
+    fn set_contacts(&mut self, contacts: &[PointVector]) -> bool {
+        if !self.moving {
+            return false;
+        }
+        debug_assert!(contacts.iter().all(|c| c.entries.iter().all(|&(d, _)| self.column_of[d] != usize::MAX)));
+        // The forces of the last step act where the contacts are now.
+        if self.stale {
+            self.refresh_projections();
+        }
+        std::mem::swap(&mut self.projections, &mut self.previous_projections);
+        self.contacts.copy_from_slice(contacts);
+        self.stale = true;
+        true
+    }
+
+    fn shift_one_bay(&mut self, forces: &[f64], at: &[PointVector], back: &[PointVector]) {
+        let Some(mut shift) = self.shift.take() else { return };
+        let mp = self.padded;
+        let mut projection = std::mem::take(&mut shift.projection);
+        // The quasi-static state of the forces at `points`, added with sign `sign`.
+        let add_static = |this: &mut Self, points: &[PointVector], sign: f64, projection: &mut [f64]| {
+            for (force, point) in forces.iter().zip(points) {
+                this.project_into(std::slice::from_ref(point), projection);
+                for k in 0..this.modes {
+                    let y = this.gain[k] / this.mu[k] * c64::new(projection[k], projection[mp + k]) * (-sign * force);
+                    this.y_re[k] += y.re;
+                    this.y_im[k] += y.im;
+                }
+            }
+        };
+        add_static(self, at, -1.0, &mut projection);
+        let size = 2 * mp;
+        shift.scratch[..mp].copy_from_slice(&self.y_re);
+        shift.scratch[mp..].copy_from_slice(&self.y_im);
+        let (matrix, x) = (&shift.matrix, &shift.scratch);
+        let (y_re, y_im) = (&mut self.y_re, &mut self.y_im);
+        self.arch.dispatch(Simd(MatVec { matrix, x, y: (y_re, y_im), size, mp }));
+        add_static(self, back, 1.0, &mut projection);
+        shift.projection = projection;
+        self.contacts.copy_from_slice(back);
+        self.stale = true;
+        self.shift = Some(shift);
+    }
+
+    fn state(&self) -> TrackState {
+        TrackState::Truncated(TruncatedState {
+            re: self.y_re[..self.modes].to_vec(),
+            im: self.y_im[..self.modes].to_vec(),
+            forces: self.forces.clone(),
+        })
+    }
+
+    fn set_state(&mut self, state: &TrackState) -> Result<(), ModelError> {
+        let TrackState::Truncated(state) = state else {
+            return Err(ModelError::State { reason: "the state is of another integrator".into() });
+        };
+        if state.re.len() != self.modes || state.im.len() != self.modes || state.forces.len() != self.forces.len() {
+            return Err(ModelError::State {
+                reason: format!("truncated modal state has the wrong size (expected {} modes, {} contacts)", self.modes, self.forces.len()),
+            });
+        }
+        self.y_re[..self.modes].copy_from_slice(&state.re);
+        self.y_im[..self.modes].copy_from_slice(&state.im);
+        self.forces.copy_from_slice(&state.forces);
+        self.rail_stale = true;
+        Ok(())
+    }
+
+    fn factorisations(&self) -> usize {
+        self.steps.builds
+    }
+
+    fn kind(&self) -> (Integrator, usize) {
+        (Integrator::Truncated, self.modes)
+    }
+}
