@@ -129,4 +129,23 @@ mod tests {
         // SPEC §4: 77.3 µm.
         assert!((d * 1e6 - 77.3).abs() < 0.05, "{d}");
     }
+
+    #[test]
+    fn joint_solve_meets_every_hertz_law_and_complementarity() {
+        let k = 9.0e10;
+        // A flexibility matrix of two wheels on one rail (diagonal: wheel + rail, off-diagonal:
+        // rail coupling), and four cases: both in contact, one lifted, both lifted, strong coupling.
+        for &(free, coupling) in &[([1e-4, 8e-5], 2e-10), ([1e-4, -1e-5], 2e-10), ([-1e-6, -2e-6], 2e-10), ([5e-5, 6e-5], 9e-10)] {
+            let s = [1e-9, coupling, coupling, 1.2e-9];
+            let (mut forces, mut deflections) = ([0.0; 2], [0.0; 2]);
+            let sweeps = solve_contacts(k, &free, &s, &mut forces, &mut deflections);
+            assert!(sweeps < MAX_CONTACT_SWEEPS, "{sweeps}");
+            for i in 0..2 {
+                let delta = free[i] - s[2 * i] * forces[0] - s[2 * i + 1] * forces[1];
+                assert!((delta - deflections[i]).abs() <= 1e-12 * free[i].abs(), "{free:?} {i}: {delta} vs {}", deflections[i]);
+                assert!((forces[i] - hertz_force(k, delta)).abs() <= 1e-9 * forces[i].max(1.0));
+                assert!(forces[i] >= 0.0 && (forces[i] == 0.0) == (delta <= 0.0));
+            }
+        }
+    }
 }
