@@ -10,6 +10,7 @@ use std::time::Instant;
 
 use wheelrail::fmi::exports::*;
 use wheelrail::fmi::raw::*;
+use wheelrail::fmus::wheelrail::WHEELRAIL;
 use wheelrail::variables::{outputs, VarType};
 use wheelrail::{Inputs, Parameters, Simulation};
 
@@ -32,7 +33,7 @@ fn main() {
         componentEnvironment: ptr::null_mut(),
     };
     let name = CString::new("overhead").unwrap();
-    let guid = CString::new(wheelrail::fmi::guid()).unwrap();
+    let guid = CString::new(WHEELRAIL.guid()).unwrap();
     let c = unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), ptr::null(), &callbacks, 0, 0) };
     unsafe {
         assert_eq!(fmi2EnterInitializationMode(c), fmi2Status::fmi2OK);

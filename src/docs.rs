@@ -1,9 +1,10 @@
-//! Human-readable views of the variables table: the `wheelrail variables` listing, the
-//! README's markdown table (and the FMU's `documentation/`), and the number format of the
-//! CLI's CSV. Everything here is generated from [`crate::variables::VARIABLES`]; no list of
-//! names is kept anywhere else.
+//! Human-readable views of a variables table: the `wheelrail variables` listing, the
+//! README's markdown table, and the number format of the CLI's CSV. Everything here is
+//! generated from a table's rows (the CLI's and the README's: the single-wheel
+//! [`crate::variables::VARIABLES`]); no list of names is kept anywhere else.
 
-use crate::variables::{Causality, Value, VarType, Variable, VARIABLES};
+use crate::fmi::table::{Causality, Value, VarType, Variable};
+use crate::variables::VARIABLES;
 
 /// A number in the shortest form that parses back to the same `f64` bit for bit.
 ///
@@ -49,7 +50,7 @@ pub fn type_name(ty: VarType) -> String {
 }
 
 /// The start (default) value as the tables show it; `—` for outputs, which have none.
-pub fn start_text(v: &Variable) -> String {
+pub fn start_text<A>(v: &Variable<A>) -> String {
     match (v.start, v.ty) {
         (None, _) => "—".into(),
         (Some(Value::Boolean(b)), _) => b.to_string(),
@@ -63,7 +64,7 @@ pub fn start_text(v: &Variable) -> String {
 
 /// The allowed range as the table declares it (FMI min/max, inclusive), or the items of an
 /// enumeration; `—` when the table declares none.
-pub fn range_text(v: &Variable) -> String {
+pub fn range_text<A>(v: &Variable<A>) -> String {
     if let VarType::Enumeration(e) = v.ty {
         let items: Vec<String> = e.items.iter().map(|it| format!("{} {}", it.value, it.name)).collect();
         return items.join(", ");
@@ -82,8 +83,8 @@ pub fn range_text(v: &Variable) -> String {
 const HEADINGS: [&str; 7] = ["name", "causality", "type", "unit", "start", "range", "description"];
 
 /// One row of the table per variable, in table order.
-fn rows() -> Vec<[String; 7]> {
-    VARIABLES
+fn rows<A>(variables: &[Variable<A>]) -> Vec<[String; 7]> {
+    variables
         .iter()
         .map(|v| {
             [
@@ -99,24 +100,36 @@ fn rows() -> Vec<[String; 7]> {
         .collect()
 }
 
-/// The table of every variable as a GitHub markdown table (header, separator, one row per
-/// variable, each line ending in `\n`). This is what the README's `## Variables` section holds.
+/// The table of every variable of the single-wheel model as a GitHub markdown table (header,
+/// separator, one row per variable, each line ending in `\n`). This is what the README's
+/// `## Variables` section holds.
 pub fn variables_markdown() -> String {
+    markdown_of(VARIABLES)
+}
+
+/// [`variables_markdown`] of any table's rows.
+pub fn markdown_of<A>(variables: &[Variable<A>]) -> String {
     let cell = |s: &str| s.replace('|', "\\|");
     let mut out = String::new();
     out.push_str(&format!("| {} |\n", HEADINGS.join(" | ")));
     out.push_str(&format!("|{}\n", "---|".repeat(HEADINGS.len())));
-    for row in rows() {
+    for row in rows(variables) {
         let cells: Vec<String> = row.iter().map(|c| cell(c)).collect();
         out.push_str(&format!("| {} |\n", cells.join(" | ")));
     }
     out
 }
 
-/// The table of every variable as aligned plain text (the description column unpadded).
+/// The table of every variable of the single-wheel model as aligned plain text (the
+/// description column unpadded).
 pub fn variables_text() -> String {
+    text_of(VARIABLES)
+}
+
+/// [`variables_text`] of any table's rows.
+pub fn text_of<A>(variables: &[Variable<A>]) -> String {
     let mut table = vec![HEADINGS.map(String::from)];
-    table.extend(rows());
+    table.extend(rows(variables));
     let columns = HEADINGS.len();
     let mut widths = [0usize; 7];
     for row in &table {

@@ -6,7 +6,8 @@
 //! contact that can lose contact and a rounded wheel flat, integrated with Newmark's method.
 //!
 //! The physics ([`model::Simulation`] and the modules it uses) knows nothing of FMI; the FMI
-//! 2.0 Co-Simulation layer lives in [`fmi`] and translates.
+//! 2.0 Co-Simulation layer lives in [`fmi`] and translates, for every FMU of [`fmus`] (one
+//! model adapter each).
 
 pub mod contact;
 pub mod continuous;
@@ -14,6 +15,7 @@ pub mod docs;
 pub mod error;
 pub mod flat;
 pub mod fmi;
+pub mod fmus;
 pub mod io;
 pub mod modal;
 pub mod model;

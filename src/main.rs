@@ -203,12 +203,8 @@ fn set_variable(parameters: &mut Parameters, inputs: &mut Inputs, assignment: &s
     };
     let value = parse_value(variable, text.trim())?;
     match variable.access {
-        Access::Parameter { set, .. } => set(parameters, value).map_err(|e| Failure::usage(e.to_string())),
-        Access::Input { set, .. } => {
-            set(inputs, value.as_f64());
-            Ok(())
-        }
         Access::Output { .. } => Err(Failure::usage(format!("'{name}' is an output and cannot be set"))),
+        _ => variable.write(parameters, inputs, value).map_err(Failure::usage),
     }
 }
 
@@ -399,7 +395,7 @@ fn write_row(out: &mut dyn Write, simulation: &Simulation, outputs: &[&Variable]
     for variable in outputs {
         let Access::Output { get } = variable.access else { unreachable!("outputs() yields outputs only") };
         line.push(',');
-        line.push_str(&format_value(get(&values)));
+        line.push_str(&format_value(get(&values, variable.index)));
     }
     line.push('\n');
     out.write_all(line.as_bytes())

@@ -1,113 +1,22 @@
-//! The one table of model variables: name, value reference, type, causality, variability,
-//! unit, start, range and description. The FMI layer generates `modelDescription.xml` from it
-//! and answers get/set through it; the CLI uses it for `--set NAME=VALUE`, the CSV header and
-//! `wheelrail variables`. Value references are written here by hand and never derived from
-//! order, so reordering rows changes nothing a host sees.
+//! The variables table of the single-wheel model, `WheelRail.fmu`'s (the FMU adapter is
+//! [`crate::fmus::wheelrail`]): name, value reference, type, causality, variability, unit,
+//! start, range, description and access functions of every variable, in the one table design
+//! of the FMI layer ([`crate::fmi::table`]). The FMI layer generates `modelDescription.xml`
+//! from it and answers get/set through it; the CLI uses it for `--set NAME=VALUE`, the CSV
+//! header and `wheelrail variables`. Value references are written here by hand and never
+//! derived from order, so reordering rows changes nothing a host sees.
+//!
+//! Every access function takes the row's index (the wheel, 0-based) as its second argument;
+//! this single-wheel table has index 0 in every row and the functions do not read it.
 
-use crate::error::ParameterError;
-use crate::io::{Inputs, Outputs};
-use crate::params::{BeamTheory, FlatInput, FlatShape, Parameters, TrackModel};
+pub use crate::fmi::table::{Causality, EnumItem, EnumType, Unit, Value, VarType, Variability};
+use crate::fmus::wheelrail::WheelRail;
+use crate::params::{BeamTheory, FlatInput, FlatShape, TrackModel};
 
-/// A variable's value, in the FMI 2.0 base types the model uses.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-}
-
-impl Value {
-    /// The value as a real number (Integer and Boolean widened; true = 1).
-    pub fn as_f64(self) -> f64 {
-        match self {
-            Value::Real(x) => x,
-            Value::Integer(i) => i as f64,
-            Value::Boolean(b) => f64::from(u8::from(b)),
-        }
-    }
-}
-
-/// One item of an enumeration type.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EnumItem {
-    pub name: &'static str,
-    pub value: i32,
-    pub description: &'static str,
-}
-
-/// An enumeration type declared in `<TypeDefinitions>`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EnumType {
-    pub name: &'static str,
-    pub items: &'static [EnumItem],
-}
-
-/// Base type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    Enumeration(&'static EnumType),
-}
-
-/// FMI causality.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-}
-
-/// FMI variability.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Fixed,
-    Discrete,
-    Continuous,
-}
-
-/// How the value is read and written.
-#[derive(Clone, Copy)]
-pub enum Access {
-    Parameter { get: fn(&Parameters) -> Value, set: fn(&mut Parameters, Value) -> Result<(), ParameterError> },
-    Input { get: fn(&Inputs) -> f64, set: fn(&mut Inputs, f64) },
-    Output { get: fn(&Outputs) -> Value },
-}
-
-/// One row of the table.
-#[derive(Clone, Copy)]
-pub struct Variable {
-    pub name: &'static str,
-    pub value_reference: u32,
-    pub ty: VarType,
-    pub causality: Causality,
-    pub variability: Variability,
-    /// SI unit as declared in `<UnitDefinitions>` (None for Integer, Boolean and Enumeration).
-    pub unit: Option<&'static str>,
-    pub start: Option<Value>,
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    pub description: &'static str,
-    pub access: Access,
-}
-
-impl std::fmt::Debug for Variable {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Variable").field("name", &self.name).field("valueReference", &self.value_reference).finish()
-    }
-}
-
-/// A unit declared in `<UnitDefinitions>`, with its SI base-unit exponents.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Unit {
-    pub name: &'static str,
-    pub kg: i32,
-    pub m: i32,
-    pub s: i32,
-    /// Non-integer metre exponent (only the Hertz constant's m^-1.5 needs it), added to `m`.
-    pub m_half: bool,
-}
+/// A row of this table.
+pub type Variable = crate::fmi::table::Row<WheelRail>;
+/// How a row of this table is read and written.
+pub type Access = crate::fmi::table::Access<WheelRail>;
 
 /// Every unit the table uses.
 pub const UNITS: &[Unit] = &[
@@ -159,35 +68,11 @@ pub static FLAT_INPUT: EnumType = EnumType {
 /// Every enumeration type the table uses.
 pub const ENUM_TYPES: &[&EnumType] = &[&TRACK_MODEL, &BEAM_THEORY, &FLAT_SHAPE, &FLAT_INPUT];
 
-fn real(v: Value) -> f64 {
-    v.as_f64()
-}
-
-fn integer(name: &'static str, v: Value) -> Result<i32, ParameterError> {
+/// A coerced Integer or Enumeration value (see [`crate::fmi::table::Variable::coerce`]).
+fn integer(v: Value) -> i32 {
     match v {
-        Value::Integer(i) => Ok(i),
-        Value::Real(x) if x.fract() == 0.0 && x.abs() < 1e9 => Ok(x as i32),
-        other => Err(ParameterError::OutOfRange { name, value: other.as_f64(), range: "an integer".into() }),
-    }
-}
-
-fn boolean(name: &'static str, v: Value) -> Result<bool, ParameterError> {
-    match v {
-        Value::Boolean(b) => Ok(b),
-        Value::Integer(0) => Ok(false),
-        Value::Integer(1) => Ok(true),
-        Value::Real(x) if x == 0.0 || x == 1.0 => Ok(x == 1.0),
-        other => Err(ParameterError::OutOfRange { name, value: other.as_f64(), range: "0 or 1".into() }),
-    }
-}
-
-fn enum_item(name: &'static str, ty: &EnumType, v: Value) -> Result<i32, ParameterError> {
-    let i = integer(name, v)?;
-    if ty.items.iter().any(|item| item.value == i) {
-        Ok(i)
-    } else {
-        let allowed: Vec<String> = ty.items.iter().map(|it| format!("{} ({})", it.value, it.name)).collect();
-        Err(ParameterError::OutOfRange { name, value: i as f64, range: allowed.join(", ") })
+        Value::Integer(i) => i,
+        other => other.as_f64() as i32,
     }
 }
 
@@ -196,6 +81,7 @@ macro_rules! real_parameter {
         Variable {
             name: $name,
             value_reference: $vr,
+            index: 0,
             ty: VarType::Real,
             causality: Causality::Parameter,
             variability: Variability::Fixed,
@@ -204,13 +90,7 @@ macro_rules! real_parameter {
             min: $min,
             max: $max,
             description: $desc,
-            access: Access::Parameter {
-                get: |p| Value::Real(p.$($field).+),
-                set: |p, v| {
-                    p.$($field).+ = real(v);
-                    Ok(())
-                },
-            },
+            access: Access::Parameter { get: |p, _| Value::Real(p.$($field).+), set: |p, _, v| p.$($field).+ = v.as_f64() },
         }
     };
 }
@@ -220,6 +100,7 @@ macro_rules! real_output {
         Variable {
             name: $name,
             value_reference: $vr,
+            index: 0,
             ty: VarType::Real,
             causality: Causality::Output,
             variability: Variability::Continuous,
@@ -228,7 +109,7 @@ macro_rules! real_output {
             min: None,
             max: None,
             description: $desc,
-            access: Access::Output { get: |o| Value::Real(o.$field) },
+            access: Access::Output { get: |o, _| Value::Real(o.$field) },
         }
     };
 }
@@ -238,6 +119,7 @@ macro_rules! real_input {
         Variable {
             name: $name,
             value_reference: $vr,
+            index: 0,
             ty: VarType::Real,
             causality: Causality::Input,
             variability: Variability::Continuous,
@@ -246,7 +128,7 @@ macro_rules! real_input {
             min: Some($min),
             max: Some($max),
             description: $desc,
-            access: Access::Input { get: |i| i.$field, set: |i, v| i.$field = v },
+            access: Access::Input { get: |i, _| i.$field, set: |i, _, v| i.$field = v },
         }
     };
 }
@@ -256,6 +138,7 @@ macro_rules! integer_parameter {
         Variable {
             name: $name,
             value_reference: $vr,
+            index: 0,
             ty: VarType::Integer,
             causality: Causality::Parameter,
             variability: Variability::Fixed,
@@ -264,13 +147,7 @@ macro_rules! integer_parameter {
             min: Some($min),
             max: Some($max),
             description: $desc,
-            access: Access::Parameter {
-                get: |p| Value::Integer(p.$($field).+),
-                set: |p, v| {
-                    p.$($field).+ = integer($name, v)?;
-                    Ok(())
-                },
-            },
+            access: Access::Parameter { get: |p, _| Value::Integer(p.$($field).+), set: |p, _, v| p.$($field).+ = integer(v) },
         }
     };
 }
@@ -280,6 +157,7 @@ macro_rules! enum_parameter {
         Variable {
             name: $name,
             value_reference: $vr,
+            index: 0,
             ty: VarType::Enumeration(&$ty),
             causality: Causality::Parameter,
             variability: Variability::Fixed,
@@ -289,14 +167,12 @@ macro_rules! enum_parameter {
             max: None,
             description: $desc,
             access: Access::Parameter {
-                get: |p| Value::Integer(p.$($field).+ as i32),
-                set: |p, v| {
-                    let item = enum_item($name, &$ty, v)?;
-                    p.$($field).+ = match item {
+                get: |p, _| Value::Integer(p.$($field).+ as i32),
+                set: |p, _, v| {
+                    p.$($field).+ = match integer(v) {
                         $($value => $enum::$variant,)+
-                        other => return Err(ParameterError::OutOfRange { name: $name, value: other as f64, range: "an item of the enumeration".into() }),
-                    };
-                    Ok(())
+                        other => unreachable!("{} = {other}: the layer coerces to an item of {} first", $name, $ty.name),
+                    }
                 },
             },
         }
@@ -348,6 +224,7 @@ pub static VARIABLES: &[Variable] = &[
     Variable {
         name: "contact.moving",
         value_reference: 29,
+        index: 0,
         ty: VarType::Boolean,
         causality: Causality::Parameter,
         variability: Variability::Fixed,
@@ -356,13 +233,7 @@ pub static VARIABLES: &[Variable] = &[
         min: None,
         max: None,
         description: "Whether the contact point travels along the rail at the wheel's speed (endless track)",
-        access: Access::Parameter {
-            get: |p| Value::Boolean(p.contact.moving),
-            set: |p, v| {
-                p.contact.moving = boolean("contact.moving", v)?;
-                Ok(())
-            },
-        },
+        access: Access::Parameter { get: |p, _| Value::Boolean(p.contact.moving), set: |p, _, v| p.contact.moving = v.as_f64() != 0.0 },
     },
     enum_parameter!("flat.shape", 30, FLAT_SHAPE, "Flat shape: 1 rounded, 2 new (chord; flat.depth unused)",
         flat.shape, FlatShape { 1 => Rounded, 2 => New }),
@@ -388,6 +259,7 @@ pub static VARIABLES: &[Variable] = &[
     Variable {
         name: "contactLost",
         value_reference: 210,
+        index: 0,
         ty: VarType::Boolean,
         causality: Causality::Output,
         variability: Variability::Discrete,
@@ -396,7 +268,7 @@ pub static VARIABLES: &[Variable] = &[
         min: None,
         max: None,
         description: "True while the wheel is in the air (contact force zero)",
-        access: Access::Output { get: |o| Value::Boolean(o.contact_lost) },
+        access: Access::Output { get: |o, _| Value::Boolean(o.contact_lost) },
     },
 ];
 

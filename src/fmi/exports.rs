@@ -1,6 +1,11 @@
 //! The 34 `extern "C"` functions of the FMI 2.0 Co-Simulation API: the only `unsafe` code of
 //! the crate.
 //!
+//! One library serves every FMU of the registry ([`crate::fmus::FMUS`]): fmi2Instantiate picks
+//! the FMU whose GUID the host passes (see [`super::fmu::select`]) and makes an instance of
+//! its model; every other function drives that instance through [`DynInstance`], without
+//! knowing which model it runs.
+//!
 //! Each function: (1) returns fmi2Error at once for a NULL or unknown `fmi2Component` (there
 //! is no logger to tell; an unknown pointer is one that fmi2Instantiate did not return or that
 //! was already freed, so a double fmi2FreeInstance is harmless); (2) turns the C arrays into
@@ -9,7 +14,7 @@
 //! all inside `catch_unwind`, so a panic becomes fmi2Fatal with its message logged, never an
 //! unwind into the host.
 //!
-//! `fmi2FMUstate` handles are boxed [`FmuState`]s owned by their instance: the instance keeps
+//! `fmi2FMUstate` handles are boxed [`SavedState`]s owned by their instance: the instance keeps
 //! the set of handles it gave out, so a handle of another instance, or one already freed, is
 //! refused instead of dereferenced. fmi2FreeFMUstate sets the caller's handle to NULL after
 //! freeing it, and ignores a NULL handle; fmi2FreeInstance frees the handles still alive.
@@ -28,18 +33,17 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 use std::sync::Mutex;
 
-use super::fmu_state::{self, FmuState};
-use super::instance::{Instance, LogFn};
+use super::fmu::select;
+use super::instance::{DynInstance, LogFn, SavedState};
 use super::machine::Function;
-use super::model_description::guid;
 use super::raw::*;
 
 use fmi2Status::{fmi2Error, fmi2Fatal, fmi2OK};
 
 /// What an `fmi2Component` points to.
 struct Component {
-    instance: Instance,
-    /// Addresses of the `FmuState` boxes this instance handed out and has not freed.
+    instance: Box<dyn DynInstance>,
+    /// Addresses of the `SavedState` boxes this instance handed out and has not freed.
     states: HashSet<usize>,
 }
 
@@ -137,8 +141,15 @@ unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
 }
 
-fn null(instance: &Instance, function: Function, what: &str) -> fmi2Status {
-    instance.refuse(function, format!("{what} is NULL"))
+fn null(instance: &dyn DynInstance, function: Function, what: &str) -> fmi2Status {
+    instance.refuse(function, &format!("{what} is NULL"))
+}
+
+/// Logs `<function>: <reason>` as an error through `logger` (before any instance exists).
+fn refuse_without_instance(logger: &Option<LogFn>, function: Function, reason: &str) {
+    if let Some(logger) = logger {
+        logger(fmi2Error, "logStatusError", &format!("{}: {reason}", function.name()));
+    }
 }
 
 // ---- inquiry -------------------------------------------------------------------------------
@@ -162,7 +173,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ) -> fmi2Status {
     let f = Function::SetDebugLogging;
     guarded(c, f, |comp| {
-        let inst = &mut comp.instance;
+        let inst = comp.instance.as_mut();
         // SAFETY: length checked against the pointer by slice_in.
         let Some(raw) = (unsafe { slice_in(categories, nCategories) }) else {
             return null(inst, f, "categories (with nCategories > 0)");
@@ -207,30 +218,32 @@ pub unsafe extern "C" fn fmi2Instantiate(
             // SAFETY: non-NULL, NUL-terminated string from the host.
             Some(unsafe { CStr::from_ptr(instanceName) }.to_string_lossy().into_owned())
         };
-        let instance =
-            Instance::new(name.as_deref().unwrap_or(""), make_logger(&callbacks, name.as_deref().unwrap_or("")), loggingOn != fmi2False);
+        let name_or_empty = name.as_deref().unwrap_or("");
+        let logger = make_logger(&callbacks, name_or_empty);
         let f = Function::Instantiate;
         if name.is_none() {
-            null(&instance, f, "instanceName");
+            refuse_without_instance(&logger, f, "instanceName is NULL");
             return ptr::null_mut();
         }
         if fmuType != fmi2CoSimulation {
-            instance.refuse(f, format!("fmuType = {fmuType}: this FMU provides Co-Simulation (1) only, not Model Exchange"));
+            let reason = format!("fmuType = {fmuType}: this FMU provides Co-Simulation (1) only, not Model Exchange");
+            refuse_without_instance(&logger, f, &reason);
             return ptr::null_mut();
         }
         if fmuGUID.is_null() {
-            null(&instance, f, "fmuGUID");
+            refuse_without_instance(&logger, f, "fmuGUID is NULL");
             return ptr::null_mut();
         }
         // SAFETY: non-NULL, NUL-terminated string from the host.
         let given = unsafe { CStr::from_ptr(fmuGUID) }.to_string_lossy();
-        if given != guid() {
-            instance.refuse(
-                f,
-                format!("GUID {given} does not match this FMU's GUID {}: the modelDescription.xml belongs to another build", guid()),
-            );
-            return ptr::null_mut();
-        }
+        let fmu = match select(crate::fmus::FMUS, &given) {
+            Ok(fmu) => fmu,
+            Err(reason) => {
+                refuse_without_instance(&logger, f, &reason);
+                return ptr::null_mut();
+            }
+        };
+        let instance = fmu.instantiate(name_or_empty, logger, loggingOn != fmi2False);
         let component = Box::into_raw(Box::new(Component { instance, states: HashSet::new() }));
         live().insert(component as usize);
         component.cast()
@@ -248,8 +261,8 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         // so nothing else can reach it.
         let component = unsafe { Box::from_raw(c as *mut Component) };
         for state in &component.states {
-            // SAFETY: every listed address is a live Box<FmuState> of this instance.
-            drop(unsafe { Box::from_raw(*state as *mut FmuState) });
+            // SAFETY: every listed address is a live Box<SavedState> of this instance.
+            drop(unsafe { Box::from_raw(*state as *mut SavedState) });
         }
         drop(component);
     }));
@@ -303,7 +316,7 @@ macro_rules! getter {
         pub unsafe extern "C" fn $name(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $ty) -> fmi2Status {
             let f = Function::$function;
             guarded(c, f, |comp| {
-                let inst = &mut comp.instance;
+                let inst = comp.instance.as_mut();
                 // SAFETY: lengths checked against the pointers by slice_in/slice_out.
                 let Some(vrs) = (unsafe { slice_in(vr, nvr) }) else { return null(inst, f, "vr (with nvr > 0)") };
                 let Some(out) = (unsafe { slice_out(value, nvr) }) else { return null(inst, f, "value (with nvr > 0)") };
@@ -319,7 +332,7 @@ macro_rules! setter {
         pub unsafe extern "C" fn $name(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $ty) -> fmi2Status {
             let f = Function::$function;
             guarded(c, f, |comp| {
-                let inst = &mut comp.instance;
+                let inst = comp.instance.as_mut();
                 // SAFETY: lengths checked against the pointers by slice_in.
                 let Some(vrs) = (unsafe { slice_in(vr, nvr) }) else { return null(inst, f, "vr (with nvr > 0)") };
                 let Some(values) = (unsafe { slice_in(value, nvr) }) else { return null(inst, f, "value (with nvr > 0)") };
@@ -340,7 +353,7 @@ setter!(fmi2SetBoolean, SetBoolean, fmi2Boolean, set_boolean);
 pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
     let f = Function::GetString;
     guarded(c, f, |comp| {
-        let inst = &mut comp.instance;
+        let inst = comp.instance.as_mut();
         // SAFETY: lengths checked against the pointers.
         let Some(vrs) = (unsafe { slice_in(vr, nvr) }) else { return null(inst, f, "vr (with nvr > 0)") };
         if (unsafe { slice_out(value, nvr) }).is_none() {
@@ -359,7 +372,7 @@ pub unsafe extern "C" fn fmi2SetString(
 ) -> fmi2Status {
     let f = Function::SetString;
     guarded(c, f, |comp| {
-        let inst = &mut comp.instance;
+        let inst = comp.instance.as_mut();
         // SAFETY: lengths checked against the pointers.
         let Some(vrs) = (unsafe { slice_in(vr, nvr) }) else { return null(inst, f, "vr (with nvr > 0)") };
         if (unsafe { slice_in(value, nvr) }).is_none() {
@@ -372,17 +385,17 @@ pub unsafe extern "C" fn fmi2SetString(
 // ---- FMU state -------------------------------------------------------------------------------
 
 /// The state behind a handle, if this instance gave it out and has not freed it.
-fn own_state(comp: &Component, handle: fmi2FMUstate) -> Option<&FmuState> {
+fn own_state(comp: &Component, handle: fmi2FMUstate) -> Option<&SavedState> {
     if handle.is_null() || !comp.states.contains(&(handle as usize)) {
         return None;
     }
-    // SAFETY: a listed handle is a live Box<FmuState> owned by this instance.
-    Some(unsafe { &*(handle as *const FmuState) })
+    // SAFETY: a listed handle is a live Box<SavedState> owned by this instance.
+    Some(unsafe { &*(handle as *const SavedState) })
 }
 
 /// Stores `state` behind `*handle`: a new box when `*handle` is NULL, in place when it is a
 /// handle of this instance (FMI 2.0: "fmi2GetFMUstate typically reuses the memory").
-unsafe fn put_state(comp: &mut Component, f: Function, handle: *mut fmi2FMUstate, state: FmuState) -> fmi2Status {
+unsafe fn put_state(comp: &mut Component, f: Function, handle: *mut fmi2FMUstate, state: SavedState) -> fmi2Status {
     // SAFETY: `handle` was checked non-NULL by the caller.
     let existing = unsafe { *handle };
     if existing.is_null() {
@@ -392,8 +405,8 @@ unsafe fn put_state(comp: &mut Component, f: Function, handle: *mut fmi2FMUstate
         unsafe { *handle = boxed.cast() };
         fmi2OK
     } else if comp.states.contains(&(existing as usize)) {
-        // SAFETY: a listed handle is a live Box<FmuState> owned by this instance.
-        unsafe { *(existing as *mut FmuState) = state };
+        // SAFETY: a listed handle is a live Box<SavedState> owned by this instance.
+        unsafe { *(existing as *mut SavedState) = state };
         fmi2OK
     } else {
         comp.instance.refuse(f, "*FMUstate is neither NULL nor an FMU state of this instance")
@@ -405,7 +418,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
     let f = Function::GetFMUstate;
     guarded(c, f, |comp| {
         if FMUstate.is_null() {
-            return null(&comp.instance, f, "FMUstate");
+            return null(comp.instance.as_ref(), f, "FMUstate");
         }
         if let Err(s) = comp.instance.enter(f) {
             return s;
@@ -421,16 +434,18 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
     let f = Function::SetFMUstate;
     guarded(c, f, |comp| {
         if FMUstate.is_null() {
-            return null(&comp.instance, f, "FMUstate");
+            return null(comp.instance.as_ref(), f, "FMUstate");
         }
-        let Some(state) = own_state(comp, FMUstate) else {
+        if own_state(comp, FMUstate).is_none() {
             if let Err(s) = comp.instance.enter(f) {
                 return s;
             }
             return comp.instance.refuse(f, "not an FMU state of this instance (already freed, or from another instance)");
-        };
-        let state = state.clone();
-        comp.instance.restore(&state)
+        }
+        // SAFETY: listed (checked just above), so a live Box<SavedState> of this instance;
+        // restoring reads it and does not free or replace it.
+        let state = unsafe { &*(FMUstate as *const SavedState) };
+        comp.instance.restore(state)
     })
 }
 
@@ -452,8 +467,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
         if !comp.states.remove(&(handle as usize)) {
             return comp.instance.refuse(f, "not an FMU state of this instance (already freed, or from another instance)");
         }
-        // SAFETY: it was listed, so it is a live Box<FmuState> of this instance; now unlisted.
-        drop(unsafe { Box::from_raw(handle as *mut FmuState) });
+        // SAFETY: it was listed, so it is a live Box<SavedState> of this instance; now unlisted.
+        drop(unsafe { Box::from_raw(handle as *mut SavedState) });
         // SAFETY: as above.
         unsafe { *FMUstate = ptr::null_mut() };
         fmi2OK
@@ -465,7 +480,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: 
     let f = Function::SerializedFMUstateSize;
     guarded(c, f, |comp| {
         if size.is_null() {
-            return null(&comp.instance, f, "size");
+            return null(comp.instance.as_ref(), f, "size");
         }
         if let Err(s) = comp.instance.enter(f) {
             return s;
@@ -473,7 +488,10 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: 
         let Some(state) = own_state(comp, FMUstate) else {
             return comp.instance.refuse(f, "not an FMU state of this instance");
         };
-        let n = fmu_state::serialize(state).len();
+        let n = match comp.instance.serialize(state) {
+            Ok(bytes) => bytes.len(),
+            Err(reason) => return comp.instance.refuse(f, &reason),
+        };
         // SAFETY: non-NULL.
         unsafe { *size = n };
         fmi2OK
@@ -495,15 +513,18 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         let Some(state) = own_state(comp, FMUstate) else {
             return comp.instance.refuse(f, "not an FMU state of this instance");
         };
-        let bytes = fmu_state::serialize(state);
+        let bytes = match comp.instance.serialize(state) {
+            Ok(bytes) => bytes,
+            Err(reason) => return comp.instance.refuse(f, &reason),
+        };
         if size < bytes.len() {
             return comp
                 .instance
-                .refuse(f, format!("buffer of {size} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize", bytes.len()));
+                .refuse(f, &format!("buffer of {size} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize", bytes.len()));
         }
         // SAFETY: length checked against the pointer.
         let Some(out) = (unsafe { slice_out(serializedState.cast::<u8>(), size) }) else {
-            return null(&comp.instance, f, "serializedState");
+            return null(comp.instance.as_ref(), f, "serializedState");
         };
         out[..bytes.len()].copy_from_slice(&bytes);
         fmi2OK
@@ -520,11 +541,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     let f = Function::DeSerializeFMUstate;
     guarded(c, f, |comp| {
         if FMUstate.is_null() {
-            return null(&comp.instance, f, "FMUstate");
+            return null(comp.instance.as_ref(), f, "FMUstate");
         }
         // SAFETY: length checked against the pointer.
         let Some(bytes) = (unsafe { slice_in(serializedState.cast::<u8>(), size) }) else {
-            return null(&comp.instance, f, "serializedState (with size > 0)");
+            return null(comp.instance.as_ref(), f, "serializedState (with size > 0)");
         };
         let state = match comp.instance.deserialize(bytes) {
             Ok(state) => state,
@@ -608,7 +629,7 @@ macro_rules! status_getter {
             let f = Function::$function;
             guarded(c, f, |comp| {
                 if value.is_null() {
-                    return null(&comp.instance, f, "value");
+                    return null(comp.instance.as_ref(), f, "value");
                 }
                 match comp.instance.$method(s) {
                     Ok(v) => {
@@ -633,7 +654,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind
     let f = Function::GetStringStatus;
     guarded(c, f, |comp| {
         if value.is_null() {
-            return null(&comp.instance, f, "value");
+            return null(comp.instance.as_ref(), f, "value");
         }
         match comp.instance.get_string_status(s) {
             Ok(()) => fmi2OK,

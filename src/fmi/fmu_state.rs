@@ -2,7 +2,9 @@
 //!
 //! An [`FmuState`] is a copy of everything about an instance that a host may want back: the
 //! machine state, the parameters, the stored inputs, the experiment's start time and the
-//! physics state (when the instance is past initialization).
+//! model's saved run (when the instance is past initialization). It is generic over the model;
+//! the format is the same for every FMU, and the GUID fingerprint keeps the FMUs (and their
+//! builds) apart.
 //!
 //! ## Byte format (version 1), all integers little-endian
 //! | offset | size | content |
@@ -23,25 +25,62 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use super::adapter::FmuModel;
+use super::fmu::Fmu;
 use super::machine::MachineState;
-use super::model_description::{fnv1a_128, guid};
-use crate::io::Inputs;
-use crate::model::SimulationState;
-use crate::params::Parameters;
-use crate::variables::{Access, Value, VARIABLES};
+use super::model_description::fnv1a_128;
+use super::table::{Access, Value, Variables};
 
 /// Everything an `fmi2FMUstate` holds.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct FmuState {
+#[derive(Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct FmuState<M: FmuModel> {
     pub machine: MachineState,
-    pub parameters: Parameters,
-    pub inputs: Inputs,
+    pub parameters: M::Parameters,
+    pub inputs: M::Inputs,
     /// Start time of the experiment (fmi2SetupExperiment) [s].
     pub start_time: f64,
-    /// The physics state, once fmi2ExitInitializationMode has built the simulation.
-    pub simulation: Option<SimulationState>,
-    /// Whether the wheel was in the air at the last communication point (for event logging).
-    pub contact_lost: bool,
+    /// The model's run, once fmi2ExitInitializationMode has built it.
+    pub simulation: Option<M::State>,
+    /// What logEvents watches, at the last communication point (for event logging).
+    pub watched: M::Watched,
+}
+
+impl<M: FmuModel> Clone for FmuState<M> {
+    fn clone(&self) -> Self {
+        FmuState {
+            machine: self.machine,
+            parameters: self.parameters.clone(),
+            inputs: self.inputs.clone(),
+            start_time: self.start_time,
+            simulation: self.simulation.clone(),
+            watched: self.watched,
+        }
+    }
+}
+
+impl<M: FmuModel> PartialEq for FmuState<M> {
+    fn eq(&self, other: &Self) -> bool {
+        self.machine == other.machine
+            && self.parameters == other.parameters
+            && self.inputs == other.inputs
+            && self.start_time == other.start_time
+            && self.simulation == other.simulation
+            && self.watched == other.watched
+    }
+}
+
+impl<M: FmuModel> std::fmt::Debug for FmuState<M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FmuState")
+            .field("machine", &self.machine)
+            .field("parameters", &self.parameters)
+            .field("inputs", &self.inputs)
+            .field("start_time", &self.start_time)
+            .field("simulation", &self.simulation)
+            .field("watched", &self.watched)
+            .finish()
+    }
 }
 
 pub const MAGIC: [u8; 8] = *b"WRFMUST\0";
@@ -75,13 +114,13 @@ pub enum StateBlobError {
 }
 
 /// Fingerprint of a parameter set: every parameter of the table, by name, type and bits.
-pub fn parameter_hash(parameters: &Parameters) -> u128 {
-    let mut bytes = Vec::with_capacity(VARIABLES.len() * 32);
-    for v in VARIABLES {
+pub fn parameter_hash<M: FmuModel>(variables: &Variables<M>, parameters: &M::Parameters) -> u128 {
+    let mut bytes = Vec::with_capacity(variables.rows().len() * 32);
+    for v in variables.rows() {
         if let Access::Parameter { get, .. } = v.access {
             bytes.extend_from_slice(v.name.as_bytes());
             bytes.push(0);
-            match get(parameters) {
+            match get(parameters, v.index) {
                 Value::Real(x) => {
                     bytes.push(b'R');
                     bytes.extend_from_slice(&x.to_bits().to_le_bytes());
@@ -100,8 +139,8 @@ pub fn parameter_hash(parameters: &Parameters) -> u128 {
     fnv1a_128(&bytes)
 }
 
-fn guid_hash() -> u128 {
-    fnv1a_128(guid().as_bytes())
+fn guid_hash<M: FmuModel>(fmu: &Fmu<M>) -> u128 {
+    fnv1a_128(fmu.guid().as_bytes())
 }
 
 fn crc(header: &[u8], payload: &[u8]) -> u32 {
@@ -115,14 +154,14 @@ fn config() -> impl bincode::config::Config {
     bincode::config::standard().with_limit::<MAX_PAYLOAD>()
 }
 
-/// Serializes a state to the version-1 byte format.
-pub fn serialize(state: &FmuState) -> Vec<u8> {
+/// Serializes a state of an instance of `fmu` to the version-1 byte format.
+pub fn serialize<M: FmuModel>(fmu: &Fmu<M>, state: &FmuState<M>) -> Vec<u8> {
     let payload = bincode::serde::encode_to_vec(state, config()).expect("an FmuState always encodes");
     let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
     out.extend_from_slice(&MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.extend_from_slice(&guid_hash().to_le_bytes());
-    out.extend_from_slice(&parameter_hash(&state.parameters).to_le_bytes());
+    out.extend_from_slice(&guid_hash(fmu).to_le_bytes());
+    out.extend_from_slice(&parameter_hash(fmu.variables(), &state.parameters).to_le_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     let checksum = crc(&out[..52], &payload);
     out.extend_from_slice(&checksum.to_le_bytes());
@@ -130,8 +169,9 @@ pub fn serialize(state: &FmuState) -> Vec<u8> {
     out
 }
 
-/// Reads a state written by [`serialize`], for an instance whose parameters are `parameters`.
-pub fn deserialize(bytes: &[u8], parameters: &Parameters) -> Result<FmuState, StateBlobError> {
+/// Reads a state written by [`serialize`], for an instance of `fmu` whose parameters are
+/// `parameters`.
+pub fn deserialize<M: FmuModel>(fmu: &Fmu<M>, bytes: &[u8], parameters: &M::Parameters) -> Result<FmuState<M>, StateBlobError> {
     if bytes.len() < HEADER_LEN {
         return Err(StateBlobError::TooShort { len: bytes.len() });
     }
@@ -155,22 +195,22 @@ pub fn deserialize(bytes: &[u8], parameters: &Parameters) -> Result<FmuState, St
     if found != expected {
         return Err(StateBlobError::Checksum { found, expected });
     }
-    if u128_at(12) != guid_hash() {
+    if u128_at(12) != guid_hash(fmu) {
         return Err(StateBlobError::ForeignFmu);
     }
     let parameters_hash = u128_at(28);
-    if parameters_hash != parameter_hash(parameters) {
+    if parameters_hash != parameter_hash(fmu.variables(), parameters) {
         return Err(StateBlobError::Parameters);
     }
     if payload.len() > MAX_PAYLOAD {
         return Err(StateBlobError::Payload { reason: format!("{} bytes exceed the limit of {MAX_PAYLOAD}", payload.len()) });
     }
-    let (state, used): (FmuState, usize) =
+    let (state, used): (FmuState<M>, usize) =
         bincode::serde::decode_from_slice(payload, config()).map_err(|e| StateBlobError::Payload { reason: e.to_string() })?;
     if used != payload.len() {
         return Err(StateBlobError::Payload { reason: format!("{} trailing bytes", payload.len() - used) });
     }
-    if parameter_hash(&state.parameters) != parameters_hash {
+    if parameter_hash(fmu.variables(), &state.parameters) != parameters_hash {
         return Err(StateBlobError::Inconsistent { reason: "parameters do not match the header".into() });
     }
     if state.machine == MachineState::Fatal {
@@ -180,7 +220,7 @@ pub fn deserialize(bytes: &[u8], parameters: &Parameters) -> Result<FmuState, St
     if state.simulation.is_none() && needs_simulation && state.machine != MachineState::Error {
         return Err(StateBlobError::Inconsistent { reason: format!("state {} without a simulation", state.machine) });
     }
-    if !state.start_time.is_finite() || state.inputs.validate().is_err() {
+    if !state.start_time.is_finite() || fmu.model().validate_inputs(&state.inputs).is_err() {
         return Err(StateBlobError::Inconsistent { reason: "non-finite start time or out-of-range inputs".into() });
     }
     Ok(state)
@@ -189,61 +229,64 @@ pub fn deserialize(bytes: &[u8], parameters: &Parameters) -> Result<FmuState, St
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmus::wheelrail::{WheelRail, WHEELRAIL};
+    use crate::{Inputs, Parameters};
 
-    fn state() -> FmuState {
+    fn state() -> FmuState<WheelRail> {
         FmuState {
             machine: MachineState::Instantiated,
             parameters: Parameters::default(),
             inputs: Inputs::default(),
             start_time: 0.0,
             simulation: None,
-            contact_lost: false,
+            watched: false,
         }
     }
 
     #[test]
     fn round_trip() {
         let s = state();
-        let bytes = serialize(&s);
+        let bytes = serialize(&WHEELRAIL, &s);
         assert_eq!(&bytes[0..8], b"WRFMUST\0");
-        assert_eq!(deserialize(&bytes, &s.parameters).unwrap(), s);
+        assert_eq!(deserialize(&WHEELRAIL, &bytes, &s.parameters).unwrap(), s);
     }
 
     #[test]
     fn every_truncation_and_every_flipped_byte_is_refused() {
         let s = state();
-        let bytes = serialize(&s);
+        let bytes = serialize(&WHEELRAIL, &s);
         for n in 0..bytes.len() {
-            assert!(deserialize(&bytes[..n], &s.parameters).is_err(), "truncated to {n}");
+            assert!(deserialize(&WHEELRAIL, &bytes[..n], &s.parameters).is_err(), "truncated to {n}");
         }
         for i in 0..bytes.len() {
             let mut b = bytes.clone();
             b[i] ^= 0x5a;
-            assert!(deserialize(&b, &s.parameters).is_err(), "byte {i} flipped");
+            assert!(deserialize(&WHEELRAIL, &b, &s.parameters).is_err(), "byte {i} flipped");
         }
         let mut longer = bytes.clone();
         longer.push(0);
-        assert!(matches!(deserialize(&longer, &s.parameters), Err(StateBlobError::Length { .. })));
+        assert!(matches!(deserialize(&WHEELRAIL, &longer, &s.parameters), Err(StateBlobError::Length { .. })));
     }
 
     #[test]
     fn other_parameters_are_refused() {
         let s = state();
-        let bytes = serialize(&s);
+        let bytes = serialize(&WHEELRAIL, &s);
         let mut other = Parameters::default();
         other.wheel.mass = 400.0;
-        assert_eq!(deserialize(&bytes, &other), Err(StateBlobError::Parameters));
-        assert_ne!(parameter_hash(&other), parameter_hash(&Parameters::default()));
+        assert_eq!(deserialize(&WHEELRAIL, &bytes, &other), Err(StateBlobError::Parameters));
+        let table = WHEELRAIL.variables();
+        assert_ne!(parameter_hash(table, &other), parameter_hash(table, &Parameters::default()));
     }
 
     #[test]
     fn a_foreign_fmu_is_refused_even_with_a_valid_checksum() {
         let s = state();
-        let mut bytes = serialize(&s);
+        let mut bytes = serialize(&WHEELRAIL, &s);
         bytes[12] ^= 1;
         let payload = bytes[HEADER_LEN..].to_vec();
         let checksum = crc(&bytes[..52], &payload);
         bytes[52..56].copy_from_slice(&checksum.to_le_bytes());
-        assert_eq!(deserialize(&bytes, &s.parameters), Err(StateBlobError::ForeignFmu));
+        assert_eq!(deserialize(&WHEELRAIL, &bytes, &s.parameters), Err(StateBlobError::ForeignFmu));
     }
 }

@@ -1,25 +1,24 @@
-//! One FMU instance in safe Rust: the state machine, get/set through the variables table,
-//! initialization, fmi2DoStep and the FMU state. The `extern "C"` layer ([`super::exports`])
-//! only checks pointers, turns C arrays into slices and calls these methods, so everything
-//! here can be unit-tested (and fuzzed) without a C host.
+//! One FMU instance in safe Rust, for any model ([`Instance`]`<M: FmuModel>`): the state
+//! machine, get/set through the model's variables table, initialization, fmi2DoStep and the
+//! FMU state. The `extern "C"` layer ([`super::exports`]) only checks pointers, turns C arrays
+//! into slices and calls these methods through the type-erased [`DynInstance`] (it does not
+//! know which model an instance runs), so everything here can be unit-tested (and fuzzed)
+//! without a C host.
 //!
 //! Every public method that answers an fmi2 call first checks the state machine
 //! ([`super::machine`]), then its arguments, and logs the reason of any fmi2Error through the
 //! host's logger (errors are always logged; everything else only in the categories the host
 //! switched on).
 
-use std::sync::OnceLock;
+use std::any::Any;
 
-use crate::error::ModelError;
-use crate::io::{Inputs, Outputs};
-use crate::model::Simulation;
-use crate::params::Parameters;
-use crate::variables::{by_value_reference, Access, Causality, Value, VarType, Variable, VARIABLES};
-
+use super::adapter::{FmuModel, StepError};
+use super::fmu::Fmu;
 use super::fmu_state::{self, FmuState};
 use super::machine::{illegal_call_message, Function, MachineState};
 use super::model_description::LOG_CATEGORIES;
 use super::raw::{fmi2DoStepStatus, fmi2LastSuccessfulTime, fmi2PendingStatus, fmi2Status, fmi2StatusKind, fmi2Terminated};
+use super::table::{Access, Causality, Row, Value, VarType, Variable};
 
 use fmi2Status::{fmi2Error, fmi2Fatal, fmi2OK, fmi2Warning};
 
@@ -33,10 +32,10 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 
 /// A provisional simulation built in Initialization Mode to answer fmi2GetReal of outputs
 /// (the static equilibrium under the parameters and inputs set so far), kept with its key.
-struct Provisional {
-    parameters: Parameters,
-    inputs: Inputs,
-    simulation: Result<Simulation, ModelError>,
+struct Provisional<M: FmuModel> {
+    parameters: M::Parameters,
+    inputs: M::Inputs,
+    simulation: Result<M::Simulation, String>,
 }
 
 /// Which fmi2Get/Set family a call belongs to.
@@ -68,57 +67,22 @@ fn type_name(ty: VarType) -> &'static str {
     }
 }
 
-/// The table's row for a value reference, in O(1) (an index built once from the table).
-fn variable(vr: u32) -> Option<&'static Variable> {
-    static INDEX: OnceLock<Vec<Option<&'static Variable>>> = OnceLock::new();
-    let index = INDEX.get_or_init(|| {
-        let len = VARIABLES.iter().map(|v| v.value_reference as usize + 1).max().unwrap_or(0);
-        let mut index = vec![None; len];
-        for v in VARIABLES {
-            index[v.value_reference as usize] = by_value_reference(v.value_reference);
-        }
-        index
-    });
-    index.get(vr as usize).copied().flatten()
-}
-
-/// Parameters at the table's start values.
-pub fn start_parameters() -> Parameters {
-    let mut p = Parameters::default();
-    for v in VARIABLES {
-        if let (Access::Parameter { set, .. }, Some(start)) = (v.access, v.start) {
-            set(&mut p, start).expect("every start value of the table is accepted");
-        }
-    }
-    p
-}
-
-/// Inputs at the table's start values.
-pub fn start_inputs() -> Inputs {
-    let mut i = Inputs::default();
-    for v in VARIABLES {
-        if let (Access::Input { set, .. }, Some(start)) = (v.access, v.start) {
-            set(&mut i, start.as_f64());
-        }
-    }
-    i
-}
-
-/// One FMU instance.
-pub struct Instance {
+/// One FMU instance of the model `M`.
+pub struct Instance<M: FmuModel> {
+    fmu: &'static Fmu<M>,
     name: String,
     logger: Option<LogFn>,
     /// Debug logging switched on, per entry of [`LOG_CATEGORIES`].
     categories: [bool; LOG_CATEGORIES.len()],
     machine: MachineState,
-    parameters: Parameters,
-    inputs: Inputs,
+    parameters: M::Parameters,
+    inputs: M::Inputs,
     /// Experiment start time from fmi2SetupExperiment [s]; the model's own clock starts at 0.
     start_time: f64,
-    simulation: Option<Simulation>,
-    provisional: Option<Provisional>,
-    /// Contact lost at the last communication point (for logEvents).
-    contact_lost: bool,
+    simulation: Option<M::Simulation>,
+    provisional: Option<Provisional<M>>,
+    /// What logEvents watches, at the last communication point (e.g. contact lost).
+    watched: M::Watched,
 }
 
 const LOG_ERROR: &str = "logStatusError";
@@ -126,21 +90,32 @@ const LOG_WARNING: &str = "logStatusWarning";
 const LOG_CALLS: &str = "logCalls";
 const LOG_EVENTS: &str = "logEvents";
 
-impl Instance {
-    /// A new instance in state Instantiated, with parameters and inputs at their start values.
-    pub fn new(name: &str, logger: Option<LogFn>, logging_on: bool) -> Self {
+impl<M: FmuModel> Instance<M> {
+    /// A new instance of `fmu` in state Instantiated, with parameters and inputs at their
+    /// start values.
+    pub fn new(fmu: &'static Fmu<M>, name: &str, logger: Option<LogFn>, logging_on: bool) -> Self {
         Instance {
+            fmu,
             name: name.to_owned(),
             logger,
             categories: [logging_on; LOG_CATEGORIES.len()],
             machine: MachineState::Instantiated,
-            parameters: start_parameters(),
-            inputs: start_inputs(),
+            parameters: fmu.variables().start_parameters(),
+            inputs: fmu.variables().start_inputs(),
             start_time: 0.0,
             simulation: None,
             provisional: None,
-            contact_lost: false,
+            watched: M::Watched::default(),
         }
+    }
+
+    fn model(&self) -> &'static M {
+        self.fmu.model()
+    }
+
+    /// The FMU this instance is of.
+    pub fn fmu(&self) -> &'static Fmu<M> {
+        self.fmu
     }
 
     /// Instance name given to fmi2Instantiate.
@@ -154,23 +129,23 @@ impl Instance {
     }
 
     /// The parameters as set so far (or fixed, after initialization).
-    pub fn parameters(&self) -> &Parameters {
+    pub fn parameters(&self) -> &M::Parameters {
         &self.parameters
     }
 
     /// The inputs as stored (used by the next fmi2DoStep).
-    pub fn inputs(&self) -> &Inputs {
+    pub fn inputs(&self) -> &M::Inputs {
         &self.inputs
     }
 
     /// The running simulation (after fmi2ExitInitializationMode).
-    pub fn simulation(&self) -> Option<&Simulation> {
+    pub fn simulation(&self) -> Option<&M::Simulation> {
         self.simulation.as_ref()
     }
 
     /// The FMU's time: start time plus the model's elapsed time [s].
     pub fn time(&self) -> f64 {
-        self.start_time + self.simulation.as_ref().map_or(0.0, Simulation::time)
+        self.start_time + self.simulation.as_ref().map_or(0.0, |sim| self.model().time(sim))
     }
 
     fn category_on(&self, category: &str) -> bool {
@@ -308,17 +283,17 @@ impl Instance {
             return s;
         }
         self.trace(|| "fmi2ExitInitializationMode()".into());
-        if let Err(e) = self.parameters.validate() {
+        if let Err(e) = self.model().validate_parameters(&self.parameters) {
             self.transition(MachineState::Error);
             return self.refuse(f, e);
         }
         let simulation = match self.provisional.take() {
             Some(p) if p.parameters == self.parameters && p.inputs == self.inputs => p.simulation,
-            _ => Simulation::new(&self.parameters, &self.inputs),
+            _ => self.model().build(&self.parameters, &self.inputs),
         };
         match simulation {
             Ok(simulation) => {
-                self.contact_lost = simulation.contact_lost();
+                self.watched = self.model().watched(&simulation);
                 self.simulation = Some(simulation);
                 self.transition(MachineState::StepComplete);
                 fmi2OK
@@ -346,20 +321,20 @@ impl Instance {
             return s;
         }
         self.trace(|| "fmi2Reset()".into());
-        self.parameters = start_parameters();
-        self.inputs = start_inputs();
+        self.parameters = self.fmu.variables().start_parameters();
+        self.inputs = self.fmu.variables().start_inputs();
         self.start_time = 0.0;
         self.simulation = None;
         self.provisional = None;
-        self.contact_lost = false;
+        self.watched = M::Watched::default();
         self.transition(MachineState::Instantiated);
         fmi2OK
     }
 
     // ---- get/set ---------------------------------------------------------------------------
 
-    fn lookup(&self, f: Function, vr: u32, family: Family) -> Result<&'static Variable, fmi2Status> {
-        let Some(v) = variable(vr) else {
+    fn lookup(&self, f: Function, vr: u32, family: Family) -> Result<&'static Row<M>, fmi2Status> {
+        let Some(v) = self.fmu.variables().by_value_reference(vr) else {
             return Err(self.refuse(f, format!("unknown value reference {vr}")));
         };
         if !family.accepts(v.ty) {
@@ -370,9 +345,10 @@ impl Instance {
 
     /// The outputs now: of the running simulation, or in Initialization Mode of a provisional
     /// one (the static equilibrium the simulation will start from).
-    fn outputs(&mut self, f: Function) -> Result<Outputs, fmi2Status> {
+    fn outputs(&mut self, f: Function) -> Result<M::Outputs, fmi2Status> {
+        let model = self.model();
         if let Some(sim) = &self.simulation {
-            return Ok(sim.outputs());
+            return Ok(model.outputs(sim));
         }
         if self.machine != MachineState::InitializationMode {
             return Err(
@@ -381,12 +357,11 @@ impl Instance {
         }
         let fresh = matches!(&self.provisional, Some(p) if p.parameters == self.parameters && p.inputs == self.inputs);
         if !fresh {
-            let simulation =
-                self.parameters.validate().map_err(ModelError::from).and_then(|()| Simulation::new(&self.parameters, &self.inputs));
-            self.provisional = Some(Provisional { parameters: self.parameters, inputs: self.inputs, simulation });
+            let simulation = model.validate_parameters(&self.parameters).and_then(|()| model.build(&self.parameters, &self.inputs));
+            self.provisional = Some(Provisional { parameters: self.parameters.clone(), inputs: self.inputs.clone(), simulation });
         }
         match &self.provisional.as_ref().expect("just built").simulation {
-            Ok(sim) => Ok(sim.outputs()),
+            Ok(sim) => Ok(model.outputs(sim)),
             Err(e) => Err(self.refuse(f, format!("outputs cannot be computed in Initialization Mode: {e}"))),
         }
     }
@@ -407,18 +382,19 @@ impl Instance {
         }
         let outputs = if needs_outputs {
             match self.outputs(f) {
-                Ok(o) => o,
+                Ok(o) => Some(o),
                 Err(s) => return s,
             }
         } else {
-            Outputs::default()
+            None
         };
+        let table = self.fmu.variables();
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            let v = variable(vr).expect("checked above");
+            let v = table.by_value_reference(vr).expect("checked above");
             *o = convert(match v.access {
-                Access::Parameter { get, .. } => get(&self.parameters),
-                Access::Input { get, .. } => Value::Real(get(&self.inputs)),
-                Access::Output { get } => get(&outputs),
+                Access::Parameter { get, .. } => get(&self.parameters, v.index),
+                Access::Input { get, .. } => Value::Real(get(&self.inputs, v.index)),
+                Access::Output { get } => get(outputs.as_ref().expect("computed above"), v.index),
             });
         }
         fmi2OK
@@ -479,9 +455,8 @@ impl Instance {
             return s;
         }
         self.trace(|| format!("{}(vr={vrs:?}, value={values:?})", f.name()));
-        let mut parameters = self.parameters;
-        let mut inputs = self.inputs;
-        let mut inputs_changed = false;
+        let mut parameters = None;
+        let mut inputs = None;
         for (&vr, &value) in vrs.iter().zip(values) {
             let value = convert(value);
             let v = match self.lookup(f, vr, family) {
@@ -503,26 +478,30 @@ impl Instance {
                     if let Err(reason) = check_range(v, value) {
                         return self.refuse(f, reason);
                     }
-                    if let Err(e) = set(&mut parameters, value) {
-                        return self.refuse(f, e);
+                    match v.coerce(value) {
+                        Ok(value) => set(parameters.get_or_insert_with(|| self.parameters.clone()), v.index, value),
+                        Err(e) => return self.refuse(f, e),
                     }
                 }
                 Access::Input { set, .. } => {
                     if let Err(reason) = check_range(v, value) {
                         return self.refuse(f, reason);
                     }
-                    set(&mut inputs, value.as_f64());
-                    inputs_changed = true;
+                    set(inputs.get_or_insert_with(|| self.inputs.clone()), v.index, value.as_f64());
                 }
             }
         }
-        if inputs_changed {
-            if let Err(e) = inputs.validate() {
+        if let Some(inputs) = &inputs {
+            if let Err(e) = self.model().validate_inputs(inputs) {
                 return self.refuse(f, e);
             }
         }
-        self.parameters = parameters;
-        self.inputs = inputs;
+        if let Some(parameters) = parameters {
+            self.parameters = parameters;
+        }
+        if let Some(inputs) = inputs {
+            self.inputs = inputs;
+        }
         fmi2OK
     }
 
@@ -570,20 +549,24 @@ impl Instance {
                 "currentCommunicationPoint = {current_communication_point} s does not match the FMU's time {time} s (tolerance {tolerance:e} s)"
             ));
         }
-        let inputs = self.inputs;
+        let model = self.model();
         let sim = self.simulation.as_mut().expect("StepComplete has a simulation");
-        if let Err(e) = sim.advance(step, &inputs) {
-            if matches!(e, ModelError::NonFinite { .. }) {
+        match model.advance(sim, step, &self.inputs) {
+            Ok(()) => {}
+            Err(StepError::Refused(reason)) => return self.fail_step(reason),
+            Err(StepError::Broken(reason)) => {
                 // The step ran and overflowed: nothing to continue from (FMI 2.0: Error state).
                 self.transition(MachineState::Error);
+                return self.fail_step(reason);
             }
-            return self.fail_step(e);
         }
-        let lost = sim.contact_lost();
-        if lost != self.contact_lost {
+        let now = model.watched(sim);
+        if now != self.watched {
+            let before = std::mem::replace(&mut self.watched, now);
             let t = self.time();
-            self.event(|| if lost { format!("contact lost at t = {t} s") } else { format!("contact regained at t = {t} s") });
-            self.contact_lost = lost;
+            if let Some(message) = model.event(before, now, t) {
+                self.event(|| message);
+            }
         }
         fmi2OK
     }
@@ -642,20 +625,20 @@ impl Instance {
     // ---- FMU state -------------------------------------------------------------------------
 
     /// A copy of the instance's state (the content behind an `fmi2FMUstate`).
-    pub fn save(&self) -> FmuState {
+    pub fn save_state(&self) -> FmuState<M> {
         FmuState {
             machine: self.machine,
-            parameters: self.parameters,
-            inputs: self.inputs,
+            parameters: self.parameters.clone(),
+            inputs: self.inputs.clone(),
             start_time: self.start_time,
-            simulation: self.simulation.as_ref().map(Simulation::save_state),
-            contact_lost: self.contact_lost,
+            simulation: self.simulation.as_ref().map(|sim| self.model().save(sim)),
+            watched: self.watched,
         }
     }
 
     /// fmi2SetFMUstate: back to a saved state (its machine state included). Refused, with the
     /// instance unchanged, when the physics cannot take the saved state.
-    pub fn restore(&mut self, state: &FmuState) -> fmi2Status {
+    pub fn restore_state(&mut self, state: &FmuState<M>) -> fmi2Status {
         let f = Function::SetFMUstate;
         if let Err(s) = self.enter(f) {
             return s;
@@ -664,34 +647,29 @@ impl Instance {
         if state.machine == MachineState::Fatal {
             return self.refuse(f, "a state saved in Fatal cannot be restored");
         }
+        let model = self.model();
         let replacement = match &state.simulation {
             None => Some(None),
             Some(saved) => match self.simulation.as_mut() {
-                Some(sim) if *sim.parameters() == state.parameters => {
-                    if let Err(e) = sim.restore_state(saved) {
+                Some(sim) if *model.parameters_of(sim) == state.parameters => {
+                    if let Err(e) = model.restore(sim, saved) {
                         return self.refuse(f, e);
                     }
                     None
                 }
-                _ => {
-                    let built = Simulation::new(&state.parameters, &saved.inputs).and_then(|mut sim| {
-                        sim.restore_state(saved)?;
-                        Ok(sim)
-                    });
-                    match built {
-                        Ok(sim) => Some(Some(sim)),
-                        Err(e) => return self.refuse(f, e),
-                    }
-                }
+                _ => match model.rebuild(&state.parameters, saved) {
+                    Ok(sim) => Some(Some(sim)),
+                    Err(e) => return self.refuse(f, e),
+                },
             },
         };
         if let Some(simulation) = replacement {
             self.simulation = simulation;
         }
-        self.parameters = state.parameters;
-        self.inputs = state.inputs;
+        self.parameters = state.parameters.clone();
+        self.inputs = state.inputs.clone();
         self.start_time = state.start_time;
-        self.contact_lost = state.contact_lost;
+        self.watched = state.watched;
         self.transition(state.machine);
         fmi2OK
     }
@@ -699,11 +677,11 @@ impl Instance {
     /// fmi2DeSerializeFMUstate: reads a blob written by [`fmu_state::serialize`]. The instance
     /// is not changed; a blob of another FMU, another parameter set, or a truncated or
     /// corrupted one is refused with the reason.
-    pub fn deserialize(&self, bytes: &[u8]) -> Result<FmuState, fmi2Status> {
+    pub fn deserialize_state(&self, bytes: &[u8]) -> Result<FmuState<M>, fmi2Status> {
         let f = Function::DeSerializeFMUstate;
         self.enter(f)?;
         self.trace(|| format!("fmi2DeSerializeFMUstate({} bytes)", bytes.len()));
-        fmu_state::deserialize(bytes, &self.parameters).map_err(|e| self.refuse(f, e))
+        fmu_state::deserialize(self.fmu, bytes, &self.parameters).map_err(|e| self.refuse(f, e))
     }
 
     /// Warns (fmi2Warning, logStatusWarning) without changing anything.
@@ -713,8 +691,171 @@ impl Instance {
     }
 }
 
+/// A saved FMU state of some model: the content behind an `fmi2FMUstate` handle, its type
+/// (an [`FmuState`]`<M>`) known only to the instance that made it.
+pub struct SavedState(Box<dyn Any>);
+
+impl std::fmt::Debug for SavedState {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("SavedState")
+    }
+}
+
+/// An instance of any model, as the `extern "C"` functions drive it: the fmi2 calls, with
+/// FMU states type-erased ([`SavedState`]). Implemented once, for every `Instance<M>`.
+pub trait DynInstance {
+    fn name(&self) -> &str;
+    fn machine_state(&self) -> MachineState;
+    /// The FMU's time [s].
+    fn time(&self) -> f64;
+    /// The state-machine check on entry of every fmi2 function.
+    fn enter(&self, function: Function) -> Result<(), fmi2Status>;
+    /// Logs `<function>: <reason>` as an error and returns fmi2Error.
+    fn refuse(&self, function: Function, reason: &str) -> fmi2Status;
+    /// Logs a panic caught in `function` and moves the instance to Fatal.
+    fn fatal(&mut self, function: Function, message: &str) -> fmi2Status;
+    fn unsupported(&self, function: Function, reason: &str) -> fmi2Status;
+    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> fmi2Status;
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> fmi2Status;
+    fn enter_initialization_mode(&mut self) -> fmi2Status;
+    fn exit_initialization_mode(&mut self) -> fmi2Status;
+    fn terminate(&mut self) -> fmi2Status;
+    fn reset(&mut self) -> fmi2Status;
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status;
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status;
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status;
+    fn get_string(&mut self, vrs: &[u32]) -> fmi2Status;
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status;
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status;
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status;
+    fn set_string(&mut self, vrs: &[u32]) -> fmi2Status;
+    fn do_step(&mut self, current_communication_point: f64, step: f64) -> fmi2Status;
+    fn get_status(&self, kind: fmi2StatusKind) -> Result<fmi2Status, fmi2Status>;
+    fn get_real_status(&self, kind: fmi2StatusKind) -> Result<f64, fmi2Status>;
+    fn get_integer_status(&self, kind: fmi2StatusKind) -> Result<i32, fmi2Status>;
+    fn get_boolean_status(&self, kind: fmi2StatusKind) -> Result<bool, fmi2Status>;
+    fn get_string_status(&self, kind: fmi2StatusKind) -> Result<(), fmi2Status>;
+    /// A copy of the instance's state.
+    fn save(&self) -> SavedState;
+    /// fmi2SetFMUstate (a state of another model is refused).
+    fn restore(&mut self, state: &SavedState) -> fmi2Status;
+    /// The state's bytes (see [`fmu_state`]), or why there are none (a state of another model).
+    fn serialize(&self, state: &SavedState) -> Result<Vec<u8>, String>;
+    /// fmi2DeSerializeFMUstate: the instance is not changed.
+    fn deserialize(&self, bytes: &[u8]) -> Result<SavedState, fmi2Status>;
+}
+
+const FOREIGN_STATE: &str = "not an FMU state of this FMU";
+
+impl<M: FmuModel> DynInstance for Instance<M> {
+    fn name(&self) -> &str {
+        Instance::name(self)
+    }
+    fn machine_state(&self) -> MachineState {
+        Instance::machine_state(self)
+    }
+    fn time(&self) -> f64 {
+        Instance::time(self)
+    }
+    fn enter(&self, function: Function) -> Result<(), fmi2Status> {
+        Instance::enter(self, function)
+    }
+    fn refuse(&self, function: Function, reason: &str) -> fmi2Status {
+        Instance::refuse(self, function, reason)
+    }
+    fn fatal(&mut self, function: Function, message: &str) -> fmi2Status {
+        Instance::fatal(self, function, message)
+    }
+    fn unsupported(&self, function: Function, reason: &str) -> fmi2Status {
+        Instance::unsupported(self, function, reason)
+    }
+    fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> fmi2Status {
+        Instance::set_debug_logging(self, on, categories)
+    }
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> fmi2Status {
+        Instance::setup_experiment(self, tolerance, start_time, stop_time)
+    }
+    fn enter_initialization_mode(&mut self) -> fmi2Status {
+        Instance::enter_initialization_mode(self)
+    }
+    fn exit_initialization_mode(&mut self) -> fmi2Status {
+        Instance::exit_initialization_mode(self)
+    }
+    fn terminate(&mut self) -> fmi2Status {
+        Instance::terminate(self)
+    }
+    fn reset(&mut self) -> fmi2Status {
+        Instance::reset(self)
+    }
+    fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        Instance::get_real(self, vrs, out)
+    }
+    fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        Instance::get_integer(self, vrs, out)
+    }
+    fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        Instance::get_boolean(self, vrs, out)
+    }
+    fn get_string(&mut self, vrs: &[u32]) -> fmi2Status {
+        Instance::get_string(self, vrs)
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
+        Instance::set_real(self, vrs, values)
+    }
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
+        Instance::set_integer(self, vrs, values)
+    }
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
+        Instance::set_boolean(self, vrs, values)
+    }
+    fn set_string(&mut self, vrs: &[u32]) -> fmi2Status {
+        Instance::set_string(self, vrs)
+    }
+    fn do_step(&mut self, current_communication_point: f64, step: f64) -> fmi2Status {
+        Instance::do_step(self, current_communication_point, step)
+    }
+    fn get_status(&self, kind: fmi2StatusKind) -> Result<fmi2Status, fmi2Status> {
+        Instance::get_status(self, kind)
+    }
+    fn get_real_status(&self, kind: fmi2StatusKind) -> Result<f64, fmi2Status> {
+        Instance::get_real_status(self, kind)
+    }
+    fn get_integer_status(&self, kind: fmi2StatusKind) -> Result<i32, fmi2Status> {
+        Instance::get_integer_status(self, kind)
+    }
+    fn get_boolean_status(&self, kind: fmi2StatusKind) -> Result<bool, fmi2Status> {
+        Instance::get_boolean_status(self, kind)
+    }
+    fn get_string_status(&self, kind: fmi2StatusKind) -> Result<(), fmi2Status> {
+        Instance::get_string_status(self, kind)
+    }
+    fn save(&self) -> SavedState {
+        SavedState(Box::new(self.save_state()))
+    }
+    fn restore(&mut self, state: &SavedState) -> fmi2Status {
+        match state.0.downcast_ref::<FmuState<M>>() {
+            Some(state) => self.restore_state(state),
+            None => {
+                if let Err(s) = Instance::enter(self, Function::SetFMUstate) {
+                    return s;
+                }
+                Instance::refuse(self, Function::SetFMUstate, FOREIGN_STATE)
+            }
+        }
+    }
+    fn serialize(&self, state: &SavedState) -> Result<Vec<u8>, String> {
+        match state.0.downcast_ref::<FmuState<M>>() {
+            Some(state) => Ok(fmu_state::serialize(self.fmu, state)),
+            None => Err(FOREIGN_STATE.into()),
+        }
+    }
+    fn deserialize(&self, bytes: &[u8]) -> Result<SavedState, fmi2Status> {
+        self.deserialize_state(bytes).map(|state| SavedState(Box::new(state)))
+    }
+}
+
 /// Finite and inside the table's [min, max]; the message reads like the physics' errors.
-fn check_range(v: &Variable, value: Value) -> Result<(), String> {
+fn check_range<A>(v: &Variable<A>, value: Value) -> Result<(), String> {
     let x = value.as_f64();
     let kind = if v.causality == Causality::Input { "input" } else { "parameter" };
     let unit = v.unit.map(|u| format!(" {u}")).unwrap_or_default();

@@ -1,5 +1,6 @@
-//! `modelDescription.xml` (and the FMU's `documentation/index.html`) generated from the one
-//! variables table [`crate::variables::VARIABLES`].
+//! `modelDescription.xml` (and the FMU's `documentation/index.html`) generated from an FMU's
+//! identity ([`Identity`]) and its variables table (the rows of [`super::table::Variables`]);
+//! the same generator for every FMU.
 //!
 //! ## Why not everything through `fmi-schema`
 //! The typed FMI 2.0 structs of `fmi-schema` 0.8 write the elements they model completely, and
@@ -19,34 +20,27 @@
 //!
 //! ## GUID
 //! The GUID is a 128-bit FNV-1a digest of the model description rendered with an empty GUID,
-//! formatted as `{8-4-4-4-12}`. Every row of the table (names, value references, types, units,
-//! starts, ranges, descriptions), the units, the enumerations and the crate version enter the
-//! file and hence the digest; nothing else does (no date), so two builds of the same table give
-//! the same GUID and the same file. fmi2Instantiate compares its `fmuGUID` argument with
-//! [`guid()`].
+//! formatted as `{8-4-4-4-12}` ([`guid_of`]). Every row of the table (names, value references,
+//! types, units, starts, ranges, descriptions), the units, the enumerations, the FMU's identity
+//! and the crate version enter the file and hence the digest; nothing else does (no date), so
+//! two builds of the same table give the same GUID and the same file, and two FMUs (two
+//! tables or identities) different GUIDs. fmi2Instantiate picks the FMU whose GUID its
+//! `fmuGUID` argument is ([`super::fmu::select`]).
 
 use std::fmt::Write as _;
-use std::sync::OnceLock;
 
 use fmi_schema::fmi2 as schema;
 
-use crate::variables::{Causality, Unit, Value, VarType, Variability, Variable, ENUM_TYPES, UNITS, VARIABLES};
+use super::adapter::Identity;
+use super::table::{Causality, EnumType, Unit, Value, VarType, Variability, Variable};
 
-/// `modelIdentifier` of the Co-Simulation interface: the binary is `WheelRail.so`.
-pub const MODEL_IDENTIFIER: &str = "WheelRail";
-/// `modelName` of the FMU.
-pub const MODEL_NAME: &str = "WheelRail";
-/// Default experiment (SPEC: one pass of the paper case).
-pub const DEFAULT_START_TIME: f64 = 0.0;
-pub const DEFAULT_STOP_TIME: f64 = 0.02;
-pub const DEFAULT_STEP_SIZE: f64 = 1e-4;
-
-/// Log categories declared in `<LogCategories>` and accepted by fmi2SetDebugLogging.
+/// Log categories declared in `<LogCategories>` and accepted by fmi2SetDebugLogging, with
+/// their descriptions (`logEvents`: the FMU's own, [`Identity::log_events`]).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusError", "Calls that return fmi2Error or fmi2Fatal, with the reason (always logged)"),
     ("logStatusWarning", "Calls that return fmi2Warning"),
     ("logCalls", "Every fmi2 call, with its arguments"),
-    ("logEvents", "State-machine transitions, loss and recovery of wheel-rail contact"),
+    ("logEvents", "State-machine transitions"),
 ];
 
 /// 128-bit FNV-1a digest (a fingerprint, not a cryptographic hash).
@@ -56,24 +50,12 @@ pub fn fnv1a_128(bytes: &[u8]) -> u128 {
     bytes.iter().fold(OFFSET, |h, &b| (h ^ u128::from(b)).wrapping_mul(PRIME))
 }
 
-/// The GUID of this build's model description, `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
-pub fn guid() -> &'static str {
-    static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| {
-        let h = fnv1a_128(render("").as_bytes());
-        let hex = format!("{h:032x}");
-        format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
-    })
-}
-
-/// The complete `modelDescription.xml`.
-pub fn model_description_xml() -> String {
-    render(guid())
-}
-
-/// 1-based index of a variable in `<ModelVariables>` (its position in the table).
-pub fn variable_index(value_reference: u32) -> Option<usize> {
-    VARIABLES.iter().position(|v| v.value_reference == value_reference).map(|i| i + 1)
+/// The GUID of a model description rendered with an empty GUID,
+/// `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+pub fn guid_of(model_description_without_guid: &str) -> String {
+    let h = fnv1a_128(model_description_without_guid.as_bytes());
+    let hex = format!("{h:032x}");
+    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
 }
 
 /// XML attribute escaping.
@@ -131,7 +113,7 @@ fn unit_element(unit: &Unit) -> String {
     format!("    {}\n", fragment!(&unit))
 }
 
-fn causality(v: &Variable) -> &'static str {
+fn causality<A>(v: &Variable<A>) -> &'static str {
     match v.causality {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
@@ -139,7 +121,7 @@ fn causality(v: &Variable) -> &'static str {
     }
 }
 
-fn variability(v: &Variable) -> &'static str {
+fn variability<A>(v: &Variable<A>) -> &'static str {
     match v.variability {
         Variability::Fixed => "fixed",
         Variability::Discrete => "discrete",
@@ -150,7 +132,7 @@ fn variability(v: &Variable) -> &'static str {
 /// `initial` per FMI 2.0 Table 4.1: parameters are set by the host before initialization
 /// (exact); inputs may not carry `initial`; outputs are computed by the FMU (calculated,
 /// hence no start).
-fn initial(v: &Variable) -> Option<&'static str> {
+fn initial<A>(v: &Variable<A>) -> Option<&'static str> {
     match v.causality {
         Causality::Parameter => Some("exact"),
         Causality::Input => None,
@@ -158,7 +140,7 @@ fn initial(v: &Variable) -> Option<&'static str> {
     }
 }
 
-fn type_element(v: &Variable) -> String {
+fn type_element<A>(v: &Variable<A>) -> String {
     let mut attrs = String::new();
     let start = match v.causality {
         Causality::Output => None,
@@ -209,11 +191,13 @@ fn type_element(v: &Variable) -> String {
     }
 }
 
-fn render(guid: &str) -> String {
+/// The `modelDescription.xml` of an FMU: its identity, its rows (in `<ModelVariables>`
+/// order), the units and enumeration types they use, and its GUID (empty when computing it).
+pub fn render<A>(identity: &Identity, rows: &[Variable<A>], units: &[Unit], enum_types: &[&EnumType], guid: &str) -> String {
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     // (No "--" inside an XML comment: the regeneration command is in the test's message.)
-    x.push_str("<!-- Generated from the variables table src/variables.rs by fmu-build; do not edit. -->\n");
+    writeln!(x, "<!-- Generated from the variables table {} by fmu-build; do not edit. -->", identity.table_source).unwrap();
     write!(
         x,
         concat!(
@@ -227,10 +211,9 @@ fn render(guid: &str) -> String {
             "  generationTool=\"wheelrail fmu-build {}\"\n",
             "  variableNamingConvention=\"structured\">\n"
         ),
-        MODEL_NAME,
+        esc(identity.model_name),
         esc(guid),
-        esc("Vertical wheel-rail contact force under a wheel flat: wheel on its primary suspension, Hertz contact, \
-             UIC 54 rail as beam elements on discrete pad-block-ballast supports, Newmark time stepping"),
+        esc(identity.description),
         env!("CARGO_PKG_VERSION"),
         esc(env!("CARGO_PKG_LICENSE")),
         env!("CARGO_PKG_VERSION"),
@@ -238,7 +221,7 @@ fn render(guid: &str) -> String {
     .unwrap();
 
     let co_simulation = schema::CoSimulation {
-        model_identifier: MODEL_IDENTIFIER.into(),
+        model_identifier: identity.model_identifier.into(),
         can_handle_variable_communication_step_size: Some(true),
         can_interpolate_inputs: Some(false),
         max_output_derivative_order: Some(0),
@@ -253,13 +236,13 @@ fn render(guid: &str) -> String {
     writeln!(x, "  {}", fragment!(&co_simulation)).unwrap();
 
     x.push_str("  <UnitDefinitions>\n");
-    for unit in UNITS {
+    for unit in units {
         x.push_str(&unit_element(unit));
     }
     x.push_str("  </UnitDefinitions>\n");
 
     x.push_str("  <TypeDefinitions>\n");
-    for ty in ENUM_TYPES {
+    for ty in enum_types {
         writeln!(x, "    <SimpleType name=\"{}\">", esc(ty.name)).unwrap();
         x.push_str("      <Enumeration>\n");
         for item in ty.items {
@@ -273,21 +256,22 @@ fn render(guid: &str) -> String {
 
     x.push_str("  <LogCategories>\n");
     for (name, description) in LOG_CATEGORIES {
-        let category = schema::Category { name: (*name).into(), description: Some((*description).into()) };
+        let description = if *name == "logEvents" { identity.log_events } else { description };
+        let category = schema::Category { name: (*name).into(), description: Some(description.into()) };
         writeln!(x, "    {}", fragment!(&category)).unwrap();
     }
     x.push_str("  </LogCategories>\n");
 
     let experiment = schema::DefaultExperiment {
-        start_time: Some(DEFAULT_START_TIME),
-        stop_time: Some(DEFAULT_STOP_TIME),
+        start_time: Some(identity.default_experiment.start_time),
+        stop_time: Some(identity.default_experiment.stop_time),
         tolerance: None,
-        step_size: Some(DEFAULT_STEP_SIZE),
+        step_size: Some(identity.default_experiment.step_size),
     };
     writeln!(x, "  {}", fragment!(&experiment)).unwrap();
 
     x.push_str("  <ModelVariables>\n");
-    for (i, v) in VARIABLES.iter().enumerate() {
+    for (i, v) in rows.iter().enumerate() {
         writeln!(x, "    <!-- {} -->", i + 1).unwrap();
         write!(
             x,
@@ -315,14 +299,14 @@ fn render(guid: &str) -> String {
     // (nearly) all of those knowns, which is what an absent `dependencies` attribute says.
     x.push_str("  <ModelStructure>\n");
     x.push_str("    <Outputs>\n");
-    for (i, v) in VARIABLES.iter().enumerate() {
+    for (i, v) in rows.iter().enumerate() {
         if v.causality == Causality::Output {
             writeln!(x, "      <Unknown index=\"{}\" dependencies=\"\"/>", i + 1).unwrap();
         }
     }
     x.push_str("    </Outputs>\n");
     x.push_str("    <InitialUnknowns>\n");
-    for (i, v) in VARIABLES.iter().enumerate() {
+    for (i, v) in rows.iter().enumerate() {
         if v.causality == Causality::Output {
             let unknown = schema::Fmi2VariableDependency { index: (i + 1) as u32, ..Default::default() };
             writeln!(x, "      {}", fragment!(&unknown)).unwrap();
@@ -339,27 +323,28 @@ fn html_escape(s: &str) -> String {
 }
 
 /// `documentation/index.html`: every variable with unit, default and range, from the table.
-pub fn documentation_html() -> String {
+pub fn documentation_html<A>(identity: &Identity, rows: &[Variable<A>], guid: &str) -> String {
     let mut h = String::new();
     h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
-    h.push_str("<title>WheelRail FMU</title>\n");
+    writeln!(h, "<title>{} FMU</title>", html_escape(identity.model_name)).unwrap();
     h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}");
     h.push_str("td,th{border:1px solid #999;padding:.2em .5em;text-align:left;vertical-align:top}</style>\n");
-    h.push_str("</head>\n<body>\n<h1>WheelRail</h1>\n");
+    writeln!(h, "</head>\n<body>\n<h1>{}</h1>", html_escape(identity.model_name)).unwrap();
     writeln!(
         h,
-        "<p>FMI 2.0 Co-Simulation FMU (modelIdentifier <code>{MODEL_IDENTIFIER}</code>, version {}, GUID <code>{}</code>): \
-         the vertical wheel&ndash;rail contact force under a wheel flat. Displacements are positive downward, \
-         units are SI. Parameters are fixed (set them before fmi2ExitInitializationMode); inputs are held \
+        "<p>FMI 2.0 Co-Simulation FMU (modelIdentifier <code>{}</code>, version {}, GUID <code>{}</code>): \
+         {} Parameters are fixed (set them before fmi2ExitInitializationMode); inputs are held \
          constant over each communication step.</p>",
+        identity.model_identifier,
         env!("CARGO_PKG_VERSION"),
-        html_escape(guid())
+        html_escape(guid),
+        identity.documentation
     )
     .unwrap();
     for (title, causality) in [("Parameters", Causality::Parameter), ("Inputs", Causality::Input), ("Outputs", Causality::Output)] {
         writeln!(h, "<h2>{title}</h2>").unwrap();
         h.push_str("<table>\n<tr><th>name</th><th>value reference</th><th>type</th><th>unit</th><th>default</th><th>range</th><th>description</th></tr>\n");
-        for v in VARIABLES.iter().filter(|v| v.causality == causality) {
+        for v in rows.iter().filter(|v| v.causality == causality) {
             let ty = match v.ty {
                 VarType::Real => "Real".to_string(),
                 VarType::Integer => "Integer".to_string(),

@@ -1,11 +1,26 @@
 //! Call-by-call tests of the instance: the state machine through the safe API, get/set
-//! rules, initialization, stepping and FMU states.
+//! rules, initialization, stepping and FMU states, on the first adapter (`WheelRail.fmu`); and
+//! the layer's per-wheel rows on a small stand-in model (`toy`).
 
 use std::cell::RefCell;
 use std::rc::Rc;
 
 use super::*;
+use crate::fmus::wheelrail::{WheelRail, WHEELRAIL};
 use crate::variables::by_name;
+use crate::{Inputs, Parameters};
+
+mod toy;
+
+type Instance = super::Instance<WheelRail>;
+
+fn start_parameters() -> Parameters {
+    WHEELRAIL.variables().start_parameters()
+}
+
+fn start_inputs() -> Inputs {
+    WHEELRAIL.variables().start_inputs()
+}
 
 type Log = Rc<RefCell<Vec<(fmi2Status, String, String)>>>;
 
@@ -18,7 +33,7 @@ fn instance() -> (Instance, Log) {
     let log: Log = Rc::default();
     let sink = log.clone();
     let logger: LogFn = Box::new(move |s, c, m| sink.borrow_mut().push((s, c.to_owned(), m.to_owned())));
-    let mut inst = Instance::new("test", Some(logger), false);
+    let mut inst = Instance::new(&WHEELRAIL, "test", Some(logger), false);
     assert_eq!(inst.set_integer(&[vr("track.supportCount"), vr("track.elementsPerBay")], &[6, 2]), fmi2OK);
     (inst, log)
 }
@@ -85,12 +100,12 @@ fn call(inst: &mut Instance, function: Function) -> fmi2Status {
         Function::SetBoolean => inst.set_boolean(&[], &[]),
         Function::SetString => inst.set_string(&[]),
         Function::SetFMUstate => {
-            let saved = inst.save();
-            inst.restore(&saved)
+            let saved = inst.save_state();
+            inst.restore_state(&saved)
         }
         Function::DeSerializeFMUstate => {
-            let bytes = fmu_state::serialize(&inst.save());
-            status(inst.deserialize(&bytes).map(|_| ()))
+            let bytes = fmu_state::serialize(&WHEELRAIL, &inst.save_state());
+            status(inst.deserialize_state(&bytes).map(|_| ()))
         }
         Function::GetDirectionalDerivative | Function::SetRealInputDerivatives | Function::GetRealOutputDerivatives => {
             inst.unsupported(function, "test")
@@ -245,28 +260,28 @@ fn outputs_in_initialization_mode_are_the_starting_equilibrium() {
 #[test]
 fn step_checks_refuse_and_set_state_recovers_bit_for_bit() {
     let (mut inst, log) = initialized();
-    let saved = inst.save();
+    let saved = inst.save_state();
     assert_eq!(inst.do_step(0.0, 1e-4), fmi2OK);
     let mut reference = [0.0];
     let force = [vr("contactForce")];
 
-    let after_one = inst.save();
+    let after_one = inst.save_state();
     assert_eq!(inst.do_step(0.0, 1e-4), fmi2Error, "communication point is 1e-4 now");
     assert!(last_message(&log).contains("does not match the FMU's time"));
-    assert_eq!(inst.save(), after_one, "a refused step changes nothing");
+    assert_eq!(inst.save_state(), after_one, "a refused step changes nothing");
     for bad in [0.0, -1e-4, f64::NAN, f64::INFINITY] {
         assert_eq!(inst.do_step(1e-4, bad), fmi2Error);
-        assert_eq!(inst.save(), after_one);
+        assert_eq!(inst.save_state(), after_one);
     }
     assert_eq!(inst.do_step(f64::NAN, 1e-4), fmi2Error);
-    assert_eq!(inst.restore(&saved), fmi2OK);
+    assert_eq!(inst.restore_state(&saved), fmi2OK);
     assert_eq!(inst.machine_state(), MachineState::StepComplete);
     assert_eq!(inst.time(), 0.0);
     assert_eq!(inst.do_step(0.0, 1e-4), fmi2OK);
     assert_eq!(inst.do_step(1e-4, 2.5e-4), fmi2OK);
     assert_eq!(inst.get_real(&force, &mut reference), fmi2OK);
 
-    assert_eq!(inst.restore(&saved), fmi2OK);
+    assert_eq!(inst.restore_state(&saved), fmi2OK);
     assert_eq!(inst.do_step(0.0, 1e-4), fmi2OK);
     assert_eq!(inst.do_step(1e-4 + 1e-12, 2.5e-4), fmi2OK, "within the tolerance");
     let mut again = [0.0];
@@ -280,10 +295,10 @@ fn a_state_restores_into_a_fresh_instance_and_continues_identically() {
     for k in 0..30 {
         assert_eq!(a.do_step(k as f64 * 1e-4, 1e-4), fmi2OK);
     }
-    let bytes = fmu_state::serialize(&a.save());
+    let bytes = fmu_state::serialize(&WHEELRAIL, &a.save_state());
     let (mut b, log_b) = instance();
-    let state = b.deserialize(&bytes).expect("same parameters");
-    assert_eq!(b.restore(&state), fmi2OK, "{:?}", log_b.borrow());
+    let state = b.deserialize_state(&bytes).expect("same parameters");
+    assert_eq!(b.restore_state(&state), fmi2OK, "{:?}", log_b.borrow());
     assert_eq!(b.machine_state(), MachineState::StepComplete);
     for k in 30..60 {
         assert_eq!(a.do_step(k as f64 * 1e-4, 1e-4), fmi2OK);
@@ -293,7 +308,7 @@ fn a_state_restores_into_a_fresh_instance_and_continues_identically() {
 
     let (mut other, log) = instance();
     assert_eq!(other.set_real(&[vr("wheel.mass")], &[400.0]), fmi2OK);
-    assert_eq!(other.deserialize(&bytes).unwrap_err(), fmi2Error);
+    assert_eq!(other.deserialize_state(&bytes).unwrap_err(), fmi2Error);
     assert!(last_message(&log).contains("different parameter set"));
     assert_eq!(other.machine_state(), MachineState::Instantiated);
 }

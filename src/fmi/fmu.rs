@@ -1,0 +1,184 @@
+//! One registered FMU ([`Fmu`]: a model adapter with what the layer derives from it once per
+//! process) and the type-erased view the registry and the `extern "C"` functions use
+//! ([`AnyFmu`]), with the choice of the FMU an fmi2Instantiate call means ([`select`]).
+//!
+//! One shared library serves every FMU of the registry (`crate::fmus::FMUS`): `fmu-build`
+//! copies the same library into each FMU as `binaries/linux64/<modelIdentifier>.so`, and
+//! fmi2Instantiate picks the FMU whose GUID the host passes (the GUID of the
+//! `modelDescription.xml` it read).
+
+use std::sync::OnceLock;
+
+use super::adapter::{FmuModel, Identity};
+use super::instance::{DynInstance, Instance, LogFn};
+use super::model_description;
+use super::table::{Access, Causality, EnumType, Unit, Value, VariableInfo, Variables};
+
+/// A model adapter registered as an FMU: the adapter, and its identity, table and GUID, each
+/// computed once per process on first use.
+pub struct Fmu<M: FmuModel> {
+    model: M,
+    identity: OnceLock<Identity>,
+    variables: OnceLock<Variables<M>>,
+    info: OnceLock<Vec<VariableInfo>>,
+    guid: OnceLock<String>,
+}
+
+impl<M: FmuModel> Fmu<M> {
+    /// `model` as an FMU (a `static` of the registry).
+    pub const fn new(model: M) -> Self {
+        Fmu { model, identity: OnceLock::new(), variables: OnceLock::new(), info: OnceLock::new(), guid: OnceLock::new() }
+    }
+
+    /// The adapter.
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// The FMU's identity.
+    pub fn identity(&self) -> &Identity {
+        self.identity.get_or_init(|| self.model.identity())
+    }
+
+    /// The FMU's variables table.
+    pub fn variables(&self) -> &Variables<M> {
+        self.variables.get_or_init(|| self.model.variables())
+    }
+
+    /// The GUID of this build's model description, `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`:
+    /// the FNV-1a-128 digest of the model description rendered with an empty GUID.
+    pub fn guid(&self) -> &str {
+        self.guid.get_or_init(|| model_description::guid_of(&self.render("")))
+    }
+
+    /// The complete `modelDescription.xml`.
+    pub fn model_description_xml(&self) -> String {
+        self.render(self.guid())
+    }
+
+    fn render(&self, guid: &str) -> String {
+        let v = self.variables();
+        model_description::render(self.identity(), v.rows(), v.units(), v.enum_types(), guid)
+    }
+}
+
+/// A registered FMU, whatever its model: what `fmu-build`, the `extern "C"` functions and the
+/// tests need without knowing the model's types.
+pub trait AnyFmu: Sync {
+    /// The FMU's identity (`modelIdentifier`, names, default experiment).
+    fn identity(&self) -> &Identity;
+    /// The GUID written into its `modelDescription.xml`.
+    fn guid(&self) -> &str;
+    /// Its `modelDescription.xml`.
+    fn model_description_xml(&self) -> String;
+    /// Its `documentation/index.html`.
+    fn documentation_html(&self) -> String;
+    /// Its variables, in `<ModelVariables>` order (metadata only).
+    fn variables(&self) -> &[VariableInfo];
+    /// The units its variables use.
+    fn units(&self) -> &'static [Unit];
+    /// The enumeration types its variables use.
+    fn enum_types(&self) -> &'static [&'static EnumType];
+    /// A new instance in state Instantiated (fmi2Instantiate after its checks).
+    fn instantiate(&'static self, name: &str, logger: Option<LogFn>, logging_on: bool) -> Box<dyn DynInstance>;
+    /// The model driven through its adapter alone, without the FMI layer's instance, as a host
+    /// drives the FMU: parameters and inputs at their start values with `before` (by name)
+    /// applied, the run built, then the inputs `after` set and `steps` steps of `step` [s]
+    /// taken. Returns every output (table order) at the start and after each step. The
+    /// reference the tests compare the C interface with.
+    fn run_direct(&self, before: &[(&str, Value)], after: &[(&str, Value)], step: f64, steps: usize) -> Result<Vec<Vec<Value>>, String>;
+}
+
+impl<M: FmuModel> AnyFmu for Fmu<M> {
+    fn identity(&self) -> &Identity {
+        Fmu::identity(self)
+    }
+
+    fn guid(&self) -> &str {
+        Fmu::guid(self)
+    }
+
+    fn model_description_xml(&self) -> String {
+        Fmu::model_description_xml(self)
+    }
+
+    fn documentation_html(&self) -> String {
+        model_description::documentation_html(self.identity(), Fmu::variables(self).rows(), self.guid())
+    }
+
+    fn variables(&self) -> &[VariableInfo] {
+        self.info.get_or_init(|| Fmu::variables(self).info())
+    }
+
+    fn units(&self) -> &'static [Unit] {
+        Fmu::variables(self).units()
+    }
+
+    fn enum_types(&self) -> &'static [&'static EnumType] {
+        Fmu::variables(self).enum_types()
+    }
+
+    fn instantiate(&'static self, name: &str, logger: Option<LogFn>, logging_on: bool) -> Box<dyn DynInstance> {
+        Box::new(Instance::new(self, name, logger, logging_on))
+    }
+
+    fn run_direct(&self, before: &[(&str, Value)], after: &[(&str, Value)], step: f64, steps: usize) -> Result<Vec<Vec<Value>>, String> {
+        let table = Fmu::variables(self);
+        let (mut parameters, mut inputs) = (table.start_parameters(), table.start_inputs());
+        let apply = |settings: &[(&str, Value)], parameters: &mut M::Parameters, inputs: &mut M::Inputs| {
+            for (name, value) in settings {
+                let row = table.by_name(name).ok_or_else(|| format!("no variable {name}"))?;
+                row.write(parameters, inputs, *value)?;
+            }
+            Ok::<(), String>(())
+        };
+        apply(before, &mut parameters, &mut inputs)?;
+        let model = self.model();
+        model.validate_parameters(&parameters)?;
+        model.validate_inputs(&inputs)?;
+        let mut simulation = model.build(&parameters, &inputs)?;
+        let mut fixed = parameters.clone();
+        apply(after, &mut fixed, &mut inputs)?;
+        if fixed != parameters {
+            return Err("`after` sets a parameter: parameters are fixed once the run is built".into());
+        }
+        model.validate_inputs(&inputs)?;
+        let outputs = |simulation: &M::Simulation| {
+            let o = model.outputs(simulation);
+            table
+                .outputs()
+                .map(|v| match v.access {
+                    Access::Output { get } => get(&o, v.index),
+                    _ => unreachable!("outputs() yields outputs"),
+                })
+                .collect::<Vec<Value>>()
+        };
+        let mut rows = Vec::with_capacity(steps + 1);
+        rows.push(outputs(&simulation));
+        for _ in 0..steps {
+            model.advance(&mut simulation, step, &inputs).map_err(|e| format!("{e:?}"))?;
+            rows.push(outputs(&simulation));
+        }
+        debug_assert!(table.rows().iter().filter(|v| v.causality == Causality::Output).count() == rows[0].len());
+        Ok(rows)
+    }
+}
+
+/// The FMU of `registry` whose GUID is `guid`, or the reason there is none (naming the GUIDs
+/// this library serves).
+pub fn select(registry: &[&'static dyn AnyFmu], guid: &str) -> Result<&'static dyn AnyFmu, String> {
+    if let Some(fmu) = registry.iter().find(|fmu| fmu.guid() == guid) {
+        return Ok(*fmu);
+    }
+    Err(match registry {
+        // One FMU: today's message, word for word.
+        [only] => format!("GUID {guid} does not match this FMU's GUID {}: the modelDescription.xml belongs to another build", only.guid()),
+        _ => {
+            let served: Vec<String> = registry.iter().map(|fmu| format!("{} {}", fmu.identity().model_identifier, fmu.guid())).collect();
+            format!(
+                "GUID {guid} does not match this FMU's GUID: this library serves {}; the modelDescription.xml belongs to another build",
+                served.join(", ")
+            )
+        }
+    })
+}
