@@ -1,9 +1,11 @@
-//! A long run through the C API: 10⁷ internal steps of Δt = 0.1 ms (1000 s, 18 km, some 7300
-//! passes of the wheel flat) in fmi2DoStep calls of 4 Δt. The FMU counts time in whole steps
-//! (`Clock` in src/model.rs), so its time is n·Δt exactly after n steps, every call at the
-//! exactly expected communication point is accepted to the end, and nothing is allocated
-//! after start-up. The contact force stays finite and periodic: it averages the static load
-//! and its peaks and spread are the same late in the run as early.
+//! A long run through the C API, for every FMU of the registry: 10⁷ internal steps of Δt =
+//! 0.1 ms (1000 s; WheelRail: 18 km, some 7300 passes of the wheel flat) in fmi2DoStep calls of
+//! 4 Δt. The FMU counts time in whole steps (`Clock` in src/model.rs), so its time is n·Δt
+//! exactly after n steps, every call at the exactly expected communication point is accepted
+//! to the end, and nothing is allocated after start-up. Where the FMU's profile names a force
+//! and its load (WheelRail: the contact force and the static load), the force stays finite and
+//! periodic: it averages the load and its peaks and spread are the same late in the run as
+//! early; and the distance is the speed's integral.
 
 mod fmi_host;
 
@@ -11,7 +13,8 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
-use fmi_host::{resident_bytes, vr, Host};
+use fmi_host::fmus::{cases, Case};
+use fmi_host::{resident_bytes, Host};
 use wheelrail::fmi::raw::fmi2Status::{fmi2Error, fmi2OK};
 
 /// The system allocator, counting allocations and the bytes they ask for.
@@ -76,14 +79,27 @@ impl Window {
 
 #[test]
 fn ten_million_steps_keep_exact_time_constant_memory_and_a_periodic_force() {
-    let host = Host::new("long run");
-    // A small track (8 supports, 2 elements per bay, 2 absorbing bays at each end) keeps the
-    // 10⁷ steps to seconds; the default wheel flat, speed 18 m/s and static load 61.1 kN.
-    host.set_integer(&[("track.supportCount", 8), ("track.elementsPerBay", 2), ("track.absorbingBays", 2)]);
+    for case in cases() {
+        long_run(case);
+    }
+}
+
+fn long_run(case: Case) {
+    let host = Host::new(case, "long run");
+    // The profile's long-run configuration (WheelRail: 8 supports, 2 elements per bay, 2
+    // absorbing bays at each end keep the 10⁷ steps to seconds; the default wheel flat, speed
+    // 18 m/s and static load 61.1 kN).
+    host.set_integer(case.profile.long_run);
     host.initialize();
-    let static_load = host.real("staticLoad");
-    let speed = host.real("speed");
-    let vrs = [vr("contactForce"), vr("distance")];
+    let signals = case.profile.long_run_signals.as_ref();
+    // Without named signals, the first Real output is watched for finiteness alone.
+    let (force_name, distance_name) = match signals {
+        Some(s) => (s.force, s.distance),
+        None => (case.first_output().name, case.first_output().name),
+    };
+    let static_load = signals.map_or(f64::NAN, |s| host.real(s.load));
+    let speed = signals.map_or(f64::NAN, |s| host.real(s.speed));
+    let vrs = [case.vr(force_name), case.vr(distance_name)];
     let mut values = [0.0; 2];
 
     let calls = TOTAL_STEPS / PER_CALL;
@@ -114,12 +130,14 @@ fn ten_million_steps_keep_exact_time_constant_memory_and_a_periodic_force() {
         }
         host.get_reals(&vrs, &mut values);
         let [force, distance] = values;
-        if !(force.is_finite() && (0.0..=10.0 * static_load).contains(&force)) {
-            panic!("contact force {force} N after {} steps", n + PER_CALL);
+        if !force.is_finite() || (signals.is_some() && !(0.0..=10.0 * static_load).contains(&force)) {
+            panic!("{case:?}: {force_name} {force} after {} steps", n + PER_CALL);
         }
-        let off = (distance - speed * time).abs();
-        if off.is_nan() || off > 1e-9 * speed * time {
-            panic!("rolled distance {distance} m after {time} s at {speed} m/s");
+        if signals.is_some() {
+            let off = (distance - speed * time).abs();
+            if off.is_nan() || off > 1e-9 * speed * time {
+                panic!("rolled distance {distance} m after {time} s at {speed} m/s");
+            }
         }
         window.add(force);
         if window.samples == WINDOW_CALLS {
@@ -144,9 +162,9 @@ fn ten_million_steps_keep_exact_time_constant_memory_and_a_periodic_force() {
     let first = windows[1]; // windows[0] holds the start-up transient
     let last = *windows.last().unwrap();
     println!(
-        "{TOTAL_STEPS} internal steps in {calls} fmi2DoStep calls: {elapsed:.1} s ({:.0} ns per step); \
+        "{case:?}: {TOTAL_STEPS} internal steps in {calls} fmi2DoStep calls: {elapsed:.1} s ({:.0} ns per step); \
          host's t += H drifted {:.2e} s (tolerance at the end {:.0e} s); after start-up {allocations} allocations \
-         ({bytes} bytes); RSS {:?} → {:?} KiB\ncontact force [kN] mean/std/max/min, window 1: {:.3}/{:.3}/{:.2}/{:.2}, \
+         ({bytes} bytes); RSS {:?} → {:?} KiB\n{force_name} [k] mean/std/max/min, window 1: {:.3}/{:.3}/{:.2}/{:.2}, \
          last: {:.3}/{:.3}/{:.2}/{:.2}",
         elapsed / TOTAL_STEPS as f64 * 1e9,
         host_sum - end,
@@ -165,6 +183,9 @@ fn ten_million_steps_keep_exact_time_constant_memory_and_a_periodic_force() {
     assert_eq!((allocations, bytes), (0, 0), "memory allocated during the steps after start-up");
     if let (Some(a), Some(b)) = (rss_start, rss_end) {
         assert!(b.abs_diff(a) <= 256 * 1024, "resident memory {a} → {b} bytes over the run");
+    }
+    if signals.is_none() {
+        return;
     }
     // Periodic with the flat: each window of ≈ 73 passes has the same mean (the static load:
     // the suspension holds the wheel, so the contact carries Q on average), spread and peak.

@@ -1,7 +1,8 @@
-//! 200 FMU instances, each with its own speed and flat depth, instantiated, initialized and
-//! stepped concurrently on a pool of threads through the exported fmi2 functions: every
-//! instance's outputs equal, bit for bit, those of a separate single-threaded run of the same
-//! instance. A counting global allocator measures the memory each instance holds.
+//! For every FMU of the registry: 200 instances, each with its own settings (WheelRail: its
+//! own speed and flat depth), instantiated, initialized and stepped concurrently on a pool of
+//! threads through the exported fmi2 functions: every instance's outputs equal, bit for bit,
+//! those of a separate single-threaded run of the same instance. A counting global allocator
+//! measures the memory each instance holds.
 
 mod fmi_host;
 
@@ -11,9 +12,9 @@ use std::sync::atomic::{AtomicI64, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use fmi_host::{real_outputs, resident_bytes, Host};
+use fmi_host::fmus::{cases, Case};
+use fmi_host::{resident_bytes, Host};
 use wheelrail::fmi::raw::fmi2Status::fmi2OK;
-use wheelrail::{Inputs, Parameters, Simulation};
 
 /// The system allocator, counting the bytes live and their peak.
 struct Counting;
@@ -56,21 +57,13 @@ const H: f64 = 1e-4;
 /// More threads than cores, so instances are preempted mid-call and move between threads.
 const THREADS: usize = 8;
 
-/// The track: the paper case's 16 supports, with 2 elements per bay and 2 absorbing bays at
-/// each end (102 DOFs; instantiation takes ~30 ms, against ~0.7 s for the default 362 DOFs,
-/// which would make the 400 runs minutes).
-const TRACK: [(&str, i32); 3] = [("track.supportCount", 16), ("track.elementsPerBay", 2), ("track.absorbingBays", 2)];
-
-/// Instance k's parameters: the track above, speed 10 + 0.2·k m/s (the 25 mm flat is then
-/// crossed in 5 steps or more), flat 0.05–0.40 mm deep, starting 2 cm to 0.1 m ahead of the
-/// wheel (so every run meets its flat within the 20 ms).
+/// Instance k's parameters: the FMU's medium configuration (WheelRail: the paper case's 16
+/// supports, with 2 elements per bay and 2 absorbing bays at each end, 102 DOFs; instantiation
+/// takes ~30 ms, against ~0.7 s for the default 362 DOFs, which would make the 400 runs
+/// minutes) and the settings of instance k (see the profile's `variant`).
 fn configure(host: &Host, k: usize) {
-    host.set_integer(&TRACK);
-    host.set_real(&[
-        ("speed", 10.0 + 0.2 * k as f64),
-        ("flat.depth", 0.05e-3 * (1 + k % 8) as f64),
-        ("flat.startDistance", 0.02 + 0.0004 * k as f64),
-    ]);
+    host.set_integer(host.case.profile.medium);
+    host.set_real(&(host.case.profile.variant)(k));
 }
 
 /// Every Real output's bits after each step.
@@ -84,8 +77,8 @@ fn step_and_record(host: &Host, n: usize, record: &mut Record, vrs: &[u32]) {
 }
 
 /// A single-threaded run of instance k from start to end.
-fn separate_run(k: usize, vrs: &[u32]) -> Record {
-    let host = Host::new(&format!("separate {k}"));
+fn separate_run(case: Case, k: usize, vrs: &[u32]) -> Record {
+    let host = Host::new(case, &format!("separate {k}"));
     configure(&host, k);
     host.initialize();
     let mut record = Vec::with_capacity(STEPS * vrs.len());
@@ -105,10 +98,10 @@ struct Slot {
 }
 
 /// Bytes an instance holds after initialization and one step, and the peak while it is built.
-fn memory_of_one(setup: impl Fn(&Host)) -> (i64, i64) {
+fn memory_of_one(case: Case, setup: impl Fn(&Host)) -> (i64, i64) {
     let live_before = LIVE.load(Ordering::Relaxed);
     PEAK.store(live_before, Ordering::Relaxed);
-    let host = Host::new("alone");
+    let host = Host::new(case, "alone");
     setup(&host);
     host.initialize();
     assert_eq!(host.do_step(0.0, H), fmi2OK);
@@ -120,17 +113,23 @@ fn memory_of_one(setup: impl Fn(&Host)) -> (i64, i64) {
 
 #[test]
 fn concurrent_instances_give_the_results_of_separate_runs() {
-    let vrs = real_outputs();
+    for case in cases() {
+        concurrent_instances_of(case);
+    }
+}
+
+fn concurrent_instances_of(case: Case) {
+    let vrs = case.real_outputs();
     let start = Instant::now();
 
     // Memory of one instance on its own (built, initialized, one step), on this track and on
     // the default one (the paper case's mesh with 12 absorbing bays at each end).
     // A first instance makes the one-time allocations of the process (lazy tables, the
     // linear algebra's caches) that no instance owns.
-    memory_of_one(|host| configure(host, 0));
-    let (one_instance, one_peak) = memory_of_one(|host| configure(host, 0));
-    memory_of_one(|_| {}); // (the per-thread workspace grows to the larger track)
-    let (default_instance, default_peak) = memory_of_one(|_| {});
+    memory_of_one(case, |host| configure(host, 0));
+    let (one_instance, one_peak) = memory_of_one(case, |host| configure(host, 0));
+    memory_of_one(case, |_| {}); // (the per-thread workspace grows to the larger track)
+    let (default_instance, default_peak) = memory_of_one(case, |_| {});
 
     // The pool: a queue of instance indices; a worker takes one, makes its next call (create
     // and initialize, or one fmi2DoStep), and puts it back at the end, so the 200 instances
@@ -160,7 +159,7 @@ fn concurrent_instances_give_the_results_of_separate_runs() {
         }
         match slot.host.as_ref() {
             None => {
-                let host = Host::new(&format!("pooled {k}"));
+                let host = Host::new(case, &format!("pooled {k}"));
                 configure(&host, k);
                 host.initialize();
                 slot.record.reserve_exact(STEPS * vrs.len());
@@ -182,7 +181,7 @@ fn concurrent_instances_give_the_results_of_separate_runs() {
         let workers: Vec<_> = (0..THREADS)
             .map(|_| {
                 scope.spawn(|| {
-                    memory_of_one(|host| configure(host, 0));
+                    memory_of_one(case, |host| configure(host, 0));
                     if warmed.wait().is_leader() {
                         live_warm.store(LIVE.load(Ordering::Relaxed), Ordering::SeqCst);
                     }
@@ -216,7 +215,7 @@ fn concurrent_instances_give_the_results_of_separate_runs() {
 
     // Each instance again, alone, one after the other.
     for (k, record) in records.iter().enumerate() {
-        let separate = separate_run(k, &vrs);
+        let separate = separate_run(case, k, &vrs);
         assert_eq!(record.len(), separate.len());
         if let Some(i) = record.iter().zip(&separate).position(|(a, b)| a != b) {
             panic!(
@@ -228,13 +227,17 @@ fn concurrent_instances_give_the_results_of_separate_runs() {
             );
         }
     }
-    // The runs differ from one another (the parameters reached each instance) and met their flats.
-    let force = vrs.iter().position(|&v| v == fmi_host::vr("contactForce")).unwrap();
-    let peak = |r: &Record| r.iter().skip(force).step_by(vrs.len()).map(|&b| f64::from_bits(b)).fold(f64::MIN, f64::max);
-    let peaks: Vec<f64> = records.iter().map(peak).collect();
+    // The runs differ from one another (the parameters reached each instance) and, where the FMU
+    // carries a load, loaded it beyond its static value (WheelRail: every run met its flat).
     let distinct: std::collections::HashSet<&Record> = records.iter().collect();
     assert_eq!(distinct.len(), INSTANCES, "every instance has its own run");
-    assert!(peaks.iter().all(|&p| p > 1.05 * Inputs::default().static_load), "every run met its flat: {peaks:?}");
+    if let Some(signals) = &case.profile.long_run_signals {
+        let force = vrs.iter().position(|&v| v == case.vr(signals.force)).unwrap();
+        let load = case.variable(signals.load).start.unwrap().as_f64();
+        let peak = |r: &Record| r.iter().skip(force).step_by(vrs.len()).map(|&b| f64::from_bits(b)).fold(f64::MIN, f64::max);
+        let peaks: Vec<f64> = records.iter().map(peak).collect();
+        assert!(peaks.iter().all(|&p| p > 1.05 * load), "every run met its flat: {peaks:?}");
+    }
     // Instances really moved between threads.
     let moved = threads_seen.lock().unwrap().iter().filter(|t| t.len() > 1).count();
     assert!(moved > INSTANCES / 2, "only {moved} instances ran on more than one thread");
@@ -243,26 +246,21 @@ fn concurrent_instances_give_the_results_of_separate_runs() {
     // (instances share nothing and keep nothing per thread), and all of it (the threads'
     // slabs included) comes back when the instances are freed and the threads end.
     let leaked = LIVE.load(Ordering::Relaxed) - live_unwarmed - records.iter().map(|r| (r.capacity() * 8) as i64).sum::<i64>();
-    let mut p = Parameters::default();
-    p.track.support_count = TRACK[0].1;
-    p.track.elements_per_bay = TRACK[1].1;
-    p.track.absorbing_bays = TRACK[2].1;
-    let dofs = Simulation::new(&p, &Inputs::default()).unwrap().dof_count() as f64;
-    let host = Host::new("size");
+    let host = Host::new(case, "size");
     configure(&host, 0);
     host.initialize();
     let state_size = host.serialized_state_size();
     drop(host);
     println!(
-        "{INSTANCES} instances × {STEPS} steps on {THREADS} threads: {concurrent_time:.1} s; memory per instance {:.0} KiB \
-         (alone {:.0} KiB, peak while building {:.0} KiB; {} track DOFs, serialized state {:.0} KiB); \
+        "{case:?}: {INSTANCES} instances × {STEPS} steps on {THREADS} threads: {concurrent_time:.1} s; memory per instance {:.0} KiB \
+         (alone {:.0} KiB, peak while building {:.0} KiB; medium configuration {:?}, serialized state {:.0} KiB); \
          per-thread workspace {:.0} KiB; \
          RSS {:?} → {:?} MiB; after freeing all: {leaked} bytes still allocated; \
          one instance on the default track: {:.0} KiB (peak while building {:.0} KiB)",
         per_instance / 1024.0,
         one_instance as f64 / 1024.0,
         one_peak as f64 / 1024.0,
-        dofs,
+        case.profile.medium,
         state_size as f64 / 1024.0,
         per_thread / 1024.0,
         rss_before.map(|b| b / (1 << 20)),

@@ -1,8 +1,9 @@
-//! The bounded fuzz run of the FMI 2.0 C API (part of the test command): seeded random call
-//! sequences against the exported fmi2 functions, checked call by call against a reference
-//! model of the instance (see `tests/fuzz_harness/mod.rs` for what is driven and checked).
+//! The bounded fuzz run of the FMI 2.0 C API (part of the test command), for every FMU of the
+//! registry: seeded random call sequences against the exported fmi2 functions, checked call by
+//! call against a reference model of the instance (see `tests/fuzz_harness/mod.rs` for what is
+//! driven and checked).
 //!
-//! `FUZZ_SEQUENCES` (default 100 000) sets the number of sequences and `FUZZ_SEED` the seed;
+//! `FUZZ_SEQUENCES` (default 100 000 per FMU) sets the number of sequences and `FUZZ_SEED` the seed;
 //! a longer run, e.g. `FUZZ_SEQUENCES=10000000 cargo test --release --test fuzz_c_api -- --nocapture`,
 //! or the libFuzzer target in `fuzz/` (README, "Robustness").
 
@@ -16,12 +17,18 @@ fn env_u64(name: &str, default: u64) -> u64 {
 
 #[test]
 fn random_call_sequences_keep_the_fmu_to_the_standard() {
+    for case in fuzz_harness::fmus::cases() {
+        random_call_sequences_on(case);
+    }
+}
+
+fn random_call_sequences_on(case: fuzz_harness::fmus::Case) {
     let sequences = env_u64("FUZZ_SEQUENCES", 100_000);
     let seed = env_u64("FUZZ_SEED", 0x5eed_f1a7);
     let start = Instant::now();
-    let (stats, failures) = fuzz_harness::run_seeded(seed, sequences, 1000);
+    let (stats, failures) = fuzz_harness::run_seeded(case, seed, sequences, 1000);
     let elapsed = start.elapsed().as_secs_f64();
-    println!("fuzz_c_api: seed {seed:#x}, {elapsed:.1} s\n{}", stats.summary());
+    println!("fuzz_c_api: {case:?}, seed {seed:#x}, {elapsed:.1} s\n{}", stats.summary());
     assert!(failures.is_empty(), "{} failure(s); the first ones:\n\n{}", failures.len(), failures.join("\n\n"));
     assert_eq!(stats.sequences, sequences, "every sequence ran");
     assert!(stats.calls >= 5 * sequences, "sequences are a few calls each: {} calls", stats.calls);
@@ -38,12 +45,14 @@ fn seeds_are_reproducible() {
     // The same seed must make the same calls with the same outcomes, whatever the heap looks
     // like: the harness's draws may not depend on hash order or on the addresses the allocator
     // hands out (both did once). The second run starts on a heap left in another shape.
-    let (a, fa) = fuzz_harness::run_seeded(7, 1000, 100);
-    let ballast: Vec<Vec<u8>> = (0..200).map(|k| vec![k as u8; 16 + 37 * k]).collect();
-    let (b, fb) = fuzz_harness::run_seeded(7, 1000, 100);
-    drop(ballast);
-    let (c, _) = fuzz_harness::run_seeded(8, 1000, 100);
-    assert!(fa.is_empty() && fb.is_empty(), "{fa:?}");
-    assert_eq!((a.calls, a.outcomes, a.digest), (b.calls, b.outcomes, b.digest));
-    assert_ne!(a.digest, c.digest, "another seed makes another run");
+    for case in fuzz_harness::fmus::cases() {
+        let (a, fa) = fuzz_harness::run_seeded(case, 7, 1000, 100);
+        let ballast: Vec<Vec<u8>> = (0..200).map(|k| vec![k as u8; 16 + 37 * k]).collect();
+        let (b, fb) = fuzz_harness::run_seeded(case, 7, 1000, 100);
+        drop(ballast);
+        let (c, _) = fuzz_harness::run_seeded(case, 8, 1000, 100);
+        assert!(fa.is_empty() && fb.is_empty(), "{case:?}: {fa:?}");
+        assert_eq!((a.calls, a.outcomes, a.digest), (b.calls, b.outcomes, b.digest), "{case:?}");
+        assert_ne!(a.digest, c.digest, "{case:?}: another seed makes another run");
+    }
 }

@@ -1,8 +1,11 @@
-//! A small C host of the FMU, for the threads and long-run tests: one instance driven
-//! in-process through the exported `extern "C"` fmi2 functions, with a logger that keeps the
-//! messages; its logger, callbacks, GUID and value-reference lookup serve `tests/fmi_abi.rs` too.
+//! A small C host of the FMUs, for the threads and long-run tests: one instance of one FMU
+//! of the registry driven in-process through the exported `extern "C"` fmi2 functions, with a
+//! logger that keeps the messages; its logger and callbacks serve `tests/fmi_abi.rs` too. The
+//! FMUs under test and their profiles are in [`fmus`].
 
 #![allow(dead_code)]
+
+pub mod fmus;
 
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr;
@@ -10,9 +13,9 @@ use std::sync::Mutex;
 
 use wheelrail::fmi::exports::*;
 use wheelrail::fmi::raw::*;
-use wheelrail::variables::{by_name, outputs, VarType};
 
 use fmi2Status::fmi2OK;
+use fmus::Case;
 
 /// Log messages of one instance: (instance name, status, category, message).
 pub type Sink = Mutex<Vec<(String, fmi2Status, String, String)>>;
@@ -52,22 +55,9 @@ pub fn callbacks(sink: &Sink) -> fmi2CallbackFunctions {
     }
 }
 
-/// The FMU's GUID, as a host reads it from modelDescription.xml.
-pub fn guid() -> CString {
-    CString::new(wheelrail::fmi::guid()).unwrap()
-}
-
-pub fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
-}
-
-/// Value references of every Real output, in table order.
-pub fn real_outputs() -> Vec<u32> {
-    outputs().filter(|v| v.ty == VarType::Real).map(|v| v.value_reference).collect()
-}
-
 /// One instance and its log. Freed on drop.
 pub struct Host {
+    pub case: Case,
     pub c: fmi2Component,
     sink: Box<Sink>,
     _callbacks: Box<fmi2CallbackFunctions>,
@@ -79,26 +69,30 @@ pub struct Host {
 unsafe impl Send for Host {}
 
 impl Host {
-    /// fmi2Instantiate (Co-Simulation, the build's GUID, logging off).
-    pub fn new(name: &str) -> Host {
+    /// fmi2Instantiate of the FMU of `case` (Co-Simulation, its GUID, logging off).
+    pub fn new(case: Case, name: &str) -> Host {
         let sink: Box<Sink> = Box::default();
         let cb = Box::new(callbacks(&sink));
         let name = CString::new(name).unwrap();
-        let guid = guid();
+        let guid = case.guid();
         let c = unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), ptr::null(), &*cb, fmi2False, fmi2False) };
         assert!(!c.is_null(), "fmi2Instantiate: {:?}", sink.lock().unwrap());
-        Host { c, sink, _callbacks: cb }
+        Host { case, c, sink, _callbacks: cb }
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        self.case.vr(name)
     }
 
     pub fn set_real(&self, values: &[(&str, f64)]) {
-        let vrs: Vec<u32> = values.iter().map(|(n, _)| vr(n)).collect();
+        let vrs: Vec<u32> = values.iter().map(|(n, _)| self.vr(n)).collect();
         let xs: Vec<f64> = values.iter().map(|(_, x)| *x).collect();
         let status = unsafe { fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), xs.as_ptr()) };
         assert_eq!(status, fmi2OK, "fmi2SetReal({values:?}): {:?}", self.messages());
     }
 
     pub fn set_integer(&self, values: &[(&str, i32)]) {
-        let vrs: Vec<u32> = values.iter().map(|(n, _)| vr(n)).collect();
+        let vrs: Vec<u32> = values.iter().map(|(n, _)| self.vr(n)).collect();
         let xs: Vec<i32> = values.iter().map(|(_, x)| *x).collect();
         let status = unsafe { fmi2SetInteger(self.c, vrs.as_ptr(), vrs.len(), xs.as_ptr()) };
         assert_eq!(status, fmi2OK, "fmi2SetInteger({values:?}): {:?}", self.messages());
@@ -133,7 +127,7 @@ impl Host {
 
     pub fn real(&self, name: &str) -> f64 {
         let mut x = [f64::NAN];
-        self.get_reals(&[vr(name)], &mut x);
+        self.get_reals(&[self.vr(name)], &mut x);
         x[0]
     }
 

@@ -22,24 +22,32 @@
 //! fmi2Get* wrote nothing, that fmi2Get* returns exactly what was set, that the FMU's time moves
 //! by exactly the accepted steps and not at all on a refused one, and that outputs stay finite.
 //! Periodically, and at the end, a legal sequence (reset or instantiate → small track →
-//! setup → initialize → 50 steps) must reproduce a reference run of `wheelrail::Simulation`
-//! bit for bit, on a fuzzed instance and on a fresh one.
+//! setup → initialize → 50 steps) must reproduce, bit for bit, a reference run of the model
+//! through its adapter alone (`AnyFmu::run_direct`, for WheelRail `wheelrail::Simulation`'s
+//! own run), on a fuzzed instance and on a fresh one.
+//!
+//! A fuzzer drives one FMU of the registry (`Fuzzer::new(case, …)`); the bounded run fuzzes
+//! each in turn, and the FMU's test profile (`tests/fmi_host/fmus.rs`) gives its small track,
+//! its cheaper integrator and the values that count as nominal.
 //!
 //! Randomness comes from a [`Source`]: a seeded generator ([`SplitMix64`]) or the fuzzer's
 //! bytes ([`ByteSource`], which ends the run when exhausted).
 
 #![allow(dead_code, clippy::too_many_lines)]
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::collections::{HashMap, HashSet};
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr;
-use std::sync::OnceLock;
+use std::sync::{Mutex, OnceLock};
 
 use wheelrail::fmi::exports::*;
 use wheelrail::fmi::raw::*;
-use wheelrail::variables::{Causality, Value, VarType, Variable, VARIABLES};
-use wheelrail::{Inputs, Parameters, Simulation};
+use wheelrail::fmi::table::{Causality, Value, VarType, VariableInfo as Variable};
+
+#[path = "../fmi_host/fmus.rs"]
+pub mod fmus;
+use fmus::Case;
 
 use fmi2Status::{fmi2Error, fmi2OK};
 
@@ -166,44 +174,72 @@ const SPECIAL_REALS: [f64; 18] = [
 
 const SPECIAL_INTEGERS: [i32; 12] = [i32::MIN, i32::MAX, -1, 0, 1, 2, 3, 7, 65, 2001, -2000, 1 << 20];
 
-/// Value references that name no variable.
+/// Value references that name no variable of WheelRail (each FMU's table keeps those that
+/// name none of its variables).
 const INVALID_VRS: [u32; 10] = [0, 33, 99, 105, 199, 211, 299, 1000, u32::MAX, u32::MAX - 1];
 
 // ---- the variables, from the table (the same data as modelDescription.xml) ----------------------
 
+/// The FMU being fuzzed: its variables and what its profile says.
 struct Table {
+    case: Case,
     parameters: Vec<&'static Variable>,
     inputs: Vec<&'static Variable>,
     outputs: Vec<&'static Variable>,
     all: Vec<&'static Variable>,
+    /// The parameter holding the internal time step.
     vr_time_step: u32,
-    vr_gamma: u32,
-    vr_beta: u32,
-    vr_support_count: u32,
-    vr_elements_per_bay: u32,
-    vr_absorbing_bays: u32,
-    vr_contact_force: u32,
+    /// The small track (Integer parameters), set after every instantiation and reset.
+    tiny: Vec<(u32, i32)>,
+    /// The cheaper integrator (Real parameters) most instances get.
+    cheap: Vec<(u32, f64)>,
+    /// Every Real output.
+    real_outputs: Vec<u32>,
+    /// Value references that name no variable of this FMU.
+    invalid_vrs: Vec<u32>,
+    /// The legal check's step [s] (the default internal step).
+    dt: f64,
+    /// The legal check's reference (see [`reference_outputs`]).
+    reference: OnceLock<Vec<Vec<u64>>>,
 }
 
+thread_local! {
+    /// The FMU the fuzzer on this thread drives (set by `Fuzzer::new`).
+    static CURRENT: Cell<Option<&'static Table>> = const { Cell::new(None) };
+}
+
+/// The table of the FMU the fuzzer on this thread drives.
 fn table() -> &'static Table {
-    static TABLE: OnceLock<Table> = OnceLock::new();
-    TABLE.get_or_init(|| {
-        let of = |c: Causality| VARIABLES.iter().filter(|v| v.causality == c).collect::<Vec<_>>();
-        let vr = |name: &str| VARIABLES.iter().find(|v| v.name == name).unwrap().value_reference;
-        Table {
-            parameters: of(Causality::Parameter),
-            inputs: of(Causality::Input),
-            outputs: of(Causality::Output),
-            all: VARIABLES.iter().collect(),
-            vr_time_step: vr("solver.timeStep"),
-            vr_gamma: vr("solver.newmarkGamma"),
-            vr_beta: vr("solver.newmarkBeta"),
-            vr_support_count: vr("track.supportCount"),
-            vr_elements_per_bay: vr("track.elementsPerBay"),
-            vr_absorbing_bays: vr("track.absorbingBays"),
-            vr_contact_force: vr("contactForce"),
-        }
-    })
+    CURRENT.with(Cell::get).expect("a Fuzzer sets the FMU it drives")
+}
+
+/// The table of `case`, built once per process.
+fn table_of(case: Case) -> &'static Table {
+    static TABLES: Mutex<Vec<&'static Table>> = Mutex::new(Vec::new());
+    let mut tables = TABLES.lock().unwrap();
+    if let Some(t) = tables.iter().find(|t| t.case.id() == case.id()) {
+        return t;
+    }
+    let variables = case.variables();
+    let of = |c: Causality| variables.iter().filter(|v| v.causality == c).collect::<Vec<_>>();
+    let profile = case.profile;
+    let vr_time_step = case.vr(profile.time_step);
+    let table: &'static Table = Box::leak(Box::new(Table {
+        case,
+        parameters: of(Causality::Parameter),
+        inputs: of(Causality::Input),
+        outputs: of(Causality::Output),
+        all: variables.iter().collect(),
+        vr_time_step,
+        tiny: profile.tiny.iter().map(|&(n, v)| (case.vr(n), v)).collect(),
+        cheap: profile.cheap.iter().map(|&(n, v)| (case.vr(n), v)).collect(),
+        real_outputs: case.real_outputs(),
+        invalid_vrs: INVALID_VRS.iter().copied().filter(|&vr| variables.iter().all(|v| v.value_reference != vr)).collect(),
+        dt: case.variable(profile.time_step).start.unwrap().as_f64(),
+        reference: OnceLock::new(),
+    }));
+    tables.push(table);
+    table
 }
 
 fn variable(vr: u32) -> Option<&'static Variable> {
@@ -228,39 +264,24 @@ fn family_accepts(family: Family, ty: VarType) -> bool {
     )
 }
 
-/// The small track every fuzzed instance uses (instantiation then costs microseconds, not the
-/// default track's 40 ms eigendecomposition).
-pub const SMALL_SUPPORTS: i32 = 4;
-pub const SMALL_ELEMENTS: i32 = 2;
-/// One absorbing bay at each end (the default 12 would make the small track 7 times larger;
-/// one keeps the absorbing layer's code in every run).
-pub const SMALL_ABSORBING: i32 = 1;
-/// Most fuzzed instances use the sparse Newmark integrator (γ = 0.6, β = (γ + ½)²/4, a valid
-/// unconditionally stable pair): building it takes ~20 µs, against ~0.5 ms for the modal
-/// integrator's eigendecomposition even on the small track. The rest keep the defaults.
-pub const SPARSE_GAMMA: f64 = 0.6;
-pub const SPARSE_BETA: f64 = 0.3025;
-/// Percentage of instances with the sparse profile.
-pub const SPARSE_PERCENT: u8 = 85;
+// Every fuzzed instance uses its FMU's small track (the profile's `tiny`: instantiation then
+// costs microseconds, not the default track's 40 ms eigendecomposition), and most the cheaper
+// integrator (the profile's `cheap`, for `cheap_percent` of the instances; WheelRail: the
+// sparse Newmark integrator, whose building takes ~20 µs against ~0.5 ms for the modal
+// integrator's eigendecomposition even on the small track). The rest keep the defaults.
+
 /// Steps of the legal check run.
 pub const CHECK_STEPS: usize = 50;
 
-/// The reference: `Simulation` on the small track, default inputs, CHECK_STEPS steps of Δt:
-/// the bits of every contact force.
-fn reference_forces() -> &'static Vec<u64> {
-    static REFERENCE: OnceLock<Vec<u64>> = OnceLock::new();
-    REFERENCE.get_or_init(|| {
-        let mut p = Parameters::default();
-        p.track.support_count = SMALL_SUPPORTS;
-        p.track.elements_per_bay = SMALL_ELEMENTS;
-        p.track.absorbing_bays = SMALL_ABSORBING;
-        let inputs = Inputs::default();
-        let mut sim = Simulation::new(&p, &inputs).unwrap();
-        (0..CHECK_STEPS)
-            .map(|_| {
-                sim.advance(p.solver.time_step, &inputs).unwrap();
-                sim.outputs().contact_force.to_bits()
-            })
+/// The reference: the model through its adapter alone on the small track, start inputs,
+/// CHECK_STEPS steps of Δt: the bits of every Real output after each step.
+fn reference_outputs(t: &'static Table) -> &'static [Vec<u64>] {
+    t.reference.get_or_init(|| {
+        let settings: Vec<(&str, Value)> = t.case.profile.tiny.iter().map(|&(n, v)| (n, Value::Integer(v))).collect();
+        let rows = t.case.fmu.run_direct(&settings, &[], t.dt, CHECK_STEPS).expect("the small track runs");
+        rows[1..]
+            .iter()
+            .map(|row| row.iter().filter_map(|v| if let Value::Real(x) = v { Some(x.to_bits()) } else { None }).collect())
             .collect()
     })
 }
@@ -531,7 +552,7 @@ struct Inst {
     sink: Box<RefCell<Sink>>,
     _callbacks: Box<fmi2CallbackFunctions>,
     has_logger: bool,
-    /// Sparse-Newmark profile (see SPARSE_GAMMA) applied after every instantiation and reset.
+    /// The cheaper integrator (the profile's `cheap`) applied after every instantiation and reset.
     sparse: bool,
     model: Model,
     /// Host variables holding fmi2FMUstate handles (NULL or not).
@@ -655,7 +676,9 @@ pub struct Fuzzer<S: Source> {
 const TRACE_LEN: usize = 40;
 
 impl<S: Source> Fuzzer<S> {
-    pub fn new(source: S) -> Self {
+    /// A fuzzer of the FMU of `case` (on this thread, until the next `Fuzzer::new`).
+    pub fn new(case: Case, source: S) -> Self {
+        CURRENT.with(|c| c.set(Some(table_of(case))));
         Fuzzer {
             source,
             pool: Vec::new(),
@@ -782,7 +805,7 @@ impl<S: Source> Fuzzer<S> {
     /// fmi2Instantiate with random (sometimes bad) arguments; a new instance joins the pool
     /// (and gets the small track) when there is room, else it is freed at once.
     fn instantiate(&mut self, chaos: bool) -> Option<usize> {
-        let guid = CString::new(wheelrail::fmi::guid()).unwrap();
+        let guid = CString::new(table().case.fmu.guid()).unwrap();
         let wrong_guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
         let names: [&[u8]; 6] = [b"fuzz", b"", b"instance \xff\xfe not utf-8", b"a", b"fuzz 2", b"%s%n%s"];
         let name_bytes = names[self.d().below(names.len())];
@@ -838,7 +861,7 @@ impl<S: Source> Fuzzer<S> {
         if self.pool.iter().any(|i| i.c == c) {
             self.fail("fmi2Instantiate returned the pointer of a live instance".into());
         }
-        let sparse = self.d().percent(SPARSE_PERCENT);
+        let sparse = self.d().percent(table().case.profile.cheap_percent);
         let inst = Inst {
             c,
             sink,
@@ -865,8 +888,8 @@ impl<S: Source> Fuzzer<S> {
     /// in Instantiated).
     fn small_track(&mut self, i: usize) {
         let t = table();
-        let vrs = [t.vr_support_count, t.vr_elements_per_bay, t.vr_absorbing_bays];
-        let values = [SMALL_SUPPORTS, SMALL_ELEMENTS, SMALL_ABSORBING];
+        let vrs: Vec<u32> = t.tiny.iter().map(|&(vr, _)| vr).collect();
+        let values: Vec<i32> = t.tiny.iter().map(|&(_, v)| v).collect();
         let target = Target::Live(i);
         let before = self.errors(target);
         let status = unsafe { fmi2SetInteger(self.pool[i].c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
@@ -879,12 +902,12 @@ impl<S: Source> Fuzzer<S> {
                 self.pool[i].model.parameters[k] = Value::Integer(value);
             }
         }
-        if self.pool[i].sparse {
-            let vrs = [t.vr_gamma, t.vr_beta];
-            let values = [SPARSE_GAMMA, SPARSE_BETA];
+        if self.pool[i].sparse && !t.cheap.is_empty() {
+            let vrs: Vec<u32> = t.cheap.iter().map(|&(vr, _)| vr).collect();
+            let values: Vec<f64> = t.cheap.iter().map(|&(_, v)| v).collect();
             let before = self.errors(target);
-            let status = unsafe { fmi2SetReal(self.pool[i].c, vrs.as_ptr(), 2, values.as_ptr()) };
-            self.log_call(|| "fmi2SetReal(sparse Newmark)".into());
+            let status = unsafe { fmi2SetReal(self.pool[i].c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+            self.log_call(|| "fmi2SetReal(cheap integrator)".into());
             self.check(target, F::SetReal, status, expect, before, "sparse profile");
             if status == fmi2OK {
                 for (vr, value) in vrs.iter().zip(values) {
@@ -1309,7 +1332,7 @@ impl<S: Source> Fuzzer<S> {
         let t = table();
         let r = self.d().below(100);
         if r < 8 {
-            return if self.d().percent(70) { self.d().pick(&INVALID_VRS) } else { self.d().u64() as u32 };
+            return if self.d().percent(70) { self.d().pick(&t.invalid_vrs) } else { self.d().u64() as u32 };
         }
         if r < 16 {
             return t.all[self.d().below(t.all.len())].value_reference;
@@ -1456,15 +1479,13 @@ impl<S: Source> Fuzzer<S> {
                     return (Value::Real(x), false);
                 }
                 let start = v.start.map_or(1.0, Value::as_f64);
-                let x = match v.causality {
-                    Causality::Input => match v.name {
-                        "speed" => self.d().pick(&[0.0, 18.0, 30.0, 150.0, 5.5]),
-                        "staticLoad" => self.d().pick(&[0.0, 61_128.6, 1e5, 1e7, 30_000.0]),
-                        _ => self.d().pick(&[0.0, -0.01, 0.01, 1e-4, -1e-3, 1.0, -1.0]),
-                    },
-                    // The instance's Newmark profile (another pair may be unstable: refused).
-                    _ if v.name.starts_with("solver.newmark") => current.map_or(start, Value::as_f64),
-                    _ if v.name == "solver.timeStep" => self.d().pick(&[1e-4, 5e-5, 2e-4]),
+                let profile = table().case.profile;
+                let x = match (v.causality, nominal(profile.nominal_reals, v.name)) {
+                    (Causality::Input, Some(values)) => self.d().pick(values),
+                    (Causality::Input, None) => self.d().pick(&[0.0, -0.01, 0.01, 1e-4, -1e-3, 1.0, -1.0]),
+                    // The instance's integrator profile (another pair may be unstable: refused).
+                    _ if profile.cheap.iter().any(|(n, _)| *n == v.name) => current.map_or(start, Value::as_f64),
+                    (_, Some(values)) => self.d().pick(values),
                     _ => start * self.d().pick(&[1.0, 0.8, 1.25]),
                 };
                 // Out-of-range variations are not nominal (the FMU must refuse them).
@@ -1481,9 +1502,11 @@ impl<S: Source> Fuzzer<S> {
                         let item = if self.d().percent(80) { 0 } else { self.d().below(e.items.len()) };
                         (Value::Integer(e.items[item].value), true)
                     }
-                    _ if v.value_reference == table().vr_support_count => (Value::Integer(self.d().pick(&[4, 5, 6])), true),
-                    _ if v.value_reference == table().vr_absorbing_bays => (Value::Integer(self.d().pick(&[0, 1, 2])), true),
-                    _ => (Value::Integer(self.d().pick(&[2, 4])), true),
+                    _ => {
+                        let profile = table().case.profile;
+                        let values = nominal(profile.nominal_integers, v.name).unwrap_or(profile.other_integers);
+                        (Value::Integer(self.d().pick(values)), true)
+                    }
                 }
             }
             Family::Boolean => (Value::Boolean(self.d().percent(50)), !wild),
@@ -1971,7 +1994,7 @@ impl<S: Source> Fuzzer<S> {
             self.count(F::GetRealStatus, s);
             let s2 = unsafe { fmi2DoStep(c, t, 1e-4 * f64::from(k + 1), fmi2False) };
             self.count(F::DoStep, s2);
-            let vr = table().vr_contact_force;
+            let vr = table().real_outputs[0];
             let mut x = 0.0;
             let s3 = unsafe { fmi2GetReal(c, &vr, 1, &mut x) };
             self.count(F::GetReal, s3);
@@ -2272,7 +2295,7 @@ impl<S: Source> Fuzzer<S> {
             _ => {
                 let sink = Box::new(RefCell::new(Sink { name: "check".into(), ..Sink::default() }));
                 let cb = Box::new(callbacks(&sink, true));
-                let guid = CString::new(wheelrail::fmi::guid()).unwrap();
+                let guid = CString::new(table().case.fmu.guid()).unwrap();
                 let c = unsafe { fmi2Instantiate(c"check".as_ptr(), fmi2CoSimulation, guid.as_ptr(), ptr::null(), &*cb, 0, 0) };
                 if c.is_null() {
                     self.fail("legal check: fmi2Instantiate failed".into());
@@ -2282,8 +2305,8 @@ impl<S: Source> Fuzzer<S> {
             }
         };
         let t = table();
-        let vrs = [t.vr_support_count, t.vr_elements_per_bay, t.vr_absorbing_bays];
-        let values = [SMALL_SUPPORTS, SMALL_ELEMENTS, SMALL_ABSORBING];
+        let vrs: Vec<u32> = t.tiny.iter().map(|&(vr, _)| vr).collect();
+        let values: Vec<i32> = t.tiny.iter().map(|&(_, v)| v).collect();
         let mut ok = unsafe { fmi2SetInteger(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) } == fmi2OK;
         ok &= unsafe { fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) } == fmi2OK;
         ok &= unsafe { fmi2EnterInitializationMode(c) } == fmi2OK;
@@ -2292,20 +2315,24 @@ impl<S: Source> Fuzzer<S> {
         if !ok {
             self.fail("legal check: initialization failed".into());
         }
-        let dt = 1e-4;
-        let reference = reference_forces();
+        let dt = t.dt;
+        let reference = reference_outputs(t);
         let mut host_time = 0.0;
+        let mut values = vec![f64::NAN; t.real_outputs.len()];
         for (k, expected) in reference.iter().enumerate() {
             let status = unsafe { fmi2DoStep(c, host_time, dt, fmi2True) };
             host_time += dt;
-            let mut force = f64::NAN;
-            let status2 = unsafe { fmi2GetReal(c, &t.vr_contact_force, 1, &mut force) };
+            let status2 = unsafe { fmi2GetReal(c, t.real_outputs.as_ptr(), t.real_outputs.len(), values.as_mut_ptr()) };
             self.stats.calls += 2;
-            if status != fmi2OK || status2 != fmi2OK || force.to_bits() != *expected {
+            let differs = values.iter().zip(expected).position(|(x, e)| x.to_bits() != *e);
+            if status != fmi2OK || status2 != fmi2OK || differs.is_some() {
+                let j = differs.unwrap_or(0);
+                let name = t.outputs.iter().filter(|v| v.ty == VarType::Real).nth(j).map_or("?", |v| v.name);
                 self.fail(format!(
-                    "legal check, step {}: {status:?}/{status2:?}, contact force {force} N, reference {} N",
+                    "legal check, step {}: {status:?}/{status2:?}, {name} {}, reference {}",
                     k + 1,
-                    f64::from_bits(*expected)
+                    values[j],
+                    f64::from_bits(expected[j])
                 ));
                 break;
             }
@@ -2321,12 +2348,10 @@ impl<S: Source> Fuzzer<S> {
                 // The instance goes on being fuzzed from StepComplete.
                 let m = &mut self.pool[i].model;
                 m.parameters = Model::fresh().parameters;
-                let k = t.parameters.iter().position(|v| v.value_reference == t.vr_support_count).unwrap();
-                m.parameters[k] = Value::Integer(SMALL_SUPPORTS);
-                let k = t.parameters.iter().position(|v| v.value_reference == t.vr_elements_per_bay).unwrap();
-                m.parameters[k] = Value::Integer(SMALL_ELEMENTS);
-                let k = t.parameters.iter().position(|v| v.value_reference == t.vr_absorbing_bays).unwrap();
-                m.parameters[k] = Value::Integer(SMALL_ABSORBING);
+                for &(vr, value) in &t.tiny {
+                    let k = t.parameters.iter().position(|v| v.value_reference == vr).unwrap();
+                    m.parameters[k] = Value::Integer(value);
+                }
                 m.state = St::StepComplete;
                 m.simulated = true;
                 m.time = time;
@@ -2357,6 +2382,12 @@ impl<S: Source> Drop for Fuzzer<S> {
     }
 }
 
+/// The nominal values `entries` give for the variable `name`: by its full name, or by an
+/// entry `.member` that `name` ends with (every wheel's `wheel[i].member`).
+fn nominal<T>(entries: &'static [(&'static str, &'static [T])], name: &str) -> Option<&'static [T]> {
+    entries.iter().find(|(key, _)| *key == name || (key.starts_with('.') && name.ends_with(key))).map(|(_, values)| *values)
+}
+
 /// CRC-32 (IEEE, reflected), as the blob format uses (crc32fast's).
 fn crc32(bytes: &[u8]) -> u32 {
     static TABLE: OnceLock<[u32; 256]> = OnceLock::new();
@@ -2378,10 +2409,11 @@ fn crc32(bytes: &[u8]) -> u32 {
     !crc
 }
 
-/// A seeded run of `sequences` sequences, with a legal check every `check_every` sequences
-/// and on every instance at the end. Returns the statistics and the failures.
-pub fn run_seeded(seed: u64, sequences: u64, check_every: u64) -> (Stats, Vec<String>) {
-    let mut fuzzer = Fuzzer::new(SplitMix64::new(seed));
+/// A seeded run of `sequences` sequences on the FMU of `case`, with a legal check every
+/// `check_every` sequences and on every instance at the end. Returns the statistics and the
+/// failures.
+pub fn run_seeded(case: Case, seed: u64, sequences: u64, check_every: u64) -> (Stats, Vec<String>) {
+    let mut fuzzer = Fuzzer::new(case, SplitMix64::new(seed));
     for k in 0..sequences {
         if !fuzzer.sequence() {
             break;
@@ -2403,10 +2435,14 @@ pub fn run_seeded(seed: u64, sequences: u64, check_every: u64) -> (Stats, Vec<St
     (stats, failures)
 }
 
-/// One libFuzzer input: calls until the bytes run out, then the legal checks; panics at the
-/// first failure (libFuzzer reports it as a crash with the input).
+/// One libFuzzer input: its first byte picks the FMU of the registry, the rest make calls
+/// until they run out, then the legal checks; panics at the first failure (libFuzzer reports
+/// it as a crash with the input).
 pub fn run_bytes(data: &[u8]) {
-    let mut fuzzer = Fuzzer::new(ByteSource::new(data));
+    let cases = fmus::cases();
+    let (first, rest) = data.split_first().map_or((0, data), |(b, rest)| (*b, rest));
+    let case = cases[usize::from(first) % cases.len()];
+    let mut fuzzer = Fuzzer::new(case, ByteSource::new(rest));
     fuzzer.stop_at_first = true;
     while fuzzer.sequence() {}
     fuzzer.check_all();

@@ -1,0 +1,212 @@
+//! The FMUs under test: every FMU of the library's registry (`wheelrail::fmus::FMUS`), each
+//! with the test profile that makes it small and fast and names what the generic tests need to
+//! know about it. Every parametrised test (the C interface, the fuzzer, the model description,
+//! the threads, the long run, rust-fmi) loops over [`cases`]; adding an FMU to the registry adds
+//! it to all of them, and [`cases`] fails until the FMU has a profile here.
+//!
+//! Shared by the test binaries through `tests/fmi_host/mod.rs` and by the fuzz harness (and its
+//! libFuzzer target) through a `#[path]` module.
+
+#![allow(dead_code)]
+
+use std::ffi::CString;
+
+use wheelrail::fmi::table::{Causality, VarType, VariableInfo};
+use wheelrail::fmi::AnyFmu;
+
+/// What the tests need to know about one FMU.
+pub struct Profile {
+    /// The FMU's `modelIdentifier`.
+    pub model_identifier: &'static str,
+    /// Integer parameters of a small, fast instance (the C-interface tests).
+    pub small: &'static [(&'static str, i32)],
+    /// Integer parameters of the smallest instance that still runs every part of the model
+    /// (the fuzzer: instantiation in microseconds).
+    pub tiny: &'static [(&'static str, i32)],
+    /// Real parameters of a cheaper integrator that the fuzzer gives most instances (empty:
+    /// none), and which fuzzed values of these parameters keep.
+    pub cheap: &'static [(&'static str, f64)],
+    /// Share of fuzzed instances with the `cheap` profile [%].
+    pub cheap_percent: u8,
+    /// The Real parameter holding the internal time step [s] (the fuzzer's step sizes are
+    /// multiples and fractions of it).
+    pub time_step: &'static str,
+    /// Integer parameters of a medium instance (the threads test: 200 instances).
+    pub medium: &'static [(&'static str, i32)],
+    /// Integer parameters of the long run (10⁷ steps).
+    pub long_run: &'static [(&'static str, i32)],
+    /// Inputs other than their start values (a run that differs from the default one).
+    pub other_inputs: &'static [(&'static str, f64)],
+    /// A Real parameter value that changes the run (a state saved without it is foreign).
+    pub other_parameter: (&'static str, f64),
+    /// A Real parameter value inside the table's range that the model refuses at
+    /// fmi2ExitInitializationMode.
+    pub refused_at_initialization: (&'static str, f64),
+    /// An Integer parameter value inside the table's range that the model refuses at
+    /// fmi2ExitInitializationMode.
+    pub integer_refused_at_initialization: (&'static str, i32),
+    /// Real settings of instance `k` of the threads test: every instance a run of its own.
+    pub variant: fn(usize) -> Vec<(&'static str, f64)>,
+    /// Fuzzed nominal values of some Real variables, by name or, written `.name`, by the end
+    /// of the name (every wheel's): values the model must accept and run with.
+    pub nominal_reals: &'static [(&'static str, &'static [f64])],
+    /// Fuzzed nominal values of some Integer parameters (by name or `.name`).
+    pub nominal_integers: &'static [(&'static str, &'static [i32])],
+    /// Nominal values of every other Integer parameter.
+    pub other_integers: &'static [i32],
+    /// A force output, the load input it carries on average, and the speed input and
+    /// distance output (the long run's periodicity and distance checks); None: not checked.
+    pub long_run_signals: Option<LongRunSignals>,
+}
+
+/// See [`Profile::long_run_signals`].
+pub struct LongRunSignals {
+    pub force: &'static str,
+    pub load: &'static str,
+    pub speed: &'static str,
+    pub distance: &'static str,
+}
+
+/// Every profile, one per FMU of the registry.
+pub static PROFILES: &[Profile] = &[WHEELRAIL];
+
+/// `WheelRail.fmu`: tracks of few supports and elements, the sparse Newmark integrator for the
+/// fuzzer (γ = 0.6, β = (γ + ½)²/4: a valid unconditionally stable pair whose integrator builds
+/// in ~20 µs, against ~0.5 ms for the modal one's eigendecomposition even on the small track).
+const WHEELRAIL: Profile = Profile {
+    model_identifier: "WheelRail",
+    small: &[("track.supportCount", 6), ("track.elementsPerBay", 2)],
+    // One absorbing bay at each end (the default 12 would make the track 7 times larger; one
+    // keeps the absorbing layer's code in every run).
+    tiny: &[("track.supportCount", 4), ("track.elementsPerBay", 2), ("track.absorbingBays", 1)],
+    cheap: &[("solver.newmarkGamma", 0.6), ("solver.newmarkBeta", 0.3025)],
+    cheap_percent: 85,
+    time_step: "solver.timeStep",
+    // The paper case's 16 supports, 2 elements per bay and 2 absorbing bays at each end (102
+    // DOFs; instantiation ~30 ms against ~0.7 s for the default 362 DOFs).
+    medium: &[("track.supportCount", 16), ("track.elementsPerBay", 2), ("track.absorbingBays", 2)],
+    long_run: &[("track.supportCount", 8), ("track.elementsPerBay", 2), ("track.absorbingBays", 2)],
+    other_inputs: &[("speed", 20.0), ("staticLoad", 55_000.0)],
+    other_parameter: ("flat.depth", 0.3e-3),
+    refused_at_initialization: ("pad.stiffness", 0.0),
+    integer_refused_at_initialization: ("track.elementsPerBay", 3),
+    // Speed 10 + 0.2·k m/s (the 25 mm flat is then crossed in 5 steps or more), flat 0.05–0.40
+    // mm deep, starting 2 cm to 0.1 m ahead of the wheel (so every run meets its flat in 20 ms).
+    variant: |k| {
+        vec![
+            ("speed", 10.0 + 0.2 * k as f64),
+            ("flat.depth", 0.05e-3 * (1 + k % 8) as f64),
+            ("flat.startDistance", 0.02 + 0.0004 * k as f64),
+        ]
+    },
+    nominal_reals: &[
+        ("speed", &[0.0, 18.0, 30.0, 150.0, 5.5]),
+        ("staticLoad", &[0.0, 61_128.6, 1e5, 1e7, 30_000.0]),
+        ("solver.timeStep", &[1e-4, 5e-5, 2e-4]),
+    ],
+    nominal_integers: &[("track.supportCount", &[4, 5, 6]), ("track.absorbingBays", &[0, 1, 2])],
+    other_integers: &[2, 4],
+    long_run_signals: Some(LongRunSignals { force: "contactForce", load: "staticLoad", speed: "speed", distance: "distance" }),
+};
+
+/// One FMU under test: the registered FMU and its profile.
+#[derive(Clone, Copy)]
+pub struct Case {
+    pub fmu: &'static dyn AnyFmu,
+    pub profile: &'static Profile,
+}
+
+impl std::fmt::Debug for Case {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.id())
+    }
+}
+
+/// Every FMU of the registry, with its profile.
+///
+/// # Panics
+/// When an FMU has no profile, or a profile no FMU.
+pub fn cases() -> Vec<Case> {
+    for profile in PROFILES {
+        assert!(
+            wheelrail::fmus::FMUS.iter().any(|f| f.identity().model_identifier == profile.model_identifier),
+            "tests/fmi_host/fmus.rs has a profile for {}, which src/fmus/mod.rs does not register",
+            profile.model_identifier
+        );
+    }
+    wheelrail::fmus::FMUS
+        .iter()
+        .map(|&fmu| {
+            let id = fmu.identity().model_identifier;
+            let profile = PROFILES
+                .iter()
+                .find(|p| p.model_identifier == id)
+                .unwrap_or_else(|| panic!("{id} has no test profile: add one to tests/fmi_host/fmus.rs"));
+            Case { fmu, profile }
+        })
+        .collect()
+}
+
+/// The case of the FMU with this `modelIdentifier`.
+pub fn case(model_identifier: &str) -> Case {
+    cases().into_iter().find(|c| c.id() == model_identifier).unwrap_or_else(|| panic!("no FMU {model_identifier}"))
+}
+
+impl Case {
+    /// The FMU's `modelIdentifier`.
+    pub fn id(&self) -> &'static str {
+        self.fmu.identity().model_identifier
+    }
+
+    /// The GUID, as a host reads it from modelDescription.xml.
+    pub fn guid(&self) -> CString {
+        CString::new(self.fmu.guid()).unwrap()
+    }
+
+    pub fn variables(&self) -> &'static [VariableInfo] {
+        self.fmu.variables()
+    }
+
+    /// The variable called `name`.
+    pub fn variable(&self, name: &str) -> &'static VariableInfo {
+        self.variables().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{}: no variable {name}", self.id()))
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        self.variable(name).value_reference
+    }
+
+    pub fn of(&self, causality: Causality) -> impl Iterator<Item = &'static VariableInfo> {
+        self.variables().iter().filter(move |v| v.causality == causality)
+    }
+
+    /// Value references of every Real output, in table order.
+    pub fn real_outputs(&self) -> Vec<u32> {
+        self.of(Causality::Output).filter(|v| v.ty == VarType::Real).map(|v| v.value_reference).collect()
+    }
+
+    /// Value references of every Boolean output, in table order.
+    pub fn boolean_outputs(&self) -> Vec<u32> {
+        self.of(Causality::Output).filter(|v| v.ty == VarType::Boolean).map(|v| v.value_reference).collect()
+    }
+
+    /// The first Real input of the table.
+    pub fn first_input(&self) -> &'static VariableInfo {
+        self.of(Causality::Input).find(|v| v.ty == VarType::Real).unwrap_or_else(|| panic!("{}: no Real input", self.id()))
+    }
+
+    /// The first Real output of the table.
+    pub fn first_output(&self) -> &'static VariableInfo {
+        self.of(Causality::Output).find(|v| v.ty == VarType::Real).unwrap_or_else(|| panic!("{}: no Real output", self.id()))
+    }
+
+    /// An Integer parameter of the table.
+    pub fn integer_parameter(&self) -> Option<&'static VariableInfo> {
+        self.of(Causality::Parameter).find(|v| v.ty == VarType::Integer)
+    }
+
+    /// A Boolean parameter of the table.
+    pub fn boolean_parameter(&self) -> Option<&'static VariableInfo> {
+        self.of(Causality::Parameter).find(|v| v.ty == VarType::Boolean)
+    }
+}
