@@ -1,8 +1,13 @@
-"""Shared fixtures for the fmpy tests of WheelRail.fmu.
+"""Shared fixtures for the fmpy tests of the FMUs.
 
-The FMU and the `wheelrail` CLI are built by scripts/test.sh before pytest runs
+The FMUs and the `wheelrail` CLI are built by scripts/test.sh before pytest runs
 (`cargo run --release -p fmu-build`, `cargo build --release`). A missing FMU fails the tests;
 it never skips them.
+
+The `fmu` fixture is the modelIdentifier of the FMU under test, and `fmu_path`,
+`model_description` and `unzip_dir` are that FMU's. A test module with `EVERY_FMU = True` runs for
+every FMU of fmus.committed() (the registry's); the other modules, and any test marked
+`@pytest.mark.fmu("WheelRail")`, run for that FMU alone.
 """
 
 import csv
@@ -20,15 +25,44 @@ HERE = Path(__file__).resolve().parent
 TARGET = Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
 if not TARGET.is_absolute():
     TARGET = REPO / TARGET
-FMU = Path(os.environ.get("WHEELRAIL_FMU", TARGET / "fmu" / "WheelRail.fmu"))
 CLI = TARGET / "release" / "wheelrail"
 SCENARIOS = HERE / "fmu_scenarios.py"
 
+sys.path.insert(0, str(HERE))
+import fmus as _fmus  # noqa: E402
+
+FMU_DIR = _fmus.FMU_DIR
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "fmu(model_identifier): run the test for that FMU only")
+
+
+def pytest_generate_tests(metafunc):
+    if "fmu" not in metafunc.fixturenames:
+        return
+    marker = metafunc.definition.get_closest_marker("fmu")
+    if marker is not None:
+        ids = list(marker.args)
+    elif getattr(metafunc.module, "EVERY_FMU", False):
+        ids = _fmus.committed()
+    else:
+        ids = ["WheelRail"]
+    metafunc.parametrize("fmu", ids, ids=ids, scope="session")
+
 
 @pytest.fixture(scope="session")
-def fmu_path() -> str:
-    assert FMU.is_file(), f"{FMU} does not exist: build it with `cargo run --release -p fmu-build`"
-    return str(FMU)
+def fmu_path(fmu) -> str:
+    path = FMU_DIR / f"{fmu}.fmu"
+    assert path.is_file(), f"{path} does not exist: build it with `cargo run --release -p fmu-build`"
+    return str(path)
+
+
+@pytest.fixture(scope="session")
+def fmu_data(fmu) -> dict:
+    """What the tests need to know about the FMU (fmus.FMUS)."""
+    assert fmu in _fmus.FMUS, f"{fmu} has no test data: add it to tests/python/fmus.py"
+    return _fmus.FMUS[fmu]
 
 
 @pytest.fixture(scope="session")
@@ -39,9 +73,9 @@ def model_description(fmu_path):
 
 
 @pytest.fixture(scope="session")
-def unzip_dir(fmu_path, tmp_path_factory) -> str:
+def unzip_dir(fmu, fmu_path, tmp_path_factory) -> str:
     """The FMU extracted once for the session (the low-level scenarios load it from here)."""
-    directory = tmp_path_factory.mktemp("WheelRail.fmu")
+    directory = tmp_path_factory.mktemp(f"{fmu}.fmu")
     with zipfile.ZipFile(fmu_path) as archive:
         archive.extractall(directory)
     return str(directory)

@@ -1,9 +1,14 @@
-"""Low-level scenarios driving WheelRail.fmu through fmpy's FMU2Slave.
+"""Low-level scenarios driving an FMU through fmpy's FMU2Slave.
 
 Each scenario runs in its own Python process (test_slave.py starts them), so that a crash of the
 FMU fails that one test instead of ending the run:
 
     python fmu_scenarios.py UNZIPPED_FMU_DIR SCENARIO
+
+The scenarios are the same for every FMU: what they need to know about one (which parameters
+make another run, which inputs and parameters it must refuse, what its run must reach) is its
+entry in fmus.py, found by the modelIdentifier of the extracted FMU; the variables they call
+come from its model description.
 
 A scenario asserts what it checks and prints "scenario NAME: passed" at the end. The reference
 for "continues correctly" is always a fresh instance that never saw the disturbing call, run
@@ -14,6 +19,8 @@ import math
 import random
 import sys
 from ctypes import byref, c_double, c_uint
+
+from pathlib import Path
 
 from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
@@ -33,19 +40,30 @@ H = 1e-4  # communication step [s] (the default internal step)
 STEPS = 200  # 0.02 s: the flat hits at s0 / v = 0.1 m / 18 m/s = 5.6 ms
 ERROR_STATUSES = (fmi2Error,)
 
-# Set by load(): the extracted FMU, its model description, its variables by name, its outputs.
+# Set by load(): the extracted FMU, its model description, its variables by name, its outputs,
+# its test data (fmus.FMUS).
 UNZIP_DIR = None
 MD = None
 VARIABLES = {}
 OUTPUTS = []
+DATA = {}
 
 
 def load(directory):
-    global UNZIP_DIR, MD, VARIABLES, OUTPUTS
+    global UNZIP_DIR, MD, VARIABLES, OUTPUTS, DATA
     UNZIP_DIR = directory
     MD = read_model_description(directory)
     VARIABLES = {v.name: v for v in MD.modelVariables}
     OUTPUTS = [v for v in MD.modelVariables if v.causality == "output"]
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    import fmus
+
+    DATA = fmus.FMUS[MD.coSimulation.modelIdentifier]
+
+
+def first(causality, *types):
+    """The first variable of this causality (and one of these types) in the model description."""
+    return next(v for v in MD.modelVariables if v.causality == causality and (not types or v.type in types))
 
 # ---------------------------------------------------------------------------------------------
 # Logging: every message the FMU sends is kept, so that a refused call can be checked to have
@@ -88,7 +106,7 @@ class Instance:
             guid=MD.guid,
             unzipDirectory=UNZIP_DIR,
             modelIdentifier=MD.coSimulation.modelIdentifier,
-            instanceName=name or f"wheelrail{Instance.count}",
+            instanceName=name or f"{MD.coSimulation.modelIdentifier.lower()}{Instance.count}",
         )
         self.fmu.instantiate(callbacks=CALLBACKS, loggingOn=False)
         self.time = 0.0
@@ -251,8 +269,9 @@ def scenario_serialize():
     b.fmu.freeFMUstate(restored)
     b.free()
 
-    # A blob of a model with another mesh is foreign: refused, at deserialization or when set.
-    c = Instance(parameters={"track.supportCount": 30})
+    # A blob of a model with other parameters (WheelRail: another mesh) is foreign: refused, at
+    # deserialization or when set.
+    c = Instance(parameters=DATA["foreign_parameters"])
     before = c.outputs()
     LOG.clear()
     try:
@@ -261,7 +280,7 @@ def scenario_serialize():
     except FMICallException as e:
         assert e.status in ERROR_STATUSES, f"foreign blob: status {e.status}"
     else:
-        raise AssertionError("a state of the default track was accepted by a 30-support instance")
+        raise AssertionError(f"a state of the default run was accepted by an instance with {DATA['foreign_parameters']}")
     assert errors_logged(), "foreign blob: a reason is logged"
     assert c.outputs() == before
     c.free()
@@ -310,7 +329,7 @@ def scenario_corrupted_blobs():
 
 
 def scenario_reset():
-    parameters = {"flat.depth": 0.3e-3, "suspension.damping": 120e3}
+    parameters = DATA["reset_parameters"]
     expected = reference(parameters=parameters)
     a = Instance(parameters=parameters)
     same([a.outputs()] + a.run(STEPS), expected, "first run")
@@ -335,9 +354,7 @@ def scenario_reset():
 
 
 def scenario_interleaved():
-    pa = {}
-    pb = {"flat.depth": 0.35e-3, "contact.position": 0.0}
-    ib = {"speed": 25.0, "staticLoad": 70e3}
+    pa, pb, ib = DATA["interleaved"]
     alone_a = reference(parameters=pa)
     alone_b = reference(parameters=pb, inputs=ib)
     assert alone_a[-1] != alone_b[-1], "the two runs differ"
@@ -384,26 +401,43 @@ def scenario_varying_steps():
     # own size and every step is sampled), the host accumulating its own time.
     rng = random.Random(7)
     c = Instance()
-    forces = []
+    watched, low, high = DATA.get("irregular_peak") or (first("output", "Real").name, None, None)
+    distance_name, speed_name = DATA.get("distance") or (None, None)
+    speed = float(VARIABLES[speed_name].start) if speed_name else None
+    values = []
     while c.time < 0.02:
         h = min(rng.uniform(2e-5, 1e-4), 0.02 - c.time)
         if h <= 1e-9:
             break
         c.step(h)
-        forces.append(c.get("contactForce"))
+        values.append(c.get(watched))
         assert all(math.isfinite(x) for x in as_floats(c.outputs()))
-        distance = c.get("distance")
-        assert abs(distance - 18.0 * c.time) <= 1e-12 * max(1.0, distance), f"distance {distance} at t = {c.time}"
-    peak = max(forces)
-    # Sub-steps at most 0.1 ms: the peak lies between the converged 145.6 kN and 147.4 kN (±1 %).
-    assert 144.1e3 < peak < 148.9e3, f"peak {peak}"
+        if distance_name:
+            distance = c.get(distance_name)
+            assert abs(distance - speed * c.time) <= 1e-12 * max(1.0, distance), f"distance {distance} at t = {c.time}"
+    if low is not None:
+        # WheelRail: sub-steps at most 0.1 ms, so the peak lies between the converged 145.6 kN
+        # and 147.4 kN (±1 %).
+        peak = max(values)
+        assert low < peak < high, f"peak {peak}"
     c.free()
+
+
+def other_value(v):
+    """A value of parameter v other than its start (the call is refused anyway)."""
+    if v.type == "Boolean":
+        return not (str(v.start).lower() in ("true", "1"))
+    if v.type in ("Integer", "Enumeration"):
+        return int(v.start) + 1
+    return float(v.start) * 2.5 if float(v.start) != 0.0 else 1.0
 
 
 def scenario_illegal_calls():
     expected = reference()
     vr = {name: v.valueReference for name, v in VARIABLES.items()}
     illegal = "illegal call sequence"
+    speed = first("input", "Real")
+    force = first("output", "Real")
 
     def finish(instance, what):
         same([instance.outputs()] + instance.run(STEPS), expected, f"run after {what}")
@@ -444,10 +478,13 @@ def scenario_illegal_calls():
     expect_error("exitInitializationMode twice", a.fmu.exitInitializationMode, reason=illegal)
     expect_error("enterInitializationMode after init", a.fmu.enterInitializationMode, reason=illegal)
     expect_error("setupExperiment after init", a.fmu.setupExperiment, None, 0.0, reason=illegal)
-    expect_error("setReal on a parameter after init", a.fmu.setReal, [vr["flat.depth"]], [0.5e-3])
-    expect_error("setInteger on a parameter after init", a.fmu.setInteger, [vr["track.supportCount"]], [30])
-    expect_error("setBoolean on a parameter after init", a.fmu.setBoolean, [vr["contact.moving"]], [True])
-    assert a.get("flat.depth") == float(VARIABLES["flat.depth"].start)
+    setters = {"Real": a.fmu.setReal, "Integer": a.fmu.setInteger, "Boolean": a.fmu.setBoolean}
+    for kind, setter in setters.items():
+        parameter = next((v for v in MD.modelVariables if v.causality == "parameter" and v.type == kind), None)
+        if parameter is not None:
+            expect_error(f"set{kind} on a parameter after init", setter, [parameter.valueReference], [other_value(parameter)])
+    real_parameter = first("parameter", "Real")
+    assert a.get(real_parameter.name) == float(real_parameter.start)
     finish(a, "calls refused after init")
 
     # Bad communication points and step sizes
@@ -466,21 +503,24 @@ def scenario_illegal_calls():
 
     # Wrong variables
     a = Instance()
-    expect_error("setReal on an output", a.fmu.setReal, [vr["contactForce"]], [1.0])
-    expect_error("getReal of an unknown value reference", a.fmu.getReal, [99999])
-    expect_error("setReal of an unknown value reference", a.fmu.setReal, [99999], [1.0])
-    expect_error("getReal of an Integer", a.fmu.getReal, [vr["track.supportCount"]])
-    expect_error("getInteger of a Real", a.fmu.getInteger, [vr["contactForce"]])
-    expect_error("getBoolean of a Real", a.fmu.getBoolean, [vr["contactForce"]])
-    expect_error("getString (no String variables)", a.fmu.getString, [vr["contactForce"]])
-    expect_error("setString (no String variables)", a.fmu.setString, [vr["speed"]], ["fast"])
+    unknown = max(vr.values()) + 99999
+    expect_error("setReal on an output", a.fmu.setReal, [force.valueReference], [1.0])
+    expect_error("getReal of an unknown value reference", a.fmu.getReal, [unknown])
+    expect_error("setReal of an unknown value reference", a.fmu.setReal, [unknown], [1.0])
+    integer = next((v for v in MD.modelVariables if v.type == "Integer"), None)
+    if integer is not None:
+        expect_error("getReal of an Integer", a.fmu.getReal, [integer.valueReference])
+    expect_error("getInteger of a Real", a.fmu.getInteger, [force.valueReference])
+    expect_error("getBoolean of a Real", a.fmu.getBoolean, [force.valueReference])
+    expect_error("getString (no String variables)", a.fmu.getString, [force.valueReference])
+    expect_error("setString (no String variables)", a.fmu.setString, [speed.valueReference], ["fast"])
     finish(a, "wrong variables")
 
     # Unsupported functions: directional and input/output derivatives, asynchronous steps
     a = Instance()
-    expect_error("getDirectionalDerivative", a.fmu.getDirectionalDerivative, [vr["contactForce"]], [vr["speed"]], [1.0])
-    expect_error("setRealInputDerivatives", a.fmu.setRealInputDerivatives, [vr["speed"]], [1], [1.0])
-    expect_error("getRealOutputDerivatives", a.fmu.getRealOutputDerivatives, [vr["contactForce"]], [1])
+    expect_error("getDirectionalDerivative", a.fmu.getDirectionalDerivative, [force.valueReference], [speed.valueReference], [1.0])
+    expect_error("setRealInputDerivatives", a.fmu.setRealInputDerivatives, [speed.valueReference], [1], [1.0])
+    expect_error("getRealOutputDerivatives", a.fmu.getRealOutputDerivatives, [force.valueReference], [1])
     expect_error("cancelStep", a.fmu.cancelStep)
     finish(a, "unsupported functions")
 
@@ -489,8 +529,8 @@ def scenario_illegal_calls():
     a.run(10)
     a.fmu.terminate()
     expect_error("doStep after terminate", a.fmu.doStep, a.time, H, reason=illegal)
-    expect_error("setReal of an input after terminate", a.fmu.setReal, [vr["speed"]], [20.0], reason=illegal)
-    a.get("contactForce")  # getting outputs is allowed in Terminated
+    expect_error("setReal of an input after terminate", a.fmu.setReal, [speed.valueReference], [float(speed.start)], reason=illegal)
+    a.get(force.name)  # getting outputs is allowed in Terminated
     a.fmu.reset()
     a.initialize()
     finish(a, "terminate")
@@ -501,10 +541,10 @@ def scenario_illegal_calls():
     for what, call, args in [
         ("setupExperiment(NULL)", a.fmu.fmi2SetupExperiment, (None, 0, 0.0, 0.0, 0, 0.0)),
         ("doStep(NULL)", a.fmu.fmi2DoStep, (None, 0.0, H, 1)),
-        ("getReal(NULL component)", a.fmu.fmi2GetReal, (None, (c_uint * 1)(vr["contactForce"]), 1, (c_double * 1)())),
+        ("getReal(NULL component)", a.fmu.fmi2GetReal, (None, (c_uint * 1)(force.valueReference), 1, (c_double * 1)())),
         ("getReal(NULL vr)", a.fmu.fmi2GetReal, (a.fmu.component, None, 1, (c_double * 1)())),
-        ("getReal(NULL values)", a.fmu.fmi2GetReal, (a.fmu.component, (c_uint * 1)(vr["contactForce"]), 1, None)),
-        ("setReal(NULL values)", a.fmu.fmi2SetReal, (a.fmu.component, (c_uint * 1)(vr["speed"]), 1, None)),
+        ("getReal(NULL values)", a.fmu.fmi2GetReal, (a.fmu.component, (c_uint * 1)(force.valueReference), 1, None)),
+        ("setReal(NULL values)", a.fmu.fmi2SetReal, (a.fmu.component, (c_uint * 1)(speed.valueReference), 1, None)),
         ("getFMUstate(NULL out)", a.fmu.fmi2GetFMUstate, (a.fmu.component, None)),
         ("setFMUstate(NULL state)", a.fmu.fmi2SetFMUstate, (a.fmu.component, fmi2FMUstate())),
         ("serializedFMUstateSize(NULL state)", a.fmu.fmi2SerializedFMUstateSize, (a.fmu.component, fmi2FMUstate(), None)),
@@ -520,25 +560,14 @@ def scenario_illegal_calls():
     finish(a, "null pointers")
 
 
-BAD_INPUTS = [
-    ("speed", float("nan")),
-    ("speed", -1.0),
-    ("speed", 151.0),
-    ("speed", float("inf")),
-    ("staticLoad", -1.0),
-    ("staticLoad", float("nan")),
-    ("bogieDisplacement", float("nan")),
-    ("bogieVelocity", float("-inf")),
-    ("railIrregularity", 2.0),
-]
-
-
 def scenario_bad_inputs():
     expected = reference()
     a = Instance()
     samples = [a.outputs()]
     k = 0
-    for name, bad in BAD_INPUTS:
+    bad_inputs = DATA["bad_inputs"]
+    assert 15 * len(bad_inputs) <= STEPS
+    for name, bad in bad_inputs:
         samples += a.run(15)
         k += 15
         good = a.get(name)
@@ -563,22 +592,9 @@ def scenario_bad_inputs():
     a.free()
 
 
-BAD_PARAMETERS = [
-    ("wheel.mass", -1.0),
-    ("wheel.mass", float("nan")),
-    ("pad.stiffness", 0.0),
-    ("contact.position", 1.5),
-    ("solver.timeStep", 0.0),
-    ("flat.length", 5.0),
-    ("track.elementsPerBay", 3),
-    ("track.supportCount", 1),
-    ("rail.beam", 7),
-]
-
-
 def scenario_bad_parameters():
     expected = reference()
-    for name, bad in BAD_PARAMETERS:
+    for name, bad in DATA["bad_parameters"]:
         a = Instance(initialize=False)
         a.fmu.setupExperiment(startTime=0.0)
         LOG.clear()

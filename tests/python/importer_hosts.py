@@ -1,11 +1,12 @@
-"""Runs WheelRail.fmu's paper case under one FMI host and prints the outputs as JSON.
+"""Runs an FMU's default run (WheelRail.fmu: the paper case) under one FMI host and prints the
+outputs as JSON.
 
     python importer_hosts.py HOST FMU
 
 HOST is `fmpy` (the reference importer, `simulate_fmu`), `libcosim` (Open Simulation Platform's
 libcosim through libcosimpy) or `ecos` (Vico's ecos through ecospy). Every host runs the paper case
 as the user would set it up in that host: all parameters and inputs at their start values, a fixed
-communication step of 0.1 ms (= solver.timeStep), 200 steps (0.02 s). The last line on stdout is
+communication step of 0.1 ms (WheelRail: = solver.timeStep), 200 steps (0.02 s). The last line on stdout is
 one JSON object:
 
     {"host": ..., "version": ..., "steps": [0, 1, ...], "time": [...],

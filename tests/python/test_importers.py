@@ -1,10 +1,11 @@
-"""WheelRail.fmu under FMI hosts other than fmpy, and the FMU Manipulation Toolbox checker.
+"""Every FMU under FMI hosts other than fmpy, and the FMU Manipulation Toolbox checker.
 
-The paper case (every parameter and input at its start value, 200 communication steps of
-0.1 ms) runs under fmpy (the reference), Open Simulation Platform's libcosim (libcosimpy) and
-Vico's ecos (ecospy), each in its own Python process (importer_hosts.py), so a crash inside a host
-or the FMU fails that test only. Every output must equal fmpy's step by step to 1e-9 relative
-(contact force: of each value; the others: of the output's largest magnitude over the run, as
+The default run (every parameter and input at its start value, 200 communication steps of
+0.1 ms; WheelRail: the paper case) runs under fmpy (the reference), Open Simulation Platform's
+libcosim (libcosimpy) and Vico's ecos (ecospy), each in its own Python process
+(importer_hosts.py), so a crash inside a host or the FMU fails that test only. Every output must
+equal fmpy's step by step to 1e-9 relative (the FMU's `relative_outputs` in fmus.py, WheelRail's
+contact force: of each value; the others: of the output's largest magnitude over the run, as
 several pass through zero). The hosts compute their communication steps differently (libcosim
 from integer nanoseconds, as differences of time points; ecos and fmpy by accumulating or
 multiplying doubles), so their step sizes differ from 1e-4 s by a few ulps: the FMU must give the
@@ -23,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
+EVERY_FMU = True
 
 HERE = Path(__file__).resolve().parent
 HOSTS = HERE / "importer_hosts.py"
@@ -46,9 +49,10 @@ def fmpy_run(fmu_path):
     return run
 
 
-def assert_same_as_fmpy(run: dict, reference: dict) -> dict:
+def assert_same_as_fmpy(run: dict, reference: dict, relative_outputs=()) -> dict:
     """Compares a host's run with fmpy's at the steps the host reported; returns the largest
-    differences found (absolute, and relative to the contact force / output scale)."""
+    differences found (absolute, and relative to each value of `relative_outputs` / to the
+    output's scale)."""
     steps = run["steps"]
     assert steps[-1] == STEPS and len(steps) >= STEPS, f"{run['host']} reported steps {steps[:3]}...{steps[-3:]}"
     np.testing.assert_allclose(run["time"], [reference["time"][k] for k in steps], rtol=0, atol=1e-12)
@@ -59,7 +63,7 @@ def assert_same_as_fmpy(run: dict, reference: dict) -> dict:
         theirs = np.asarray([reference["outputs"][name][k] for k in steps], dtype=np.float64)
         assert np.all(np.isfinite(mine)), f"{run['host']}: {name} not finite"
         difference = np.abs(mine - theirs)
-        if name == "contactForce":
+        if name in relative_outputs:
             bound = RTOL * np.abs(theirs)
         else:
             bound = np.full_like(theirs, RTOL * max(float(np.max(np.abs(theirs))), np.finfo(float).tiny))
@@ -68,29 +72,37 @@ def assert_same_as_fmpy(run: dict, reference: dict) -> dict:
             f"{run['host']}: {name} differs from fmpy's at {bad.size} of {len(steps)} steps; first at step "
             f"{steps[bad[0]]}: {mine[bad[0]]!r} vs fmpy {theirs[bad[0]]!r}"
         )
-        scale = np.abs(theirs) if name == "contactForce" else max(float(np.max(np.abs(theirs))), np.finfo(float).tiny)
+        scale = np.abs(theirs) if name in relative_outputs else max(float(np.max(np.abs(theirs))), np.finfo(float).tiny)
         worst[name] = (float(np.max(difference)), float(np.max(difference / np.maximum(scale, np.finfo(float).tiny))))
-    force_abs, force_rel = worst["contactForce"]
+    first = next(iter(run["outputs"]))
+    force_abs, force_rel = worst[first]
     exact = sum(np.array_equal(run["outputs"][n], [reference["outputs"][n][k] for k in steps]) for n in run["outputs"])
-    print(f"{run['host']} {run['version']}: {len(steps)} steps, contact force max |diff| {force_abs:.3e} N "
+    print(f"{run['host']} {run['version']}: {len(steps)} steps, {first} max |diff| {force_abs:.3e} "
           f"(relative {force_rel:.3e}); {exact} of {len(worst)} outputs bit-identical to fmpy")
     return worst
 
 
-def test_libcosim_equals_fmpy(fmu_path, fmpy_run):
+def assert_peak(run: dict, fmu_data: dict):
+    """The run reaches the FMU's peak (WheelRail: the flat's impact, SPEC §4: about 147.4 kN at
+    dt = 0.1 ms)."""
+    if fmu_data.get("peak"):
+        name, low, high = fmu_data["peak"]
+        assert low < max(run["outputs"][name]) < high
+
+
+def test_libcosim_equals_fmpy(fmu_path, fmu_data, fmpy_run):
     run = run_host("libcosim", fmu_path)
     # libcosim's observers report after each step: steps 1..200.
     assert run["steps"] == list(range(1, STEPS + 1))
-    assert_same_as_fmpy(run, fmpy_run)
-    # The run reaches the flat's impact (SPEC §4: about 147.4 kN at dt = 0.1 ms).
-    assert 140e3 < max(run["outputs"]["contactForce"]) < 155e3
+    assert_same_as_fmpy(run, fmpy_run, fmu_data["relative_outputs"])
+    assert_peak(run, fmu_data)
 
 
-def test_ecos_equals_fmpy(fmu_path, fmpy_run):
+def test_ecos_equals_fmpy(fmu_path, fmu_data, fmpy_run):
     run = run_host("ecos", fmu_path)
     assert run["steps"] == list(range(STEPS + 1))
-    assert_same_as_fmpy(run, fmpy_run)
-    assert 140e3 < max(run["outputs"]["contactForce"]) < 155e3
+    assert_same_as_fmpy(run, fmpy_run, fmu_data["relative_outputs"])
+    assert_peak(run, fmu_data)
 
 
 ANSI = re.compile(r"\x1b\[[0-9;]*m")

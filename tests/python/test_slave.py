@@ -1,7 +1,9 @@
-"""Low-level FMU2Slave tests. Each scenario of fmu_scenarios.py runs in its own process, so
-that a crash of the FMU fails the test instead of ending the pytest run."""
+"""Low-level FMU2Slave tests, for every FMU. Each scenario of fmu_scenarios.py runs in its own
+process, so that a crash of the FMU fails the test instead of ending the pytest run."""
 
 import pytest
+
+EVERY_FMU = True
 
 SCENARIOS = [
     "get_set_state",
@@ -21,7 +23,8 @@ def test_scenario(run_scenario, scenario):
     run_scenario(scenario)
 
 
-def test_every_scenario_is_run():
+@pytest.mark.fmu("WheelRail")
+def test_every_scenario_is_run(fmu):
     import fmu_scenarios
 
     defined = sorted(name[len("scenario_"):] for name in dir(fmu_scenarios) if name.startswith("scenario_"))

@@ -1,4 +1,5 @@
-"""The FMU as a file: fmpy's validation, its exported symbols, its dependencies."""
+"""The FMUs as files: fmpy's validation, their exported symbols, their dependencies; for every
+FMU of the registry (and, for WheelRail.fmu, its names against the CLI's)."""
 
 import re
 import shutil
@@ -6,6 +7,12 @@ import subprocess
 import sys
 import zipfile
 from pathlib import Path
+
+import pytest
+
+import fmus
+
+EVERY_FMU = True
 
 # The 34 functions of the FMI 2.0 Co-Simulation interface (fmi2Functions.h): 25 common, 9 CS.
 FMI2_CS_FUNCTIONS = [
@@ -42,11 +49,15 @@ def test_fmpy_validate_command_exits_0(fmu_path):
     assert done.returncode == 0, f"stdout:\n{done.stdout}\nstderr:\n{done.stderr}"
 
 
-def test_archive_layout(fmu_path):
+def test_every_fmu_has_test_data(fmu):
+    assert fmu in fmus.FMUS, f"{fmu} has no test data: add it to tests/python/fmus.py"
+
+
+def test_archive_layout(fmu, fmu_path):
     with zipfile.ZipFile(fmu_path) as archive:
         names = archive.namelist()
         assert "modelDescription.xml" in names
-        assert "binaries/linux64/WheelRail.so" in names
+        assert f"binaries/linux64/{fmu}.so" in names
         assert any(n.startswith("documentation/") for n in names), names
         assert all("\\" not in n for n in names)
         for info in archive.infolist():
@@ -54,8 +65,17 @@ def test_archive_layout(fmu_path):
                 assert info.compress_type == zipfile.ZIP_DEFLATED, info
 
 
-def test_all_34_functions_are_exported(unzip_dir):
-    library = Path(unzip_dir) / "binaries" / "linux64" / "WheelRail.so"
+def test_every_fmu_carries_the_same_library(fmu, fmu_path):
+    """One shared library serves every FMU: the binary is WheelRail.fmu's, byte for byte."""
+    with zipfile.ZipFile(fmu_path) as archive:
+        mine = archive.read(f"binaries/linux64/{fmu}.so")
+    with zipfile.ZipFile(fmus.FMU_DIR / "WheelRail.fmu") as archive:
+        theirs = archive.read("binaries/linux64/WheelRail.so")
+    assert mine == theirs
+
+
+def test_all_34_functions_are_exported(fmu, unzip_dir):
+    library = Path(unzip_dir) / "binaries" / "linux64" / f"{fmu}.so"
     nm = shutil.which("nm")
     assert nm, "nm (binutils) is needed"
     done = subprocess.run([nm, "-D", "--defined-only", str(library)], capture_output=True, text=True, check=True)
@@ -70,22 +90,30 @@ def test_all_34_functions_are_exported(unzip_dir):
     assert not extra, f"unexpected fmi2 symbols: {extra}"
 
 
-def test_library_needs_no_rust_toolchain(unzip_dir):
-    library = Path(unzip_dir) / "binaries" / "linux64" / "WheelRail.so"
+def test_library_needs_no_rust_toolchain(fmu, unzip_dir):
+    library = Path(unzip_dir) / "binaries" / "linux64" / f"{fmu}.so"
     done = subprocess.run(["ldd", str(library)], capture_output=True, text=True, check=True)
     assert "not found" not in done.stdout, done.stdout
     assert not re.search(r"libstd-|rustlib|\.rustup|\.cargo", done.stdout), done.stdout
 
 
+@pytest.mark.fmu("WheelRail")
 def test_model_description_names_are_the_clis(model_description, cli):
-    """The FMU's outputs are the CLI's columns, in the same order; parameters and inputs as SPEC §5."""
+    """WheelRail.fmu's outputs are the CLI's columns, in the same order; inputs as SPEC §5."""
     done = subprocess.run([cli, "simulate", "--stop-time", "1e-4"], capture_output=True, text=True, check=True)
     header = done.stdout.splitlines()[0].split(",")
     outputs = [v.name for v in model_description.modelVariables if v.causality == "output"]
     assert header == ["time"] + outputs
     inputs = [v.name for v in model_description.modelVariables if v.causality == "input"]
     assert inputs == ["speed", "staticLoad", "bogieDisplacement", "bogieVelocity", "railIrregularity"]
-    assert model_description.coSimulation.modelIdentifier == "WheelRail"
+    experiment = model_description.defaultExperiment
+    assert float(experiment.stopTime) == 0.02 and float(experiment.stepSize) == 1e-4
+
+
+def test_model_description_declares_what_hosts_rely_on(fmu, model_description):
+    """Structured names, the Co-Simulation capabilities, a description and a unit for every
+    variable, a default experiment."""
+    assert model_description.coSimulation.modelIdentifier == fmu
     assert model_description.variableNamingConvention == "structured"
     cs = model_description.coSimulation
     assert cs.canHandleVariableCommunicationStepSize
@@ -96,4 +124,4 @@ def test_model_description_names_are_the_clis(model_description, cli):
         if v.type == "Real":
             assert v.unit or (v.declaredType and v.declaredType.unit), f"{v.name} has no unit"
     experiment = model_description.defaultExperiment
-    assert float(experiment.stopTime) == 0.02 and float(experiment.stepSize) == 1e-4
+    assert float(experiment.stopTime) > float(experiment.startTime) and float(experiment.stepSize) > 0
