@@ -580,9 +580,9 @@ impl Simulation {
         self.state.wheels[0].contact_deflection <= 0.0
     }
 
-    /// Whether any wheel is off the rail now.
-    pub fn any_contact_lost(&self) -> bool {
-        self.state.wheels.iter().any(|w| w.contact_deflection <= 0.0)
+    /// Which wheels are off the rail now: bit i set while wheel i + 1 is in the air.
+    pub fn contacts_lost(&self) -> u8 {
+        self.state.wheels.iter().enumerate().fold(0, |bits, (i, w)| bits | (u8::from(w.contact_deflection <= 0.0) << i))
     }
 
     /// Every output of SPEC §5 (per wheel, §7.1) for the current state.
