@@ -363,8 +363,14 @@ impl Parameters {
     pub fn set_wheel_count(&mut self, count: usize) {
         let count = count.clamp(1, MAX_WHEELS);
         self.wheels.count = count as i32;
+        // One wheel keeps the shared `flat.depth`; several get their own, the paper's on wheel 1.
+        let depth = self.flat.depth;
         for (i, site) in self.wheels.sites.iter_mut().enumerate() {
-            *site = WheelSite { offset: DEFAULT_OFFSETS[i], flat_depth: (i > 0).then_some(0.0), ..WheelSite::default() };
+            *site = if i < count && count > 1 {
+                WheelSite { offset: DEFAULT_OFFSETS[i], flat_depth: Some(if i == 0 { depth } else { 0.0 }), ..WheelSite::default() }
+            } else {
+                WheelSite::default()
+            };
         }
         if count > 1 {
             self.track.support_count = default_support_count(DEFAULT_OFFSETS[count - 1], self.track.support_spacing);

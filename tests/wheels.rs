@@ -64,7 +64,7 @@ fn static_deflection_under_each_wheel_is_the_superposition_of_the_loads_on_a_lon
 #[test]
 fn a_coach_without_flats_stays_at_rest() {
     let mut p = Parameters::with_wheels(4);
-    p.flat.depth = 0.0;
+    p.wheels.sites.iter_mut().for_each(|s| s.flat_depth = Some(0.0));
     for f in histories(&p, 0.05, Integrator::Auto) {
         let (lo, hi) = extremes(&f);
         assert!(hi - lo < 1e-6 * Q && (hi - Q).abs() < 1e-6 * Q, "{lo} .. {hi}");
@@ -173,7 +173,7 @@ fn sleeper_passing(f: &[f64]) -> (f64, f64) {
 fn the_moving_coach_shows_sleeper_passing_at_every_wheel() {
     let mut p = Parameters::with_wheels(4);
     p.contact.moving = true;
-    p.flat.depth = 0.0;
+    p.wheels.sites.iter_mut().for_each(|s| s.flat_depth = Some(0.0));
     let inputs = Inputs::default();
     let mut sim = Simulation::with_options(&p, &inputs, Options { integrator: Integrator::Auto, contact_bays: 1 }).unwrap();
     let mut f = vec![Vec::new(); 4];
@@ -214,7 +214,7 @@ fn a_bogie_lift_is_shared_by_the_static_start() {
     // Wheel 2's bogie point 0.1 mm up: its contact force drops, the rail it leaves rises and
     // gives wheel 1 a little less load too; each wheel's suspension balances its contact force.
     let mut p = Parameters::with_wheels(2);
-    p.flat.depth = 0.0;
+    p.wheels.sites.iter_mut().for_each(|s| s.flat_depth = Some(0.0));
     let mut inputs = Inputs::default();
     inputs.wheels[1].bogie_displacement = -1e-4;
     let sim = Simulation::new(&p, &inputs).unwrap();
