@@ -15,6 +15,7 @@ pub mod error;
 pub mod flat;
 pub mod fmi;
 pub mod io;
+pub mod irregularity;
 pub mod modal;
 pub mod model;
 pub mod newmark;
