@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelRail"
-  guid="{4818ce81-2547-b20e-7b4e-187ed739b06a}"
+  guid="{864b0012-0441-9639-f8e8-534a5fb9aa63}"
   description="Vertical wheel-rail contact force under a wheel flat: wheel on its primary suspension, Hertz contact, UIC 54 rail as beam elements on discrete pad-block-ballast supports, Newmark time stepping"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -49,6 +49,14 @@
       <Enumeration>
         <Item name="profile" value="1" description="the flat&apos;s profile in the Hertz spring"/>
         <Item name="trajectory" value="2" description="wheel-centre trajectory over the flat on a rigid rail"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="IrregularitySpectrum">
+      <Enumeration>
+        <Item name="none" value="1" description="no track irregularity (perfect rail)"/>
+        <Item name="germanLow" value="2" description="German low interference spectrum"/>
+        <Item name="germanHigh" value="3" description="German high interference spectrum"/>
+        <Item name="fra" value="4" description="US FRA spectrum of class irregularity.fraClass"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -189,96 +197,120 @@
       <Enumeration declaredType="FlatInput" start="1"/>
     </ScalarVariable>
     <!-- 33 -->
+    <ScalarVariable name="irregularity.spectrum" valueReference="33" description="Spectrum of the random vertical track irregularity, one-sided in m2/(rad/m): 1 none, 2 German low interference, 3 German high interference, 4 US FRA class irregularity.fraClass" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="IrregularitySpectrum" start="1"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="irregularity.fraClass" valueReference="34" description="US FRA track class of the irregularity spectrum, 1 (worst) to 6 (best) [1]; used when irregularity.spectrum = fra" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="6"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="irregularity.seed" valueReference="35" description="Seed of the irregularity&apos;s random phases, any Integer [1]; the same seed gives the same rail bit for bit" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="irregularity.minWavelength" valueReference="36" description="Shortest wavelength of the track irregularity lambda_min [m]; below irregularity.maxWavelength" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="irregularity.maxWavelength" valueReference="37" description="Longest wavelength of the track irregularity lambda_max [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="120"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="irregularity.scale" valueReference="38" description="Factor on the track irregularity&apos;s amplitude [1] (variance times its square; 0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
+    <!-- 39 -->
     <ScalarVariable name="speed" valueReference="100" description="Train speed v [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="0" max="150" start="18"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 40 -->
     <ScalarVariable name="staticLoad" valueReference="101" description="Static wheel load Q on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 41 -->
     <ScalarVariable name="bogieDisplacement" valueReference="102" description="Bogie vertical displacement z_b, downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 42 -->
     <ScalarVariable name="bogieVelocity" valueReference="103" description="Bogie vertical velocity, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 43 -->
     <ScalarVariable name="railIrregularity" valueReference="104" description="External irregularity r at the contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 44 -->
     <ScalarVariable name="contactForce" valueReference="200" description="Vertical wheel-rail contact force F_c, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 45 -->
     <ScalarVariable name="wheelDisplacement" valueReference="201" description="Wheel displacement z_w, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 46 -->
     <ScalarVariable name="railDisplacement" valueReference="202" description="Rail displacement under the wheel, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 47 -->
     <ScalarVariable name="contactDeflection" valueReference="203" description="Hertz deflection delta, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 48 -->
     <ScalarVariable name="wheelVelocity" valueReference="204" description="Wheel vertical velocity, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 49 -->
     <ScalarVariable name="suspensionForce" valueReference="205" description="Force P of static load and primary suspension on the wheel, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 50 -->
     <ScalarVariable name="blockDisplacement" valueReference="206" description="Displacement of the block nearest the contact, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 51 -->
     <ScalarVariable name="ballastForce" valueReference="207" description="Force from the block nearest the contact into the ground, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 52 -->
     <ScalarVariable name="irregularity" valueReference="208" description="Irregularity seen at the contact now, flat plus railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 53 -->
     <ScalarVariable name="distance" valueReference="209" description="Rolled distance s [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 48 -->
+    <!-- 54 -->
     <ScalarVariable name="contactLost" valueReference="210" description="True while the wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -7,6 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::ParameterError;
+use crate::irregularity::IrregularityParameters;
 
 /// Wheel (rigid mass on the primary suspension).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -186,6 +187,8 @@ pub struct Parameters {
     pub contact: Contact,
     pub flat: Flat,
     pub solver: Solver,
+    /// Random vertical track irregularity (SPEC §7.2; `irregularity.*`).
+    pub irregularity: IrregularityParameters,
 }
 
 /// Hertz constant of a wheel of rolling radius `wheel_radius` on a rail head of transverse
@@ -355,6 +358,7 @@ impl Parameters {
                 range: format!("[{beta_min}, 0.5] (unconditional stability needs β ≥ (γ + 1/2)²/4)"),
             });
         }
+        self.irregularity.validate()?;
         Ok(())
     }
 }

@@ -6,6 +6,7 @@
 
 use crate::error::ParameterError;
 use crate::io::{Inputs, Outputs};
+use crate::irregularity::Spectrum;
 use crate::params::{BeamTheory, FlatInput, FlatShape, Parameters, TrackModel};
 
 /// A variable's value, in the FMI 2.0 base types the model uses.
@@ -155,9 +156,18 @@ pub static FLAT_INPUT: EnumType = EnumType {
         EnumItem { name: "trajectory", value: 2, description: "wheel-centre trajectory over the flat on a rigid rail" },
     ],
 };
+pub static IRREGULARITY_SPECTRUM: EnumType = EnumType {
+    name: "IrregularitySpectrum",
+    items: &[
+        EnumItem { name: "none", value: 1, description: "no track irregularity (perfect rail)" },
+        EnumItem { name: "germanLow", value: 2, description: "German low interference spectrum" },
+        EnumItem { name: "germanHigh", value: 3, description: "German high interference spectrum" },
+        EnumItem { name: "fra", value: 4, description: "US FRA spectrum of class irregularity.fraClass" },
+    ],
+};
 
 /// Every enumeration type the table uses.
-pub const ENUM_TYPES: &[&EnumType] = &[&TRACK_MODEL, &BEAM_THEORY, &FLAT_SHAPE, &FLAT_INPUT];
+pub const ENUM_TYPES: &[&EnumType] = &[&TRACK_MODEL, &BEAM_THEORY, &FLAT_SHAPE, &FLAT_INPUT, &IRREGULARITY_SPECTRUM];
 
 fn real(v: Value) -> f64 {
     v.as_f64()
@@ -368,6 +378,36 @@ pub static VARIABLES: &[Variable] = &[
         flat.shape, FlatShape { 1 => Rounded, 2 => New }),
     enum_parameter!("flat.input", 31, FLAT_INPUT, "How the flat enters the contact: 1 profile, 2 wheel-centre trajectory",
         flat.input, FlatInput { 1 => Profile, 2 => Trajectory }),
+    enum_parameter!("irregularity.spectrum", 33, IRREGULARITY_SPECTRUM,
+        "Spectrum of the random vertical track irregularity, one-sided in m2/(rad/m): 1 none, 2 German low interference, 3 German high interference, 4 US FRA class irregularity.fraClass",
+        irregularity.spectrum, Spectrum { 1 => None, 2 => GermanLow, 3 => GermanHigh, 4 => Fra }),
+    integer_parameter!("irregularity.fraClass", 34, 6, 1.0, 6.0,
+        "US FRA track class of the irregularity spectrum, 1 (worst) to 6 (best) [1]; used when irregularity.spectrum = fra", irregularity.fra_class),
+    Variable {
+        name: "irregularity.seed",
+        value_reference: 35,
+        ty: VarType::Integer,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        start: Some(Value::Integer(1)),
+        min: None,
+        max: None,
+        description: "Seed of the irregularity's random phases, any Integer [1]; the same seed gives the same rail bit for bit",
+        access: Access::Parameter {
+            get: |p| Value::Integer(p.irregularity.seed),
+            set: |p, v| {
+                p.irregularity.seed = integer("irregularity.seed", v)?;
+                Ok(())
+            },
+        },
+    },
+    real_parameter!("irregularity.minWavelength", 36, "m", 1.0, POS, None,
+        "Shortest wavelength of the track irregularity lambda_min [m]; below irregularity.maxWavelength", irregularity.min_wavelength),
+    real_parameter!("irregularity.maxWavelength", 37, "m", 120.0, POS, None,
+        "Longest wavelength of the track irregularity lambda_max [m]", irregularity.max_wavelength),
+    real_parameter!("irregularity.scale", 38, "1", 1.0, POS, None,
+        "Factor on the track irregularity's amplitude [1] (variance times its square; 0 = none)", irregularity.scale),
     // --- inputs ----------------------------------------------------------------------
     real_input!("speed", 100, "m/s", 18.0, 0.0, 150.0, "Train speed v [m/s]", speed),
     real_input!("staticLoad", 101, "N", 61128.6, 0.0, 1.0e7, "Static wheel load Q on the rail, wheel weight included [N]", static_load),
