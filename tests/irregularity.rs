@@ -1,0 +1,509 @@
+//! The random track irregularity (SPEC §7.2) against its own definition: the spectrum of a
+//! 3 km realisation (Welch) against the formulas in octave bands, the variance against ∫ S dΩ,
+//! seeds, band edges, the period wrap, the interpolation error and the parameter checks.
+//!
+//! `cargo test --release --test irregularity -- --nocapture --test-threads 1` prints the
+//! measured figures (band errors in dB, variances, interpolation errors).
+
+use std::f64::consts::PI;
+
+use rustfft::num_complex::Complex;
+use rustfft::FftPlanner;
+use wheelrail::irregularity::{psd, IrregularityParameters, Spectrum, TrackIrregularity};
+use wheelrail::variables::{self, Access, Value};
+use wheelrail::{ParameterError, Parameters};
+
+fn parameters(spectrum: Spectrum, fra_class: i32) -> IrregularityParameters {
+    IrregularityParameters { spectrum, fra_class, ..Default::default() }
+}
+
+/// The spectra the band test covers: the three of the issue and spot checks of other FRA classes.
+fn cases() -> Vec<(&'static str, IrregularityParameters)> {
+    vec![
+        ("germanLow", parameters(Spectrum::GermanLow, 6)),
+        ("germanHigh", parameters(Spectrum::GermanHigh, 6)),
+        ("fra class 6", parameters(Spectrum::Fra, 6)),
+        ("fra class 1", parameters(Spectrum::Fra, 1)),
+        ("fra class 4", parameters(Spectrum::Fra, 4)),
+    ]
+}
+
+/// Samples r at x = j·dx, j = 0 … n − 1.
+fn record(rail: &TrackIrregularity, dx: f64, n: usize) -> Vec<f64> {
+    (0..n).map(|j| rail.at(j as f64 * dx)).collect()
+}
+
+/// Welch's one-sided PSD of `signal` sampled every `dx` [m]: segments of `segment` points
+/// overlapping by half, each with its mean removed and a (periodic) Hann window. Returns the
+/// wavenumbers Ω_k = 2π k/(segment·dx) [rad/m] for 0 < k < segment/2 and S(Ω_k) [m²/(rad/m)].
+///
+/// Per segment, G(f_k) = 2 |Σ w_n x_n e^{−2πi kn/M}|² dx / Σ w_n² [m²/(cycle/m)] is the one-sided
+/// density in cycles per metre (the 2 folds the negative wavenumbers in); S(Ω) = G(f)/(2π)
+/// since S dΩ = G df with Ω = 2π f.
+fn welch(signal: &[f64], dx: f64, segment: usize) -> (Vec<f64>, Vec<f64>) {
+    let window: Vec<f64> = (0..segment).map(|n| 0.5 - 0.5 * (2.0 * PI * n as f64 / segment as f64).cos()).collect();
+    let window_power: f64 = window.iter().map(|w| w * w).sum();
+    let fft = FftPlanner::new().plan_fft_forward(segment);
+    let bins = segment / 2;
+    let mut sum = vec![0.0; bins];
+    let mut count = 0usize;
+    let mut start = 0;
+    while start + segment <= signal.len() {
+        let piece = &signal[start..start + segment];
+        let mean = piece.iter().sum::<f64>() / segment as f64;
+        let mut buffer: Vec<Complex<f64>> = piece.iter().zip(&window).map(|(x, w)| Complex::new((x - mean) * w, 0.0)).collect();
+        fft.process(&mut buffer);
+        for k in 1..bins {
+            sum[k] += 2.0 * buffer[k].norm_sqr() * dx / window_power / (2.0 * PI);
+        }
+        count += 1;
+        start += segment / 2;
+    }
+    let length = segment as f64 * dx;
+    let omega = (1..bins).map(|k| 2.0 * PI * k as f64 / length).collect();
+    let density = (1..bins).map(|k| sum[k] / count as f64).collect();
+    (omega, density)
+}
+
+/// ∫ S dΩ over [from, to] [m²], composite Simpson in ln Ω (S Ω du, u = ln Ω) with 20 000 intervals.
+fn integral(p: &IrregularityParameters, from: f64, to: f64) -> f64 {
+    let n = 20_000;
+    let (a, b) = (from.ln(), to.ln());
+    let h = (b - a) / n as f64;
+    let f = |u: f64| {
+        let omega = u.exp();
+        psd(p.spectrum, p.fra_class, omega) * omega
+    };
+    let inner: f64 = (1..n).map(|i| f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 }).sum();
+    p.scale * p.scale * h / 3.0 * (f(a) + inner + f(b))
+}
+
+fn band_integral(p: &IrregularityParameters) -> f64 {
+    integral(p, 2.0 * PI / p.max_wavelength, 2.0 * PI / p.min_wavelength)
+}
+
+/// Octave bands of wavelength [m] from 2 to 64 m.
+const OCTAVES: [(f64, f64); 5] = [(2.0, 4.0), (4.0, 8.0), (8.0, 16.0), (16.0, 32.0), (32.0, 64.0)];
+
+/// Record of the band test: 3 km at 1/8 m, Welch segments of 1000 m (5 segments of a half overlap
+/// cover the 3 km exactly; 15.6 wavenumber bins in the 32–64 m octave, 250 in 2–4 m).
+const RECORD_LENGTH: f64 = 3000.0;
+const RECORD_SPACING: f64 = 0.125;
+const SEGMENT_LENGTH: f64 = 1000.0;
+
+/// Band-averaged Welch estimate against the band-averaged formula, in dB, for each octave.
+fn band_errors(p: &IrregularityParameters) -> Vec<f64> {
+    let rail = TrackIrregularity::new(p).unwrap();
+    let n = (RECORD_LENGTH / RECORD_SPACING) as usize;
+    let signal = record(&rail, RECORD_SPACING, n);
+    let (omega, estimate) = welch(&signal, RECORD_SPACING, (SEGMENT_LENGTH / RECORD_SPACING) as usize);
+    OCTAVES
+        .iter()
+        .map(|&(short, long)| {
+            let (low, high) = (2.0 * PI / long, 2.0 * PI / short);
+            let bins: Vec<usize> = (0..omega.len()).filter(|&k| omega[k] >= low && omega[k] < high).collect();
+            let measured = bins.iter().map(|&k| estimate[k]).sum::<f64>() / bins.len() as f64;
+            let formula = bins.iter().map(|&k| p.scale * p.scale * psd(p.spectrum, p.fra_class, omega[k])).sum::<f64>() / bins.len() as f64;
+            10.0 * (measured / formula).log10()
+        })
+        .collect()
+}
+
+#[test]
+fn welch_estimator_is_one_sided_in_rad_per_metre() {
+    // A cosine of amplitude a has variance a²/2; the estimate's integral over Ω must give it.
+    let (a, omega0, dx, n) = (2e-3, 2.0 * PI / 10.0, 0.125, 24_000);
+    let signal: Vec<f64> = (0..n).map(|j| a * (omega0 * j as f64 * dx + 0.3).cos()).collect();
+    let (omega, s) = welch(&signal, dx, 8000);
+    let d_omega = omega[1] - omega[0];
+    let total: f64 = s.iter().sum::<f64>() * d_omega;
+    assert!((total / (a * a / 2.0) - 1.0).abs() < 1e-3, "∫Ŝ dΩ = {total:e} vs a²/2 = {:e}", a * a / 2.0);
+    let peak = (0..omega.len()).max_by(|&i, &j| s[i].total_cmp(&s[j])).unwrap();
+    assert!((omega[peak] - omega0).abs() <= d_omega, "peak at {} rad/m", omega[peak]);
+}
+
+#[test]
+fn spectrum_of_a_3_km_realisation_matches_the_formula_in_every_octave_band() {
+    eprintln!("Welch PSD of a 3 km realisation (seed 1, band 1–120 m) against the formula, band-averaged, error in dB:");
+    eprintln!("{:>14} {}", "spectrum", OCTAVES.map(|(s, l)| format!("{s:>5}-{l:<3} m")).join(" "));
+    let mut worst = 0.0f64;
+    for (name, p) in cases() {
+        let errors = band_errors(&p);
+        eprintln!("{name:>14} {}", errors.iter().map(|e| format!("{e:>+9.2} dB")).collect::<Vec<_>>().join(" "));
+        for (&error, band) in errors.iter().zip(OCTAVES) {
+            assert!(error.abs() <= 1.5, "{name}: octave {band:?} m is {error:+.2} dB off the formula");
+            worst = worst.max(error.abs());
+        }
+    }
+    eprintln!("worst |error| {worst:.2} dB (limit 1.5 dB)");
+}
+
+#[test]
+fn band_errors_over_many_seeds() {
+    // The same check over 20 seeds of each of the issue's spectra: how far the 1.5 dB limit is
+    // from the scatter of a 3 km record.
+    let mut worst = [0.0f64; 5];
+    let mut exceed = 0;
+    for (name, p) in cases().into_iter().take(3) {
+        for seed in 1..=20 {
+            let errors = band_errors(&IrregularityParameters { seed, ..p });
+            for (w, e) in worst.iter_mut().zip(&errors) {
+                *w = w.max(e.abs());
+            }
+            exceed += errors.iter().filter(|e| e.abs() > 1.5).count();
+            assert!(errors.iter().all(|e| e.abs() <= 2.5), "{name} seed {seed}: {errors:?}");
+        }
+    }
+    eprintln!(
+        "worst |error| over seeds 1–20 of germanLow, germanHigh, fra 6, per octave 2-4…32-64 m: {} dB; {exceed} of 300 band values beyond 1.5 dB",
+        worst.map(|w| format!("{w:.2}")).join(", ")
+    );
+}
+
+#[test]
+fn variance_is_the_integral_of_the_spectrum_over_the_band() {
+    eprintln!("variance of the realisation [m²] against ∫ S dΩ over 2π/120 … 2π/1 rad/m (Simpson in ln Ω, 20 000 intervals):");
+    for (name, p) in cases() {
+        let rail = TrackIrregularity::new(&p).unwrap();
+        let expected = band_integral(&p);
+        // Σ a_k²/2: the cells' integrals add up to the band's.
+        let sum = rail.variance();
+        assert!((sum / expected - 1.0).abs() < 1e-9, "{name}: Σa²/2 = {sum:e} vs {expected:e}");
+        // One whole period at the table's points: a trigonometric sum below the Nyquist
+        // wavenumber has exactly Σ a²/2 as its sample variance there (discrete orthogonality).
+        let (h, period) = (rail.spacing().unwrap(), rail.period().unwrap());
+        let n = (period / h) as usize;
+        let at_grid = sample_variance(&record(&rail, h, n));
+        assert!((at_grid / expected - 1.0).abs() < 1e-9, "{name}: {at_grid:e} vs {expected:e}");
+        // Between the points: the interpolation adds at most its error bound (relative 1e-7 here).
+        let between: Vec<f64> = (0..n).map(|j| rail.at((j as f64 + 0.37) * h)).collect();
+        let off_grid = sample_variance(&between);
+        let tolerance = 2.0 * rail.interpolation_error_bound() / expected.sqrt() + 1e-12;
+        assert!((off_grid / expected - 1.0).abs() < tolerance, "{name}: {off_grid:e} vs {expected:e}");
+        // 3 km records of 20 seeds: a sample of a random process, so only on average.
+        let records: Vec<f64> = (1..=20)
+            .map(|seed| {
+                let r = TrackIrregularity::new(&IrregularityParameters { seed, ..p }).unwrap();
+                sample_variance(&record(&r, 0.25, 12_000))
+            })
+            .collect();
+        let mean = records.iter().sum::<f64>() / 20.0;
+        let spread = (records.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / 19.0).sqrt();
+        eprintln!(
+            "{name:>14}: ∫S dΩ {expected:.6e} (rms {:.3} mm); Σa²/2 {:+.1e}, full period at the grid {:+.1e}, off the grid {:+.1e} (relative); \
+             3 km records, seeds 1–20: mean {:+.1}%, scatter ±{:.1}%",
+            expected.sqrt() * 1e3,
+            sum / expected - 1.0,
+            at_grid / expected - 1.0,
+            off_grid / expected - 1.0,
+            100.0 * (mean / expected - 1.0),
+            100.0 * spread / expected
+        );
+        // The mean of 20 records within 3 standard errors of the expectation.
+        assert!(
+            (mean - expected).abs() < 3.0 * spread / 20f64.sqrt() + 0.01 * expected,
+            "{name}: mean {mean:e} vs {expected:e} ± {spread:e}"
+        );
+    }
+}
+
+fn sample_variance(x: &[f64]) -> f64 {
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len() as f64
+}
+
+#[test]
+fn the_same_seed_gives_the_same_rail_bit_for_bit_and_other_seeds_another() {
+    let p = parameters(Spectrum::GermanHigh, 6);
+    let xs: Vec<f64> = (0..20_000).map(|j| -7000.0 + j as f64 * 0.9137).collect();
+    let values = |p: &IrregularityParameters| {
+        let rail = TrackIrregularity::new(p).unwrap();
+        xs.iter().map(|&x| rail.at(x).to_bits()).collect::<Vec<u64>>()
+    };
+    assert_eq!(values(&p), values(&p), "seed 1 twice");
+    let (original, clone) = {
+        let rail = TrackIrregularity::new(&p).unwrap();
+        (rail.clone(), rail)
+    };
+    assert!(xs.iter().all(|&x| clone.at(x).to_bits() == original.at(x).to_bits()));
+    // The first phase of seed 1 is pinned: PCG-64 and its integer-to-phase conversion are
+    // platform-independent integer arithmetic, so this fails only if the generator changed.
+    let first = TrackIrregularity::new(&p).unwrap().components()[0];
+    eprintln!("seed 1: first component Ω = {} rad/m, phase {} rad (bits {:#018x})", first.wavenumber, first.phase, first.phase.to_bits());
+    assert_eq!(first.phase.to_bits(), PINNED_FIRST_PHASE_BITS, "the phases of seed 1 changed");
+
+    let rail = TrackIrregularity::new(&p).unwrap();
+    let rms = rail.variance().sqrt();
+    for seed in [2, -1, i32::MAX, i32::MIN, 0] {
+        let other = TrackIrregularity::new(&IrregularityParameters { seed, ..p }).unwrap();
+        let (mut dot, mut aa, mut bb) = (0.0, 0.0, 0.0);
+        for &x in &xs {
+            let (a, b) = (rail.at(x), other.at(x));
+            dot += a * b;
+            aa += a * a;
+            bb += b * b;
+        }
+        let correlation = dot / (aa * bb).sqrt();
+        let largest = xs.iter().map(|&x| (rail.at(x) - other.at(x)).abs()).fold(0.0, f64::max);
+        assert!(largest > rms, "seed {seed}: largest difference {largest:e} m vs rms {rms:e} m");
+        assert!(correlation.abs() < 0.3, "seed {seed}: correlation {correlation} with seed 1");
+        // Same variance: only the phases depend on the seed.
+        assert!((other.variance() / rail.variance() - 1.0).abs() < 1e-14);
+    }
+}
+
+/// See `the_same_seed_gives_the_same_rail_bit_for_bit_and_other_seeds_another`.
+const PINNED_FIRST_PHASE_BITS: u64 = 0x400b_14d2_805f_ebec;
+
+#[test]
+fn nothing_outside_the_band() {
+    // One whole period sampled M times: its discrete Fourier transform holds the components on
+    // their own bins, so the power on every other bin is what lies outside [2π/λ_max, 2π/λ_min].
+    // At the table's points (M = N) that is round-off; at M = 3N/4 points (spacing 4h/3, so the
+    // samples fall at 0, 1/3 and 2/3 of the cells) the interpolation's error shows up there too.
+    eprintln!("power outside the band, relative to the variance (one whole period, DFT):");
+    let narrow = IrregularityParameters { min_wavelength: 10.0, max_wavelength: 20.0, ..parameters(Spectrum::GermanHigh, 6) };
+    for (name, p) in [
+        ("germanHigh 1–120 m", parameters(Spectrum::GermanHigh, 6)),
+        ("germanHigh 10–20 m", narrow),
+        ("fra 6 1–120 m", parameters(Spectrum::Fra, 6)),
+    ] {
+        let rail = TrackIrregularity::new(&p).unwrap();
+        let (h, period) = (rail.spacing().unwrap(), rail.period().unwrap());
+        let n = (period / h) as usize;
+        let components = rail.components();
+        let (first, last) = (components[0], components[components.len() - 1]);
+        let step = 2.0 * PI / period;
+        let (low, high) = (2.0 * PI / p.max_wavelength, 2.0 * PI / p.min_wavelength);
+        assert!(first.wavenumber >= low && first.wavenumber - step < low, "{name}: first component {} rad/m", first.wavenumber);
+        assert!(last.wavenumber <= high && last.wavenumber + step > high, "{name}: last component {} rad/m", last.wavenumber);
+        let bins: std::collections::HashSet<usize> = components.iter().map(|c| (c.wavenumber / step).round() as usize).collect();
+        let bound = 2.0 * rail.interpolation_error_bound() / rail.variance().sqrt();
+        for samples in [n, 3 * n / 4] {
+            let spacing = period / samples as f64;
+            let mut buffer: Vec<Complex<f64>> = (0..samples).map(|j| Complex::new(rail.at(j as f64 * spacing), 0.0)).collect();
+            FftPlanner::new().plan_fft_forward(samples).process(&mut buffer);
+            // One-sided power per bin: 2 |X_k|²/M² for 0 < k < M/2, |X_0|²/M² for the mean.
+            let power = |k: usize| if k == 0 { buffer[0].norm_sqr() } else { 2.0 * buffer[k].norm_sqr() } / (samples as f64).powi(2);
+            let inside: f64 = (0..samples / 2).filter(|k| bins.contains(k)).map(power).sum();
+            let outside: f64 = (0..samples / 2).filter(|k| !bins.contains(k)).map(power).sum();
+            let fraction = outside / rail.variance();
+            eprintln!(
+                "{name:>20}, {samples} samples: outside {fraction:.1e}; on the components {:+.1e} (relative)",
+                inside / rail.variance() - 1.0
+            );
+            let (inside_tolerance, outside_limit) = if samples == n { (1e-12, 1e-24) } else { (bound, bound * bound) };
+            assert!(
+                (inside / rail.variance() - 1.0).abs() < inside_tolerance,
+                "{name}: power on the components {inside:e} vs {:e}",
+                rail.variance()
+            );
+            assert!(fraction < outside_limit, "{name}: {fraction:e} of the power outside the band");
+        }
+    }
+}
+
+#[test]
+fn the_period_wraps_without_a_jump_and_every_x_is_valid() {
+    let rail = TrackIrregularity::new(&parameters(Spectrum::GermanHigh, 6)).unwrap();
+    let (h, period) = (rail.spacing().unwrap(), rail.period().unwrap());
+    assert_eq!(period, 4096.0);
+    // Exactly periodic: x + k L_p gives the same bits (x on a dyadic grid, so x + k L_p is exact).
+    for j in -3000..3000 {
+        let x = j as f64 * 0.0078125 + 0.001953125;
+        for k in [-3.0, -1.0, 1.0, 2.0, 100.0] {
+            assert_eq!(rail.at(x + k * period).to_bits(), rail.at(x).to_bits(), "x = {x}, {k} periods on");
+        }
+    }
+    // Across the wrap the value and the slope are continuous: the jump over 2δ is the slope's
+    // share, and the largest second difference across the wrap is no larger than inside.
+    let delta = 1e-9;
+    for edge in [0.0, period, -period, 5.0 * period] {
+        let jump = rail.at(edge + delta) - rail.at(edge - delta);
+        assert!(
+            (jump - 2.0 * delta * rail.slope_at(edge)).abs() < 1e-3 * delta * rail.slope_at(edge).abs().max(1e-6),
+            "at {edge}: jump {jump:e}"
+        );
+        let slope_jump = rail.slope_at(edge + delta) - rail.slope_at(edge - delta);
+        assert!(slope_jump.abs() < 1e-6 * rail.slope_at(edge).abs().max(1e-6), "at {edge}: slope jump {slope_jump:e}");
+    }
+    let second = |x: f64| (rail.at(x + h) - 2.0 * rail.at(x) + rail.at(x - h)).abs();
+    let largest_inside = (1..(period / h) as usize - 1).map(|j| second(j as f64 * h)).fold(0.0, f64::max);
+    assert!(second(period) <= largest_inside && second(0.0) <= largest_inside);
+    // Far out, negative or beyond the period, it is the sum of cosines there.
+    let bound = rail.interpolation_error_bound() + 1e-15;
+    for x in [-1e6 - 0.3, -4096.3, -0.01, 4095.99, 4096.01, 12_345.678, 1e6 + 0.7, 1e9 + 0.123] {
+        let error = (rail.at(x) - rail.sum_of_cosines(x)).abs();
+        // Far out, cos(Ω x + φ) itself loses digits (|Ω x| ~ 10⁹ at 1e9 m): allow its round-off.
+        let cosine_round_off = 1e-16 * x.abs() * 2.0 * PI * rail.variance().sqrt();
+        assert!(error <= bound + cosine_round_off, "x = {x}: error {error:e} m");
+    }
+    assert!(rail.at(f64::NAN).is_nan() && rail.at(f64::INFINITY).is_nan());
+    assert!(rail.at(1e300).is_finite() && rail.at(-1e300).is_finite());
+}
+
+#[test]
+fn interpolation_error_is_within_its_bound() {
+    eprintln!("cubic Hermite table against the exact sum of cosines, 4000 points off the grid:");
+    for (name, p) in cases().into_iter().chain([(
+        "germanHigh 0.1–50 m",
+        IrregularityParameters { min_wavelength: 0.1, max_wavelength: 50.0, ..parameters(Spectrum::GermanHigh, 6) },
+    )]) {
+        let rail = TrackIrregularity::new(&p).unwrap();
+        let period = rail.period().unwrap();
+        let mut largest = 0.0f64;
+        let mut squares = 0.0;
+        let m = 4000;
+        for j in 0..m {
+            // An irrational step: points fall everywhere inside the cells.
+            let x = (j as f64 * 0.618_033_988_749_895 * 1.37).rem_euclid(1.0) * period;
+            let error = rail.at(x) - rail.sum_of_cosines(x);
+            largest = largest.max(error.abs());
+            squares += error * error;
+        }
+        let rms = rail.variance().sqrt();
+        let bound = rail.interpolation_error_bound();
+        eprintln!(
+            "{name:>20}: h = {} m, period {} m, {} cosines; largest error {largest:.2e} m, rms {:.2e} m; bound {bound:.2e} m; rms of r {:.3e} m",
+            rail.spacing().unwrap(),
+            period,
+            rail.components().len(),
+            (squares / m as f64).sqrt(),
+            rms
+        );
+        assert!(largest <= bound + 1e-15, "{name}: {largest:e} m beyond the bound {bound:e} m");
+        assert!(bound < 1e-4 * rms, "{name}: bound {bound:e} m vs rms {rms:e} m");
+        assert!((squares / m as f64).sqrt() < 1e-6 * rms, "{name}: rms error vs rms {rms:e} m");
+    }
+}
+
+#[test]
+fn scale_multiplies_the_amplitude_and_none_is_zero() {
+    let p = parameters(Spectrum::Fra, 6);
+    let (one, two) = (TrackIrregularity::new(&p).unwrap(), TrackIrregularity::new(&IrregularityParameters { scale: 2.0, ..p }).unwrap());
+    let three = TrackIrregularity::new(&IrregularityParameters { scale: 3.0, ..p }).unwrap();
+    for j in 0..5000 {
+        let x = j as f64 * 0.77 - 1000.0;
+        assert_eq!(two.at(x), 2.0 * one.at(x), "scale 2 is exact (a power of two)");
+        assert!((three.at(x) - 3.0 * one.at(x)).abs() <= 1e-12 * one.variance().sqrt());
+    }
+    assert!((three.variance() / one.variance() - 9.0).abs() < 1e-12);
+    for p in [IrregularityParameters::default(), IrregularityParameters { scale: 0.0, ..p }] {
+        let rail = TrackIrregularity::new(&p).unwrap();
+        assert!(rail.is_zero() && rail.period().is_none());
+        assert!((0..1000).all(|j| rail.at(j as f64 * 3.3 - 50.0) == 0.0));
+    }
+}
+
+#[test]
+fn fra_classes_order_and_scale_with_their_roughness() {
+    // S ∝ A_v: class 1 roughest, class 6 smoothest; the variance ratio is the A_v ratio.
+    let variance = |class| band_integral(&parameters(Spectrum::Fra, class));
+    let av = [1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339];
+    for class in 1..6 {
+        assert!(variance(class) > variance(class + 1));
+        let ratio = variance(class) / variance(6);
+        assert!((ratio - av[class as usize - 1] / av[5]).abs() < 1e-9 * ratio);
+    }
+    // FRA class 6 over 1–120 m: rms by hand, ∫ k A_v Ω_c²/(Ω²(Ω²+Ω_c²)) dΩ = k A_v [−1/Ω − atan(Ω/Ω_c)/Ω_c].
+    let (k, a, c) = (0.25, 0.0339e-4, 0.8245);
+    let antiderivative = |w: f64| k * a * (-1.0 / w - (w / c).atan() / c);
+    let closed = antiderivative(2.0 * PI) - antiderivative(2.0 * PI / 120.0);
+    let rail = TrackIrregularity::new(&parameters(Spectrum::Fra, 6)).unwrap();
+    assert!((rail.variance() / closed - 1.0).abs() < 1e-9, "{:e} vs closed form {closed:e}", rail.variance());
+}
+
+fn refused(p: &IrregularityParameters) -> ParameterError {
+    // Compared as text: a refused NaN is not equal to itself.
+    let error = p.validate().expect_err("refused");
+    assert_eq!(TrackIrregularity::new(p).err().map(|e| e.to_string()), Some(error.to_string()));
+    let whole = Parameters { irregularity: *p, ..Parameters::default() };
+    assert_eq!(whole.validate().err().map(|e| e.to_string()), Some(error.to_string()), "Parameters::validate checks the irregularity");
+    error
+}
+
+fn name_of(e: &ParameterError) -> &'static str {
+    match e {
+        ParameterError::OutOfRange { name, .. } | ParameterError::Mesh { name, .. } | ParameterError::Unsupported { name, .. } => name,
+    }
+}
+
+#[test]
+fn bad_parameters_are_refused_with_their_name() {
+    let good = parameters(Spectrum::GermanHigh, 6);
+    let cases: Vec<(IrregularityParameters, &str)> = vec![
+        (IrregularityParameters { min_wavelength: 120.0, ..good }, "irregularity.minWavelength"),
+        (IrregularityParameters { min_wavelength: 200.0, ..good }, "irregularity.minWavelength"),
+        (IrregularityParameters { min_wavelength: 0.0, ..good }, "irregularity.minWavelength"),
+        (IrregularityParameters { min_wavelength: -1.0, ..good }, "irregularity.minWavelength"),
+        (IrregularityParameters { min_wavelength: f64::NAN, ..good }, "irregularity.minWavelength"),
+        (IrregularityParameters { max_wavelength: f64::INFINITY, ..good }, "irregularity.maxWavelength"),
+        (IrregularityParameters { max_wavelength: -5.0, ..good }, "irregularity.maxWavelength"),
+        (IrregularityParameters { max_wavelength: 0.0, ..good }, "irregularity.maxWavelength"),
+        (IrregularityParameters { fra_class: 0, ..good }, "irregularity.fraClass"),
+        (IrregularityParameters { fra_class: 7, spectrum: Spectrum::Fra, ..good }, "irregularity.fraClass"),
+        (IrregularityParameters { scale: -0.1, ..good }, "irregularity.scale"),
+        (IrregularityParameters { scale: f64::NAN, ..good }, "irregularity.scale"),
+        (IrregularityParameters { scale: f64::INFINITY, ..good }, "irregularity.scale"),
+        // A band too wide for the table (λ_max/λ_min = 10⁶).
+        (IrregularityParameters { min_wavelength: 1e-3, max_wavelength: 1e3, ..good }, "irregularity.maxWavelength"),
+        (IrregularityParameters { max_wavelength: 1e7, ..good }, "irregularity.maxWavelength"),
+    ];
+    for (p, name) in cases {
+        let error = refused(&p);
+        assert_eq!(name_of(&error), name, "{p:?}: {error}");
+        assert!(error.to_string().contains(name), "{error}");
+    }
+    // Every refusal is about the parameters, not the spectrum: a bad band is refused with None too.
+    let error = refused(&IrregularityParameters { min_wavelength: 5.0, max_wavelength: 2.0, ..Default::default() });
+    assert_eq!(name_of(&error), "irregularity.minWavelength");
+    // Narrow and short bands inside the limits are accepted.
+    for (min, max) in [(100.0, 101.0), (0.05, 2.0), (30.0, 300.0)] {
+        let rail = TrackIrregularity::new(&IrregularityParameters { min_wavelength: min, max_wavelength: max, ..good }).unwrap();
+        assert!(rail.components().len() >= 32, "{min}–{max} m: {} components", rail.components().len());
+    }
+}
+
+#[test]
+fn parameters_come_through_the_variables_table_and_serde() {
+    let set = |p: &mut Parameters, name: &str, value: Value| {
+        let Access::Parameter { set, .. } = variables::by_name(name).unwrap_or_else(|| panic!("{name} in the table")).access else {
+            panic!("{name} is a parameter")
+        };
+        set(p, value)
+    };
+    let mut p = Parameters::default();
+    assert_eq!(p.irregularity, IrregularityParameters::default());
+    set(&mut p, "irregularity.spectrum", Value::Integer(4)).unwrap();
+    set(&mut p, "irregularity.fraClass", Value::Integer(3)).unwrap();
+    set(&mut p, "irregularity.seed", Value::Integer(-42)).unwrap();
+    set(&mut p, "irregularity.minWavelength", Value::Real(2.0)).unwrap();
+    set(&mut p, "irregularity.maxWavelength", Value::Real(70.0)).unwrap();
+    set(&mut p, "irregularity.scale", Value::Real(0.5)).unwrap();
+    let expected =
+        IrregularityParameters { spectrum: Spectrum::Fra, fra_class: 3, seed: -42, min_wavelength: 2.0, max_wavelength: 70.0, scale: 0.5 };
+    assert_eq!(p.irregularity, expected);
+    assert!(p.validate().is_ok());
+    let e = set(&mut p, "irregularity.spectrum", Value::Integer(5)).unwrap_err();
+    assert_eq!(name_of(&e), "irregularity.spectrum");
+    for (name, vr) in [
+        ("irregularity.spectrum", 33),
+        ("irregularity.fraClass", 34),
+        ("irregularity.seed", 35),
+        ("irregularity.minWavelength", 36),
+        ("irregularity.maxWavelength", 37),
+        ("irregularity.scale", 38),
+    ] {
+        assert_eq!(variables::by_name(name).unwrap().value_reference, vr, "{name}");
+    }
+
+    let json = r#"{"irregularity": {"spectrum": "GermanHigh", "minWavelength": 2.0, "seed": 7}}"#;
+    let parsed: Parameters = serde_json::from_str(json).unwrap();
+    assert_eq!(
+        parsed.irregularity,
+        IrregularityParameters { spectrum: Spectrum::GermanHigh, min_wavelength: 2.0, seed: 7, ..Default::default() }
+    );
+    let round_trip: IrregularityParameters = serde_json::from_str(&serde_json::to_string(&expected).unwrap()).unwrap();
+    assert_eq!(round_trip, expected);
+    assert!(serde_json::to_string(&expected).unwrap().contains("\"fraClass\":3"));
+}
