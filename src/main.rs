@@ -1,7 +1,7 @@
 //! `wheelrail`: run the wheel–rail model from the command line.
 //!
 //! `wheelrail simulate` writes the outputs as CSV; `wheelrail variables` lists every variable
-//! of the table. Every name comes from [`wheelrail::variables::VARIABLES`]. Usage errors and
+//! of the table; `wheelrail irregularity` writes the generated track irregularity. Every name comes from [`wheelrail::variables::VARIABLES`]. Usage errors and
 //! refused values exit with code 2 after one line on stderr, and never leave a partial file.
 
 use std::fs;
@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use wheelrail::docs::{format_value, variables_markdown, variables_text};
+use wheelrail::irregularity::TrackIrregularity;
 use wheelrail::variables::{self, Access, Value, VarType, Variable};
 use wheelrail::{Inputs, Parameters, Simulation};
 
@@ -20,6 +21,7 @@ Usage:
   wheelrail simulate [--set NAME=VALUE]... [--stop-time T] [--output-interval H] [--output FILE]
   wheelrail variables [--markdown]
   wheelrail receptance [--set NAME=VALUE]... [--from F1] [--to F2] [--points N] [--output FILE]
+  wheelrail irregularity [--set NAME=VALUE]... [--length L] [--step DX] [--output FILE]
   wheelrail --help | --version
 
 simulate
@@ -46,6 +48,18 @@ receptance
     --from F1              first frequency [Hz], ≥ 0 (default 0)
     --to F2                last frequency [Hz], ≥ F1 (default 2000)
     --points N             number of frequencies, 1 … 1000000 (default 2001)
+    --output FILE          as for simulate
+
+irregularity
+  Writes CSV `distance,irregularity` (m, m) of the random vertical track irregularity that the
+  irregularity.* parameters generate (SPEC §7.2; positive = dip), at the distances 0, DX, 2 DX, …
+  up to L (and at L itself if L is not a multiple of DX): the same values, bit for bit, as the
+  library's TrackIrregularity::at. The realisation repeats after its period (4096 m for the
+  default band); with irregularity.spectrum = none every value is 0.
+    --set NAME=VALUE       as for simulate (irregularity.spectrum as 1…4 or none, germanLow,
+                           germanHigh, fra); every parameter is checked, inputs have no effect
+    --length L             last distance [m], > 0 (default 1000)
+    --step DX              distance between rows [m], > 0 (default 0.25)
     --output FILE          as for simulate
 
 variables
@@ -103,6 +117,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
         "simulate" => simulate(rest),
         "variables" => list_variables(rest),
         "receptance" => receptance(rest),
+        "irregularity" => irregularity(rest),
         other => Err(Failure::usage(format!("unknown command '{other}'; try `wheelrail --help`"))),
     }
 }
@@ -254,6 +269,80 @@ fn receptance(args: &[String]) -> Result<(), Failure> {
     let write = |out: &mut dyn Write| -> Result<(), RunError> {
         let mut out = out;
         wheelrail::receptance::write_csv(&rows, &mut out)?;
+        out.flush()?;
+        Ok(())
+    };
+    match &output {
+        None => {
+            let stdout = io::stdout();
+            let mut out = BufWriter::new(stdout.lock());
+            match write(&mut out) {
+                Ok(()) => Ok(()),
+                Err(RunError::Io(e)) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
+                Err(e) => Err(e.into_failure("stdout")),
+            }
+        }
+        Some(path) => write_file_atomically(path, write),
+    }
+}
+
+/// Default length of `wheelrail irregularity` [m].
+const DEFAULT_IRREGULARITY_LENGTH: f64 = 1000.0;
+/// Default row spacing of `wheelrail irregularity` [m].
+const DEFAULT_IRREGULARITY_STEP: f64 = 0.25;
+
+fn parse_positive_length(option: &str, text: &str) -> Result<f64, Failure> {
+    match text.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() && x > 0.0 => Ok(x),
+        _ => Err(Failure::usage(format!("{option} '{text}' is invalid: it must be a finite length > 0 m"))),
+    }
+}
+
+fn irregularity(args: &[String]) -> Result<(), Failure> {
+    let (mut parameters, mut inputs) = (Parameters::default(), Inputs::default());
+    let (mut length, mut step) = (DEFAULT_IRREGULARITY_LENGTH, DEFAULT_IRREGULARITY_STEP);
+    let mut output: Option<PathBuf> = None;
+    let mut iter = args.iter();
+    while let Some(arg) = iter.next() {
+        if arg == "-h" || arg == "--help" {
+            println!("{USAGE}");
+            return Ok(());
+        }
+        let (option, inline) = match arg.split_once('=') {
+            Some((o, v)) if o.starts_with("--") => (o, Some(v)),
+            _ => (arg.as_str(), None),
+        };
+        match option {
+            "--set" => set_variable(&mut parameters, &mut inputs, &option_value(option, inline, &mut iter)?)?,
+            "--length" => length = parse_positive_length(option, &option_value(option, inline, &mut iter)?)?,
+            "--step" => step = parse_positive_length(option, &option_value(option, inline, &mut iter)?)?,
+            "--output" | "-o" => {
+                let path = option_value(option, inline, &mut iter)?;
+                if path.is_empty() {
+                    return Err(Failure::usage("--output needs a file name"));
+                }
+                output = Some(PathBuf::from(path));
+            }
+            other => return Err(Failure::usage(format!("unknown option '{other}' for `irregularity`; try `wheelrail --help`"))),
+        }
+    }
+    parameters.validate().map_err(|e| Failure::usage(e.to_string()))?;
+    let (full, last) = intervals(length, step);
+    if full as f64 + 1.0 > MAX_ROWS {
+        return Err(Failure::usage(format!("--length {length} at --step {step} would write more than {MAX_ROWS:e} rows")));
+    }
+    let rail = TrackIrregularity::new(&parameters.irregularity).map_err(|e| Failure::usage(e.to_string()))?;
+    let write = |out: &mut dyn Write| -> Result<(), RunError> {
+        writeln!(out, "distance,irregularity")?;
+        let row = |out: &mut dyn Write, x: f64| -> io::Result<()> {
+            writeln!(out, "{},{}", format_value(Value::Real(x)), format_value(Value::Real(rail.at(x))))
+        };
+        for j in 0..=full {
+            row(out, j as f64 * step)?;
+        }
+        if last.is_some() {
+            row(out, length)?;
+        }
         out.flush()?;
         Ok(())
     };

@@ -264,3 +264,71 @@ fn help_and_bad_commands() {
     assert_refused(&wheelrail(&[]), "no command");
     assert_refused(&wheelrail(&["variables", "--json"]), "--json");
 }
+
+#[test]
+fn irregularity_writes_the_library_profile_bit_for_bit() {
+    use wheelrail::irregularity::{IrregularityParameters, Spectrum, TrackIrregularity};
+    let out = wheelrail(&[
+        "irregularity",
+        "--set",
+        "irregularity.spectrum=germanHigh",
+        "--set=irregularity.seed=7",
+        "--length",
+        "100",
+        "--step=0.5",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let (header, rows) = parse_csv(&stdout(&out));
+    assert_eq!(header, ["distance", "irregularity"]);
+    assert_eq!(rows.len(), 201, "0, 0.5, …, 100 m");
+    let rail = TrackIrregularity::new(&IrregularityParameters { spectrum: Spectrum::GermanHigh, seed: 7, ..Default::default() }).unwrap();
+    for (j, row) in rows.iter().enumerate() {
+        assert_eq!(row[0], j as f64 * 0.5);
+        assert_eq!(row[1].to_bits(), rail.at(row[0]).to_bits(), "at {} m", row[0]);
+    }
+    assert!(rows.iter().any(|r| r[1] != 0.0));
+    // A length off the step's grid ends with a row at the length itself; the defaults give
+    // 1000 m at 0.25 m, and the default spectrum (none) a perfect rail.
+    let (_, rows) =
+        parse_csv(&stdout(&wheelrail(&["irregularity", "--set", "irregularity.spectrum=fra", "--length", "1.1", "--step", "0.5"])));
+    assert_eq!(rows.iter().map(|r| r[0]).collect::<Vec<_>>(), [0.0, 0.5, 1.0, 1.1]);
+    let (_, rows) = parse_csv(&stdout(&wheelrail(&["irregularity"])));
+    assert_eq!(rows.len(), 4001);
+    assert_eq!(rows[4000][0], 1000.0);
+    assert!(rows.iter().all(|r| r[1] == 0.0));
+}
+
+#[test]
+fn irregularity_refusals_name_the_value_and_write_nothing() {
+    let dir = scratch("irregularity");
+    let file = dir.join("rail.csv");
+    let path = file.to_str().unwrap();
+    let cases: &[(&[&str], &str)] = &[
+        (&["--set", "irregularity.minWavelength=200"], "irregularity.minWavelength"),
+        (&["--set", "irregularity.maxWavelength=-1"], "irregularity.maxWavelength"),
+        (&["--set", "irregularity.fraClass=7"], "irregularity.fraClass"),
+        (&["--set", "irregularity.scale=-2"], "irregularity.scale"),
+        (&["--set", "irregularity.spectrum=pink"], "irregularity.spectrum"),
+        (&["--set", "irregularity.spectrum=9"], "irregularity.spectrum"),
+        (&["--set", "irregularity.seed=1.5"], "irregularity.seed"),
+        (&["--set", "wheel.mass=-1"], "wheel.mass"),
+        (&["--length", "0"], "--length"),
+        (&["--length", "inf"], "--length"),
+        (&["--step", "-0.1"], "--step"),
+        (&["--step", "small"], "--step"),
+        (&["--step", "1e-9"], "--step"),
+        (&["--points", "3"], "--points"),
+    ];
+    for (extra, needle) in cases {
+        let mut args = vec!["irregularity", "--set", "irregularity.spectrum=germanLow", "--output", path];
+        args.extend_from_slice(extra);
+        assert_refused(&wheelrail(&args), needle);
+        assert!(entries(&dir).is_empty(), "{extra:?} left {:?}", entries(&dir));
+    }
+    // The file holds what stdout would.
+    let args = ["irregularity", "--set", "irregularity.spectrum=3", "--length", "20"];
+    let out = wheelrail(&[&args[..], &["--output", path]].concat());
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), stdout(&wheelrail(&args)));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
