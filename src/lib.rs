@@ -18,6 +18,7 @@ pub mod integrator;
 pub mod fmi;
 pub mod fmus;
 pub mod io;
+pub mod irregularity;
 pub mod modal;
 pub mod model;
 pub mod newmark;

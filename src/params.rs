@@ -7,6 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::ParameterError;
+use crate::irregularity::IrregularityParameters;
 
 /// Wheel (rigid mass on the primary suspension).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -249,6 +250,8 @@ pub struct Parameters {
     pub contact: Contact,
     pub flat: Flat,
     pub solver: Solver,
+    /// Random vertical track irregularity (SPEC §7.2; `irregularity.*`).
+    pub irregularity: IrregularityParameters,
 }
 
 /// Track proper (supports) that holds wheels spanning `span` [m] with
@@ -339,6 +342,8 @@ fn check(name: &'static str, value: f64, min: f64, max: f64, open_min: bool) -> 
 
 /// Largest accepted Hertz constant k_H [N/m^1.5].
 pub const MAX_HERTZ_CONSTANT: f64 = 1.0e14;
+/// Smallest accepted Hertz constant k_H [N/m^1.5].
+pub const MIN_HERTZ_CONSTANT: f64 = 1.0e6;
 
 fn positive(name: &'static str, value: f64) -> Result<(), ParameterError> {
     check(name, value, 0.0, f64::MAX, true)
@@ -478,7 +483,10 @@ impl Parameters {
         // Above ~1e14 N/m^1.5 (1000× a steel wheel on a steel rail) the static compression
         // falls below the round-off of the displacements it is the difference of, and the
         // contact force becomes noise.
-        check("contact.hertzConstant", self.contact.hertz_constant, 0.0, MAX_HERTZ_CONSTANT, true)?;
+        // Below 1e6 N/m^1.5 (1e-5 of a steel wheel on a steel rail) the static compression
+        // (Q/k_H)^(2/3) of any load the model takes is metres or more, and a denormal k_H makes it
+        // infinite.
+        check("contact.hertzConstant", self.contact.hertz_constant, MIN_HERTZ_CONSTANT, MAX_HERTZ_CONSTANT, false)?;
         check("contact.position", self.contact.position, 0.0, 1.0, false)?;
         non_negative("flat.depth", self.flat.depth)?;
         positive("flat.length", self.flat.length)?;
@@ -510,6 +518,7 @@ impl Parameters {
                 range: format!("[{beta_min}, 0.5] (unconditional stability needs β ≥ (γ + 1/2)²/4)"),
             });
         }
+        self.irregularity.validate()?;
         Ok(())
     }
 
