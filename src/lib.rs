@@ -22,6 +22,7 @@ pub mod params;
 pub mod receptance;
 pub mod track;
 pub mod variables;
+pub mod vehicle;
 pub mod wheel;
 
 pub use error::{InputError, ModelError, ParameterError};

@@ -1,0 +1,981 @@
+//! The half coach of SPEC §7.3 over one rail, in the vertical plane: the car body and the two
+//! bogie frames (bounce and pitch each) on the secondary suspension and, for the monolithic
+//! model, the four wheels on their primary suspensions.
+//!
+//! Pure physics: nothing in here knows of FMI. Two users share one set of body matrices
+//! ([`Bodies`]):
+//! - [`VehicleBodies`], the six bodies alone, driven by the four wheels' suspension forces
+//!   (the co-simulated `Vehicle.fmu`);
+//! - [`CarOnWheels`], the same bodies with the four wheels, ten DOFs, stepped together with the
+//!   track in the monolithic model (the caller solves the contacts in between
+//!   [`CarOnWheels::predict`] and [`CarOnWheels::correct`]).
+//!
+//! # Conventions (the contract with the track model and the FMUs)
+//!
+//! - **Vertical displacements are positive downward** (SPEC §2). Body displacements are measured
+//!   from **static equilibrium**: at rest on a perfect track every body coordinate is 0.
+//!   Gravity and the suspension preloads cancel in this deviation form and appear nowhere in the
+//!   body equations; they live only in the static wheel loads Q_i.
+//! - **Pitch** θ [rad] is positive when the rear goes down. A point a distance ℓ [m] *behind* a
+//!   body's centre (along the direction of travel) moves z + ℓθ.
+//! - **Wheels** i = 0…3 (FMI `wheel[1]`…`wheel[4]`) sit `offset_i` behind wheel 0:
+//!   offsets 0, b, L, L + b, with b = `vehicle.wheelbase`, L = `vehicle.bogieSpacing`
+//!   (defaults 0, 2.5, 19, 21.5 m). Bogie 1 carries wheels 0 and 1, bogie 2 wheels 2 and 3.
+//!   The bogie centres are midway between their wheels, the car body centre midway between the
+//!   bogie centres: bogie j's centre is ℓ_j = ∓L/2 behind the car centre, wheel i is
+//!   λ_i = ∓b/2 behind its bogie's centre.
+//! - **Secondary suspension**: one spring k_s and damper c_s per bogie, vertical, between the
+//!   bogie frame's centre and the car body point above it.
+//! - **Bogie point** above wheel i: z_bp,i = z_bogie + λ_i θ_bogie, the primary suspension's
+//!   upper end. These are the `wheel[i].bogieDisplacement` / `wheel[i].bogieVelocity` that drive
+//!   the wheel model.
+//! - **Primary suspension force** (the wheel model's `suspensionForce`, SPEC §2.2): the force of
+//!   load and suspension on wheel i, downward positive,
+//!   P_i = Q_i − k_r (z_w,i − z_bp,i − z̄_i) − c_r (ż_w,i − ż_bp,i) [N].
+//!   The primary suspension then pushes the bogie frame at the bogie point with Q_i − P_i [N]
+//!   downward (the deviation of the spring-damper force from its static preload).
+//! - **Static wheel load** Q_i [N]: the wheel's static vertical load on the rail, its own weight
+//!   included, from the statics of the coach ([`static_wheel_loads`]). For the symmetric coach
+//!   Q_i = g (m_w + m_bogie/2 + m_car/4).
+//! - **Wheel displacement** in [`CarOnWheels`] is absolute (SPEC §2: from the unloaded position
+//!   in which the wheel just touches the undeformed rail); its static value z̄_i (rail deflection
+//!   plus Hertz compression under all the loads) is the primary suspension's reference.
+//!
+//! - **Rest**: with the defaults and m_w = 311 kg, Q_i = 9.81 × 6 231.25 = 61 128.5625 N
+//!   (SPEC §7.3 prints it rounded, 61 128.6 N). A wheel model driven by `Vehicle.fmu` must take
+//!   its static load from the `wheel[i].staticLoad` output, not from the rounded figure, for the
+//!   coupled system at rest to be exactly the monolithic one at rest: P_i = Q_i, every body
+//!   coordinate 0, every contact force Q_i.
+//!
+//! # Time integration
+//!
+//! Both integrators are Newmark's method (γ, β given, average acceleration
+//! [`AVERAGE_ACCELERATION`] by default) in acceleration form, with the loads taken at the end of
+//! each step as in the track model (SPEC §2.6): S ẍ_{n+1} = L g_{n+1} − C ṽ − K x̃ with
+//! S = M + γhC + βh²K and the predictors x̃, ṽ. Per distinct h, S is factorised once and
+//! S⁻¹L, S⁻¹C, S⁻¹K are kept, so a step is three small mat-vecs and allocates nothing.
+//! A load held over a step that differs from the previous step's is therefore spread linearly
+//! over that one step: [`VehicleBodies`] fed the suspension forces of a co-simulation's
+//! communication points sees each jump ramped over its first internal step, which costs
+//! first order in the internal step h (not in the communication step); a load present from the
+//! start (consistent initial acceleration) converges at second order.
+
+use nalgebra::{Cholesky, Matrix4, Matrix6, Matrix6x4, SMatrix, SVector, Vector4, Vector6};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{InputError, ModelError, ParameterError};
+use crate::newmark::{Newmark, StepCache};
+use crate::wheel::Wheel;
+
+/// Newmark's average-acceleration rule γ = ½, β = ¼ (the default scheme, SPEC §2.6).
+pub const AVERAGE_ACCELERATION: Newmark = Newmark { gamma: 0.5, beta: 0.25 };
+
+/// Number of wheels of the half coach.
+pub const WHEELS: usize = 4;
+/// Number of body DOFs: car body and two bogie frames, bounce and pitch each.
+pub const BODY_DOFS: usize = 6;
+/// Number of DOFs of the car on its wheels: the six body DOFs, then the four wheels.
+pub const CAR_ON_WHEELS_DOFS: usize = BODY_DOFS + WHEELS;
+
+/// Index of the car body's bounce z_car [m] in the body vector x.
+pub const CAR_BOUNCE: usize = 0;
+/// Index of the car body's pitch θ_car [rad] in x.
+pub const CAR_PITCH: usize = 1;
+/// Indices of the bogie frames' bounce z_bogie [m] in x (bogie 1, bogie 2).
+pub const BOGIE_BOUNCE: [usize; 2] = [2, 4];
+/// Indices of the bogie frames' pitch θ_bogie [rad] in x (bogie 1, bogie 2).
+pub const BOGIE_PITCH: [usize; 2] = [3, 5];
+/// The bogie (0 = bogie 1, 1 = bogie 2) that carries wheel i.
+pub const BOGIE_OF_WHEEL: [usize; WHEELS] = [0, 0, 1, 1];
+
+/// FMI names of the suspension-force inputs, wheel by wheel (for error messages).
+const SUSPENSION_FORCE_NAMES: [&str; WHEELS] =
+    ["wheel[1].suspensionForce", "wheel[2].suspensionForce", "wheel[3].suspensionForce", "wheel[4].suspensionForce"];
+const WHEEL_MASS_NAMES: [&str; WHEELS] = ["wheel[1].mass", "wheel[2].mass", "wheel[3].mass", "wheel[4].mass"];
+const WHEEL_STIFFNESS_NAMES: [&str; WHEELS] =
+    ["wheel[1].suspension.stiffness", "wheel[2].suspension.stiffness", "wheel[3].suspension.stiffness", "wheel[4].suspension.stiffness"];
+const WHEEL_DAMPING_NAMES: [&str; WHEELS] =
+    ["wheel[1].suspension.damping", "wheel[2].suspension.damping", "wheel[3].suspension.damping", "wheel[4].suspension.damping"];
+const STATIC_LOAD_NAMES: [&str; WHEELS] = ["wheel[1].staticLoad", "wheel[2].staticLoad", "wheel[3].staticLoad", "wheel[4].staticLoad"];
+
+type Vector10 = SVector<f64, CAR_ON_WHEELS_DOFS>;
+type Matrix10 = SMatrix<f64, CAR_ON_WHEELS_DOFS, CAR_ON_WHEELS_DOFS>;
+type Matrix10x4 = SMatrix<f64, CAR_ON_WHEELS_DOFS, WHEELS>;
+
+// --- parameters ---------------------------------------------------------------------------
+
+/// The half coach's parameters (SPEC §7.3 defaults; FMI names `vehicle.*`, serde keys the same
+/// camelCase names: `{"carBodyMass": 20881.0, "bogieSpacing": 19.0}`).
+///
+/// "Half" means the share of one rail: half the car body, half of each bogie frame.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default)]
+pub struct VehicleParameters {
+    /// Car body (half) mass m_c [kg]. FMI `vehicle.carBodyMass`, default 20 881 kg.
+    pub car_body_mass: f64,
+    /// Car body (half) pitch moment of inertia about its centre J_c [kg·m²].
+    /// FMI `vehicle.carBodyPitchInertia`, default 1.0 × 10⁶ kg·m².
+    pub car_body_pitch_inertia: f64,
+    /// Bogie frame (half) mass m_b [kg], each bogie. FMI `vehicle.bogieMass`, default 1 400 kg.
+    pub bogie_mass: f64,
+    /// Bogie frame (half) pitch moment of inertia about its centre J_b [kg·m²], each bogie.
+    /// FMI `vehicle.bogiePitchInertia`, default 1 400 kg·m².
+    pub bogie_pitch_inertia: f64,
+    /// Secondary suspension stiffness k_s [N/m], per bogie (half). FMI `vehicle.secondaryStiffness`,
+    /// default 0.41 MN/m.
+    pub secondary_stiffness: f64,
+    /// Secondary suspension viscous damping c_s [N·s/m], per bogie (half).
+    /// FMI `vehicle.secondaryDamping`, default 26 kN·s/m.
+    pub secondary_damping: f64,
+    /// Distance between the bogie centres L [m]. FMI `vehicle.bogieSpacing`, default 19 m.
+    pub bogie_spacing: f64,
+    /// Bogie wheelbase b [m], distance between a bogie's two wheels. FMI `vehicle.wheelbase`,
+    /// default 2.5 m.
+    pub wheelbase: f64,
+    /// Gravitational acceleration g [m/s²], giving the static wheel loads.
+    /// FMI `vehicle.gravity`, default 9.81 m/s².
+    pub gravity: f64,
+}
+
+impl Default for VehicleParameters {
+    fn default() -> Self {
+        Self {
+            car_body_mass: 20_881.0,
+            car_body_pitch_inertia: 1.0e6,
+            bogie_mass: 1_400.0,
+            bogie_pitch_inertia: 1_400.0,
+            secondary_stiffness: 0.41e6,
+            secondary_damping: 26.0e3,
+            bogie_spacing: 19.0,
+            wheelbase: 2.5,
+            gravity: 9.81,
+        }
+    }
+}
+
+fn out_of_range(name: &'static str, value: f64, range: String) -> ParameterError {
+    ParameterError::OutOfRange { name, value, range }
+}
+
+fn positive(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(out_of_range(name, value, "(0, ∞)".into()))
+    }
+}
+
+fn non_negative(name: &'static str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(out_of_range(name, value, "[0, ∞)".into()))
+    }
+}
+
+impl VehicleParameters {
+    /// Refuses a parameter set the vehicle cannot compute, naming the first bad parameter, its
+    /// value and the allowed range: masses, inertias, stiffness, spacing, wheelbase and gravity
+    /// positive, damping non-negative, all finite, and the wheelbase shorter than the bogie
+    /// spacing (so the wheel offsets increase: the bogies do not overlap).
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        positive("vehicle.carBodyMass", self.car_body_mass)?;
+        positive("vehicle.carBodyPitchInertia", self.car_body_pitch_inertia)?;
+        positive("vehicle.bogieMass", self.bogie_mass)?;
+        positive("vehicle.bogiePitchInertia", self.bogie_pitch_inertia)?;
+        positive("vehicle.secondaryStiffness", self.secondary_stiffness)?;
+        non_negative("vehicle.secondaryDamping", self.secondary_damping)?;
+        positive("vehicle.bogieSpacing", self.bogie_spacing)?;
+        positive("vehicle.wheelbase", self.wheelbase)?;
+        if self.wheelbase >= self.bogie_spacing {
+            return Err(out_of_range(
+                "vehicle.wheelbase",
+                self.wheelbase,
+                format!("(0, {}) (shorter than vehicle.bogieSpacing, so the bogies do not overlap)", self.bogie_spacing),
+            ));
+        }
+        positive("vehicle.gravity", self.gravity)?;
+        Ok(())
+    }
+
+    /// Distance of each wheel behind wheel 0 [m]: 0, b, L, L + b (SPEC §7.1 `wheel[i].offset`).
+    pub fn wheel_offsets(&self) -> [f64; WHEELS] {
+        let (b, l) = (self.wheelbase, self.bogie_spacing);
+        [0.0, b, l, l + b]
+    }
+
+    /// Distance of each bogie centre behind the car body centre ℓ_j [m]: −L/2, +L/2.
+    pub fn bogie_positions(&self) -> [f64; 2] {
+        let half = 0.5 * self.bogie_spacing;
+        [-half, half]
+    }
+
+    /// Distance of each wheel behind its bogie's centre λ_i [m]: −b/2, +b/2, −b/2, +b/2.
+    pub fn wheel_positions(&self) -> [f64; WHEELS] {
+        let half = 0.5 * self.wheelbase;
+        [-half, half, -half, half]
+    }
+}
+
+/// Static vertical load of each wheel on the rail Q_i [N], its own weight `wheel_mass` m_w [kg]
+/// included, from the statics of the coach: the car body's weight m_c g shared by the two
+/// secondary suspensions by the lever rule about the car centre, then each bogie's load
+/// (m_b g plus its secondary force) shared by its two wheels by the lever rule about the bogie
+/// centre. For the symmetric coach this is g (m_w + m_b/2 + m_c/4): 61 128.5625 N with the
+/// defaults and m_w = 311 kg (SPEC §7.3 rounds it to 61 128.6 N).
+pub fn static_wheel_loads(params: &VehicleParameters, wheel_mass: f64) -> [f64; WHEELS] {
+    let g = params.gravity;
+    let [front, rear] = params.bogie_positions();
+    // Car body on the two secondary suspensions: S₀ + S₁ = m_c g, ℓ₀ S₀ + ℓ₁ S₁ = 0.
+    let car_weight = params.car_body_mass * g;
+    let secondary = [car_weight * rear / (rear - front), -car_weight * front / (rear - front)];
+    let positions = params.wheel_positions();
+    std::array::from_fn(|i| {
+        let bogie = BOGIE_OF_WHEEL[i];
+        // The bogie's two wheels: R_a + R_b = m_b g + S_j, λ_a R_a + λ_b R_b = 0.
+        let (leading, trailing) = (positions[2 * bogie], positions[2 * bogie + 1]);
+        let bogie_load = params.bogie_mass * g + secondary[bogie];
+        let lever = if i % 2 == 0 { trailing } else { -leading };
+        bogie_load * lever / (trailing - leading) + wheel_mass * g
+    })
+}
+
+// --- the body matrices --------------------------------------------------------------------
+
+/// The six-DOF body system x = [z_car, θ_car, z_bogie1, θ_bogie1, z_bogie2, θ_bogie2]
+/// (displacements [m], pitch angles [rad], from static equilibrium):
+/// M ẍ + C ẋ + K x = B f, with f_i [N] the downward forces at the four bogie points above
+/// the wheels. Rows and columns carry the units of x (m or rad), so an entry of K is in N/m,
+/// N/rad or N·m/rad, of C likewise per second, of M in kg or kg·m².
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bodies {
+    /// Mass matrix M = diag(m_c, J_c, m_b, J_b, m_b, J_b) [kg, kg·m²].
+    pub mass: Matrix6<f64>,
+    /// Damping matrix C of the secondary suspension [N·s/m, N·s/rad, N·m·s/rad].
+    pub damping: Matrix6<f64>,
+    /// Stiffness matrix K of the secondary suspension [N/m, N/rad, N·m/rad].
+    pub stiffness: Matrix6<f64>,
+    /// Wheel-point matrix B (6×4) [1 or m]: B f are the generalized forces [N, N·m] of downward
+    /// forces f [N] at the bogie points above the wheels, and Bᵀ x the displacements [m] of
+    /// those points.
+    pub wheel_points: Matrix6x4<f64>,
+}
+
+impl Bodies {
+    /// Builds M, C, K and B from validated parameters.
+    pub fn new(params: &VehicleParameters) -> Result<Self, ParameterError> {
+        params.validate()?;
+        let (car, bogie) = (params.car_body_mass, params.bogie_mass);
+        let (car_inertia, bogie_inertia) = (params.car_body_pitch_inertia, params.bogie_pitch_inertia);
+        let mass = Matrix6::from_diagonal(&Vector6::new(car, car_inertia, bogie, bogie_inertia, bogie, bogie_inertia));
+        // Each secondary suspension stretches by e_j = aⱼᵀx = z_bogie,j − (z_car + ℓ_j θ_car).
+        let mut secondary = Matrix6::zeros();
+        for (j, position) in params.bogie_positions().into_iter().enumerate() {
+            let mut a = Vector6::zeros();
+            a[CAR_BOUNCE] = -1.0;
+            a[CAR_PITCH] = -position;
+            a[BOGIE_BOUNCE[j]] = 1.0;
+            secondary += a * a.transpose();
+        }
+        let mut wheel_points = Matrix6x4::zeros();
+        for (i, position) in params.wheel_positions().into_iter().enumerate() {
+            let bogie = BOGIE_OF_WHEEL[i];
+            wheel_points[(BOGIE_BOUNCE[bogie], i)] = 1.0;
+            wheel_points[(BOGIE_PITCH[bogie], i)] = position;
+        }
+        Ok(Self { mass, damping: secondary * params.secondary_damping, stiffness: secondary * params.secondary_stiffness, wheel_points })
+    }
+
+    /// Displacements (or velocities, accelerations) of the four bogie points above the wheels,
+    /// Bᵀ x [m] (m/s, m/s²).
+    pub fn bogie_points(&self, x: &Vector6<f64>) -> [f64; WHEELS] {
+        (self.wheel_points.transpose() * x).into()
+    }
+
+    /// Kinetic plus secondary-suspension strain energy ½ẋᵀMẋ + ½xᵀKx [J] of a body state
+    /// (displacement x, velocity ẋ).
+    pub fn energy(&self, x: &Vector6<f64>, velocity: &Vector6<f64>) -> f64 {
+        0.5 * velocity.dot(&(self.mass * velocity)) + 0.5 * x.dot(&(self.stiffness * x))
+    }
+}
+
+// --- Newmark in acceleration form ----------------------------------------------------------
+
+/// Newmark predictors of a step of size h [s]: x̃ = x + h ẋ + h²(½ − β) ẍ, ṽ = ẋ + h(1 − γ) ẍ.
+fn predictors<const N: usize>(
+    x: &SVector<f64, N>,
+    velocity: &SVector<f64, N>,
+    acceleration: &SVector<f64, N>,
+    h: f64,
+    scheme: Newmark,
+) -> (SVector<f64, N>, SVector<f64, N>) {
+    (x + velocity * h + acceleration * (h * h * (0.5 - scheme.beta)), velocity + acceleration * (h * (1.0 - scheme.gamma)))
+}
+
+/// One step size's Newmark map of M ü + C u̇ + K u = L g (L: N×W, loads g held over the step):
+/// the end-of-step acceleration is ü = S⁻¹L g − S⁻¹C ṽ − S⁻¹K ũ with S = M + γhC + βh²K,
+/// the three matrices formed once (Cholesky solves of S) so that a step is three mat-vecs.
+#[derive(Debug, Clone)]
+struct Gains<const N: usize, const W: usize> {
+    /// Step size h [s].
+    h: f64,
+    /// S⁻¹L [1/kg, 1/(kg·m)].
+    load: SMatrix<f64, N, W>,
+    /// S⁻¹C [1/s].
+    damping: SMatrix<f64, N, N>,
+    /// S⁻¹K [1/s²].
+    stiffness: SMatrix<f64, N, N>,
+}
+
+impl<const N: usize, const W: usize> Gains<N, W> {
+    fn new(
+        mass: &SMatrix<f64, N, N>,
+        damping: &SMatrix<f64, N, N>,
+        stiffness: &SMatrix<f64, N, N>,
+        load: &SMatrix<f64, N, W>,
+        h: f64,
+        scheme: Newmark,
+    ) -> Result<Self, ModelError> {
+        let matrix = mass + damping * (scheme.gamma * h) + stiffness * (scheme.beta * h * h);
+        let effective = Cholesky::new(matrix).ok_or(ModelError::Factorisation { time_step: h })?;
+        let gains = Self { h, load: effective.solve(load), damping: effective.solve(damping), stiffness: effective.solve(stiffness) };
+        if gains.load.iter().chain(gains.damping.iter()).chain(gains.stiffness.iter()).all(|g| g.is_finite()) {
+            Ok(gains)
+        } else {
+            Err(ModelError::Factorisation { time_step: h })
+        }
+    }
+
+    /// End-of-step acceleration under the loads `g` from the predictors ũ, ṽ.
+    fn acceleration(&self, g: &SVector<f64, W>, displacement: &SVector<f64, N>, velocity: &SVector<f64, N>) -> SVector<f64, N> {
+        self.load * g - self.damping * velocity - self.stiffness * displacement
+    }
+}
+
+fn check_step(h: f64) -> Result<(), ModelError> {
+    if h.is_finite() && h > 0.0 {
+        Ok(())
+    } else {
+        Err(ModelError::BadInterval { interval: h })
+    }
+}
+
+fn all_finite(values: &[f64]) -> bool {
+    values.iter().all(|v| v.is_finite())
+}
+
+/// The saved motion of the six bodies (FMU state), from static equilibrium.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct VehicleBodiesState {
+    /// x = [z_car [m], θ_car [rad], z_bogie1 [m], θ_bogie1 [rad], z_bogie2 [m], θ_bogie2 [rad]].
+    pub displacement: [f64; BODY_DOFS],
+    /// ẋ [m/s, rad/s].
+    pub velocity: [f64; BODY_DOFS],
+    /// ẍ [m/s², rad/s²].
+    pub acceleration: [f64; BODY_DOFS],
+}
+
+/// One step size's Newmark map of the body system (loads: the four primary forces Q − P).
+type BodiesStep = Gains<BODY_DOFS, WHEELS>;
+
+/// The six bodies driven by the four wheels' suspension forces (the co-simulated `Vehicle.fmu`).
+///
+/// Each [`step`](Self::step) integrates M ẍ + C ẋ + K x = B (Q − P) over h with Newmark, the
+/// suspension forces P_i [N] held constant over the step (taken as the end-of-step load).
+#[derive(Debug, Clone)]
+pub struct VehicleBodies {
+    bodies: Bodies,
+    scheme: Newmark,
+    static_loads: [f64; WHEELS],
+    displacement: Vector6<f64>,
+    velocity: Vector6<f64>,
+    acceleration: Vector6<f64>,
+    steps: StepCache<BodiesStep>,
+    current: Option<usize>,
+}
+
+impl VehicleBodies {
+    /// The coach at rest in static equilibrium; `wheel_mass` m_w [kg] (each wheel) only enters
+    /// the static wheel loads. The scheme is the caller's (validated as `solver.newmark*`).
+    pub fn new(params: &VehicleParameters, wheel_mass: f64, scheme: Newmark) -> Result<Self, ParameterError> {
+        let bodies = Bodies::new(params)?;
+        positive("wheel.mass", wheel_mass)?;
+        Ok(Self {
+            bodies,
+            scheme,
+            static_loads: static_wheel_loads(params, wheel_mass),
+            displacement: Vector6::zeros(),
+            velocity: Vector6::zeros(),
+            acceleration: Vector6::zeros(),
+            steps: StepCache::default(),
+            current: None,
+        })
+    }
+
+    /// Makes h [s] the current step size, factorising M + γhC + βh²K the first time h is seen
+    /// (the last [`crate::newmark::STEP_CACHE_SIZE`] step sizes are kept).
+    pub fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
+        check_step(h)?;
+        if self.current.is_some_and(|i| self.steps.get(i).h.to_bits() == h.to_bits()) {
+            return Ok(());
+        }
+        let (bodies, scheme) = (&self.bodies, self.scheme);
+        let index = self
+            .steps
+            .get_or_build(h, || BodiesStep::new(&bodies.mass, &bodies.damping, &bodies.stiffness, &bodies.wheel_points, h, scheme))?;
+        self.current = Some(index);
+        Ok(())
+    }
+
+    /// One Newmark step of h [s] under the wheels' suspension forces P_i [N] (the wheel model's
+    /// `suspensionForce`, downward on the wheel); the bogie frames feel Q_i − P_i downward at the
+    /// bogie points. A non-finite force or step is refused and the state left as it was.
+    pub fn step(&mut self, h: f64, suspension_forces: &[f64; WHEELS]) -> Result<(), ModelError> {
+        if let Some(i) = suspension_forces.iter().position(|p| !p.is_finite()) {
+            let name = SUSPENSION_FORCE_NAMES[i];
+            return Err(InputError::OutOfRange { name, value: suspension_forces[i], range: "finite" }.into());
+        }
+        self.prepare(h)?;
+        let step = self.steps.get(self.current.expect("prepared"));
+        let primary = Vector4::from_fn(|i, _| self.static_loads[i] - suspension_forces[i]);
+        let (x, v) = predictors(&self.displacement, &self.velocity, &self.acceleration, h, self.scheme);
+        let acceleration = step.acceleration(&primary, &x, &v);
+        self.displacement = x + acceleration * (self.scheme.beta * h * h);
+        self.velocity = v + acceleration * (self.scheme.gamma * h);
+        self.acceleration = acceleration;
+        Ok(())
+    }
+
+    /// The body matrices.
+    pub fn bodies(&self) -> &Bodies {
+        &self.bodies
+    }
+
+    /// Static wheel loads Q_i [N] (the wheel model's `wheel[i].staticLoad`).
+    pub fn static_loads(&self) -> [f64; WHEELS] {
+        self.static_loads
+    }
+
+    /// Displacement of the bogie point above each wheel z_bp,i [m] (`wheel[i].bogieDisplacement`).
+    pub fn bogie_point_displacements(&self) -> [f64; WHEELS] {
+        self.bodies.bogie_points(&self.displacement)
+    }
+
+    /// Velocity of the bogie point above each wheel ż_bp,i [m/s] (`wheel[i].bogieVelocity`).
+    pub fn bogie_point_velocities(&self) -> [f64; WHEELS] {
+        self.bodies.bogie_points(&self.velocity)
+    }
+
+    /// Car body centre displacement z_car [m] (`carBody.displacement`).
+    pub fn car_body_displacement(&self) -> f64 {
+        self.displacement[CAR_BOUNCE]
+    }
+
+    /// Car body centre acceleration z̈_car [m/s²] (`carBody.acceleration`).
+    pub fn car_body_acceleration(&self) -> f64 {
+        self.acceleration[CAR_BOUNCE]
+    }
+
+    /// Car body pitch θ_car [rad].
+    pub fn car_body_pitch(&self) -> f64 {
+        self.displacement[CAR_PITCH]
+    }
+
+    /// Bogie frames' bounce z_bogie [m] (bogie 1, bogie 2).
+    pub fn bogie_bounce(&self) -> [f64; 2] {
+        BOGIE_BOUNCE.map(|i| self.displacement[i])
+    }
+
+    /// Bogie frames' pitch θ_bogie [rad] (bogie 1, bogie 2).
+    pub fn bogie_pitch(&self) -> [f64; 2] {
+        BOGIE_PITCH.map(|i| self.displacement[i])
+    }
+
+    /// Number of factorisations made so far (one per distinct step size while it stays cached).
+    pub fn factorisations(&self) -> usize {
+        self.steps.builds
+    }
+
+    /// The bodies' motion, to save (FMU state).
+    pub fn state(&self) -> VehicleBodiesState {
+        VehicleBodiesState {
+            displacement: self.displacement.into(),
+            velocity: self.velocity.into(),
+            acceleration: self.acceleration.into(),
+        }
+    }
+
+    /// Restores a saved motion; a non-finite one is refused and the state left as it was.
+    pub fn set_state(&mut self, state: &VehicleBodiesState) -> Result<(), ModelError> {
+        if !(all_finite(&state.displacement) && all_finite(&state.velocity) && all_finite(&state.acceleration)) {
+            return Err(ModelError::State { reason: "vehicle body state is not finite".into() });
+        }
+        self.displacement = state.displacement.into();
+        self.velocity = state.velocity.into();
+        self.acceleration = state.acceleration.into();
+        Ok(())
+    }
+
+    /// Back to rest in static equilibrium (the factorisations are kept).
+    pub fn reset(&mut self) {
+        self.displacement = Vector6::zeros();
+        self.velocity = Vector6::zeros();
+        self.acceleration = Vector6::zeros();
+    }
+}
+
+// --- the car on its wheels -----------------------------------------------------------------
+
+/// The saved motion of the car on its wheels (FMU state).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct CarOnWheelsState {
+    /// The six body coordinates (as [`VehicleBodiesState::displacement`], from static
+    /// equilibrium), then the four absolute wheel displacements z_w,i [m].
+    pub displacement: [f64; CAR_ON_WHEELS_DOFS],
+    /// Velocities [m/s, rad/s].
+    pub velocity: [f64; CAR_ON_WHEELS_DOFS],
+    /// Accelerations [m/s², rad/s²].
+    pub acceleration: [f64; CAR_ON_WHEELS_DOFS],
+    /// Primary suspension references z̄_i [m] (the wheels' static displacements).
+    pub references: [f64; WHEELS],
+}
+
+/// One step size's Newmark map of the car on its wheels (loads: the four wheel forces Q − F).
+#[derive(Debug, Clone)]
+struct CarStep {
+    gains: Gains<CAR_ON_WHEELS_DOFS, WHEELS>,
+    /// S⁻¹EQ: the end-of-step acceleration of the static loads alone [m/s², rad/s²].
+    static_acceleration: Vector10,
+    /// βh² EᵀS⁻¹E: the wheels' displacement per unit upward contact force [m/N].
+    flexibility: Matrix4<f64>,
+}
+
+/// A step prepared up to the unknown contact forces.
+#[derive(Debug, Clone, Copy)]
+struct CarPrediction {
+    step: usize,
+    displacement: Vector10,
+    velocity: Vector10,
+    /// End-of-step acceleration without the contact forces [m/s², rad/s²].
+    acceleration: Vector10,
+}
+
+/// The six bodies with the four wheels on their primary suspensions (the monolithic model):
+/// y = [x (six body DOFs from static equilibrium), z_w,0…z_w,3 (absolute, m)], ten DOFs,
+///
+///   M_y ÿ + C_y ẏ + K_y y = f − E F,
+///
+/// with the wheel equations m_w z̈_w,i = P_i − F_i, the body equations M ẍ + C ẋ + K x = B (Q − P),
+/// F_i [N] the contact forces (upward on wheel i) and E = [0; I] picking the wheels.
+///
+/// A step of h: [`prepare`](Self::prepare), [`predict`](Self::predict) (the wheels' end-of-step
+/// displacements as an affine function of F), the caller solves the contacts, then
+/// [`correct`](Self::correct) with the solved F.
+#[derive(Debug, Clone)]
+pub struct CarOnWheels {
+    bodies: Bodies,
+    wheels: [Wheel; WHEELS],
+    loads: [f64; WHEELS],
+    references: [f64; WHEELS],
+    scheme: Newmark,
+    mass: Matrix10,
+    damping: Matrix10,
+    stiffness: Matrix10,
+    displacement: Vector10,
+    velocity: Vector10,
+    acceleration: Vector10,
+    steps: StepCache<CarStep>,
+    current: Option<usize>,
+    prediction: Option<CarPrediction>,
+}
+
+/// The 10×10 matrix of the bodies' `body` matrix plus the primary suspensions' `primary_i`
+/// (k_r or c_r of each wheel) between the bogie points and the wheels.
+fn with_primary(body: &Matrix6<f64>, points: &Matrix6x4<f64>, primary: [f64; WHEELS]) -> Matrix10 {
+    let diagonal = Matrix4::from_diagonal(&Vector4::from(primary));
+    let mut full = Matrix10::zeros();
+    full.fixed_view_mut::<BODY_DOFS, BODY_DOFS>(0, 0).copy_from(&(body + points * diagonal * points.transpose()));
+    full.fixed_view_mut::<BODY_DOFS, WHEELS>(0, BODY_DOFS).copy_from(&(-points * diagonal));
+    full.fixed_view_mut::<WHEELS, BODY_DOFS>(BODY_DOFS, 0).copy_from(&(-diagonal * points.transpose()));
+    full.fixed_view_mut::<WHEELS, WHEELS>(BODY_DOFS, BODY_DOFS).copy_from(&diagonal);
+    full
+}
+
+impl CarOnWheels {
+    /// The coach on its four wheels (mass m_w, primary k_r, c_r each, wheel i = `wheels[i]`) with
+    /// static wheel loads `loads` Q_i [N] (normally [`static_wheel_loads`]), at rest with every
+    /// wheel at displacement 0 until [`set_static`](Self::set_static) places it.
+    pub fn new(params: &VehicleParameters, wheels: [Wheel; WHEELS], loads: [f64; WHEELS], scheme: Newmark) -> Result<Self, ParameterError> {
+        let bodies = Bodies::new(params)?;
+        for (i, wheel) in wheels.iter().enumerate() {
+            positive(WHEEL_MASS_NAMES[i], wheel.mass)?;
+            non_negative(WHEEL_STIFFNESS_NAMES[i], wheel.stiffness)?;
+            non_negative(WHEEL_DAMPING_NAMES[i], wheel.damping)?;
+            non_negative(STATIC_LOAD_NAMES[i], loads[i])?;
+        }
+        let mut mass = Matrix10::zeros();
+        mass.fixed_view_mut::<BODY_DOFS, BODY_DOFS>(0, 0).copy_from(&bodies.mass);
+        for (i, wheel) in wheels.iter().enumerate() {
+            mass[(BODY_DOFS + i, BODY_DOFS + i)] = wheel.mass;
+        }
+        let damping = with_primary(&bodies.damping, &bodies.wheel_points, wheels.map(|w| w.damping));
+        let stiffness = with_primary(&bodies.stiffness, &bodies.wheel_points, wheels.map(|w| w.stiffness));
+        Ok(Self {
+            bodies,
+            wheels,
+            loads,
+            references: [0.0; WHEELS],
+            scheme,
+            mass,
+            damping,
+            stiffness,
+            displacement: Vector10::zeros(),
+            velocity: Vector10::zeros(),
+            acceleration: Vector10::zeros(),
+            steps: StepCache::default(),
+            current: None,
+            prediction: None,
+        })
+    }
+
+    /// Places the coach at rest in static equilibrium with wheel i at `wheel_displacements[i]`
+    /// [m] (absolute: rail deflection plus Hertz compression under the static loads), which also
+    /// becomes its primary suspension's reference z̄_i. With contact forces F_i = Q_i the coach
+    /// then stays exactly at rest.
+    pub fn set_static(&mut self, wheel_displacements: [f64; WHEELS]) {
+        self.references = wheel_displacements;
+        self.reset();
+    }
+
+    /// Makes h [s] the current step size, factorising the effective matrix the first time h is
+    /// seen (the last [`crate::newmark::STEP_CACHE_SIZE`] step sizes are kept).
+    pub fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
+        check_step(h)?;
+        if self.current.is_some_and(|i| self.steps.get(i).gains.h.to_bits() == h.to_bits()) {
+            return Ok(());
+        }
+        let (mass, damping, stiffness, scheme) = (&self.mass, &self.damping, &self.stiffness, self.scheme);
+        let loads = Vector4::from(self.loads);
+        let index = self.steps.get_or_build(h, || {
+            let mut wheels = Matrix10x4::zeros();
+            wheels.fixed_view_mut::<WHEELS, WHEELS>(BODY_DOFS, 0).fill_with_identity();
+            let gains = Gains::new(mass, damping, stiffness, &wheels, h, scheme)?;
+            let flexibility = gains.load.fixed_view::<WHEELS, WHEELS>(BODY_DOFS, 0) * (scheme.beta * h * h);
+            Ok(CarStep { static_acceleration: gains.load * loads, flexibility, gains })
+        })?;
+        self.current = Some(index);
+        Ok(())
+    }
+
+    /// First half of a step of the prepared size h: returns `free` [m] and `flexibility` [m/N]
+    /// such that the wheels' displacements at the end of the step are z_w = free − flexibility · F
+    /// for the contact forces F [N] (upward on the wheels) that the caller then solves.
+    ///
+    /// # Panics
+    /// When no step size was prepared.
+    pub fn predict(&mut self) -> ([f64; WHEELS], Matrix4<f64>) {
+        let index = self.current.expect("CarOnWheels::prepare(h) must be called before predict()");
+        let step = self.steps.get(index);
+        let h = step.gains.h;
+        let (y, v) = predictors(&self.displacement, &self.velocity, &self.acceleration, h, self.scheme);
+        // In deviation u = y − [0; z̄] from static equilibrium, where the static loads balance
+        // gravity and the preloads exactly: at rest u = 0 and only S⁻¹EQ remains.
+        let mut deviation = y;
+        for i in 0..WHEELS {
+            deviation[BODY_DOFS + i] -= self.references[i];
+        }
+        let acceleration = step.static_acceleration - step.gains.damping * v - step.gains.stiffness * deviation;
+        let beta_h2 = self.scheme.beta * h * h;
+        let free = std::array::from_fn(|i| y[BODY_DOFS + i] + beta_h2 * acceleration[BODY_DOFS + i]);
+        self.prediction = Some(CarPrediction { step: index, displacement: y, velocity: v, acceleration });
+        (free, step.flexibility)
+    }
+
+    /// Completes the predicted step with the solved contact forces F_i [N] (upward on wheel i).
+    ///
+    /// # Panics
+    /// When [`predict`](Self::predict) was not called first.
+    pub fn correct(&mut self, forces: &[f64; WHEELS]) {
+        let prediction = self.prediction.take().expect("CarOnWheels::predict() must be called before correct()");
+        let step = self.steps.get(prediction.step);
+        let h = step.gains.h;
+        let acceleration = prediction.acceleration - step.gains.load * Vector4::from(*forces);
+        self.displacement = prediction.displacement + acceleration * (self.scheme.beta * h * h);
+        self.velocity = prediction.velocity + acceleration * (self.scheme.gamma * h);
+        self.acceleration = acceleration;
+    }
+
+    fn bodies_vector(&self, y: &Vector10) -> Vector6<f64> {
+        y.fixed_rows::<BODY_DOFS>(0).into_owned()
+    }
+
+    /// The primary suspension forces P_i [N] (downward on wheel i, the wheel model's
+    /// `suspensionForce`): P_i = Q_i − k_r (z_w − z_bp − z̄_i) − c_r (ż_w − ż_bp).
+    pub fn suspension_forces(&self) -> [f64; WHEELS] {
+        let points = self.bodies.bogie_points(&self.bodies_vector(&self.displacement));
+        let point_velocities = self.bodies.bogie_points(&self.bodies_vector(&self.velocity));
+        std::array::from_fn(|i| {
+            let Wheel { stiffness, damping, .. } = self.wheels[i];
+            let j = BODY_DOFS + i;
+            self.loads[i]
+                - (stiffness * (self.displacement[j] - points[i] - self.references[i]) + damping * (self.velocity[j] - point_velocities[i]))
+        })
+    }
+
+    /// Wheel displacements z_w,i [m] (absolute, SPEC §2).
+    pub fn wheel_displacements(&self) -> [f64; WHEELS] {
+        std::array::from_fn(|i| self.displacement[BODY_DOFS + i])
+    }
+
+    /// Wheel velocities ż_w,i [m/s].
+    pub fn wheel_velocities(&self) -> [f64; WHEELS] {
+        std::array::from_fn(|i| self.velocity[BODY_DOFS + i])
+    }
+
+    /// Wheel accelerations z̈_w,i [m/s²].
+    pub fn wheel_accelerations(&self) -> [f64; WHEELS] {
+        std::array::from_fn(|i| self.acceleration[BODY_DOFS + i])
+    }
+
+    /// Static wheel loads Q_i [N].
+    pub fn static_loads(&self) -> [f64; WHEELS] {
+        self.loads
+    }
+
+    /// Primary suspension references z̄_i [m] (the wheels' static displacements).
+    pub fn references(&self) -> [f64; WHEELS] {
+        self.references
+    }
+
+    /// Displacement of the bogie point above each wheel z_bp,i [m].
+    pub fn bogie_point_displacements(&self) -> [f64; WHEELS] {
+        self.bodies.bogie_points(&self.bodies_vector(&self.displacement))
+    }
+
+    /// Velocity of the bogie point above each wheel ż_bp,i [m/s].
+    pub fn bogie_point_velocities(&self) -> [f64; WHEELS] {
+        self.bodies.bogie_points(&self.bodies_vector(&self.velocity))
+    }
+
+    /// Car body centre displacement z_car [m] (`carBody.displacement`).
+    pub fn car_body_displacement(&self) -> f64 {
+        self.displacement[CAR_BOUNCE]
+    }
+
+    /// Car body centre acceleration z̈_car [m/s²] (`carBody.acceleration`).
+    pub fn car_body_acceleration(&self) -> f64 {
+        self.acceleration[CAR_BOUNCE]
+    }
+
+    /// Car body pitch θ_car [rad].
+    pub fn car_body_pitch(&self) -> f64 {
+        self.displacement[CAR_PITCH]
+    }
+
+    /// Bogie frames' bounce z_bogie [m] (bogie 1, bogie 2).
+    pub fn bogie_bounce(&self) -> [f64; 2] {
+        BOGIE_BOUNCE.map(|i| self.displacement[i])
+    }
+
+    /// Bogie frames' pitch θ_bogie [rad] (bogie 1, bogie 2).
+    pub fn bogie_pitch(&self) -> [f64; 2] {
+        BOGIE_PITCH.map(|i| self.displacement[i])
+    }
+
+    /// The six bodies' motion alone (as [`VehicleBodies::state`] holds it).
+    pub fn bodies_state(&self) -> VehicleBodiesState {
+        VehicleBodiesState {
+            displacement: self.bodies_vector(&self.displacement).into(),
+            velocity: self.bodies_vector(&self.velocity).into(),
+            acceleration: self.bodies_vector(&self.acceleration).into(),
+        }
+    }
+
+    /// The body matrices.
+    pub fn bodies(&self) -> &Bodies {
+        &self.bodies
+    }
+
+    /// The ten-DOF mass M_y [kg, kg·m²], damping C_y and stiffness K_y matrices.
+    pub fn matrices(&self) -> (&Matrix10, &Matrix10, &Matrix10) {
+        (&self.mass, &self.damping, &self.stiffness)
+    }
+
+    /// Number of factorisations made so far (one per distinct step size while it stays cached).
+    pub fn factorisations(&self) -> usize {
+        self.steps.builds
+    }
+
+    /// The motion and the references, to save (FMU state; saved between steps).
+    pub fn state(&self) -> CarOnWheelsState {
+        CarOnWheelsState {
+            displacement: self.displacement.into(),
+            velocity: self.velocity.into(),
+            acceleration: self.acceleration.into(),
+            references: self.references,
+        }
+    }
+
+    /// Restores a saved state (dropping a pending prediction); a non-finite one is refused and
+    /// the state left as it was.
+    pub fn set_state(&mut self, state: &CarOnWheelsState) -> Result<(), ModelError> {
+        let finite = all_finite(&state.displacement)
+            && all_finite(&state.velocity)
+            && all_finite(&state.acceleration)
+            && all_finite(&state.references);
+        if !finite {
+            return Err(ModelError::State { reason: "car-on-wheels state is not finite".into() });
+        }
+        self.displacement = state.displacement.into();
+        self.velocity = state.velocity.into();
+        self.acceleration = state.acceleration.into();
+        self.references = state.references;
+        self.prediction = None;
+        Ok(())
+    }
+
+    /// Back to rest in static equilibrium at the references of the last
+    /// [`set_static`](Self::set_static) (the factorisations are kept).
+    pub fn reset(&mut self) {
+        self.displacement = Vector10::zeros();
+        for i in 0..WHEELS {
+            self.displacement[BODY_DOFS + i] = self.references[i];
+        }
+        self.velocity = Vector10::zeros();
+        self.acceleration = Vector10::zeros();
+        self.prediction = None;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_validate_and_each_bad_value_is_named() {
+        assert_eq!(VehicleParameters::default().validate(), Ok(()));
+        type Spoil = fn(&mut VehicleParameters);
+        let cases: [(&str, Spoil); 10] = [
+            ("vehicle.carBodyMass", |p| p.car_body_mass = 0.0),
+            ("vehicle.carBodyPitchInertia", |p| p.car_body_pitch_inertia = f64::NAN),
+            ("vehicle.bogieMass", |p| p.bogie_mass = -1.0),
+            ("vehicle.bogiePitchInertia", |p| p.bogie_pitch_inertia = f64::INFINITY),
+            ("vehicle.secondaryStiffness", |p| p.secondary_stiffness = 0.0),
+            ("vehicle.secondaryDamping", |p| p.secondary_damping = -1.0),
+            ("vehicle.bogieSpacing", |p| p.bogie_spacing = 0.0),
+            ("vehicle.wheelbase", |p| p.wheelbase = 19.0),
+            ("vehicle.wheelbase", |p| p.wheelbase = -2.5),
+            ("vehicle.gravity", |p| p.gravity = 0.0),
+        ];
+        for (expected, spoil) in cases {
+            let mut p = VehicleParameters::default();
+            spoil(&mut p);
+            match p.validate() {
+                Err(ParameterError::OutOfRange { name, .. }) => assert_eq!(name, expected),
+                other => panic!("{expected}: {other:?}"),
+            }
+        }
+        let zero_damping = VehicleParameters { secondary_damping: 0.0, ..Default::default() };
+        assert_eq!(zero_damping.validate(), Ok(()));
+    }
+
+    #[test]
+    fn serde_uses_the_fmi_names_and_fills_defaults() {
+        let p: VehicleParameters = serde_json::from_str(r#"{"carBodyMass": 30000.0, "wheelbase": 2.0}"#).unwrap();
+        assert_eq!(p.car_body_mass, 30_000.0);
+        assert_eq!(p.wheelbase, 2.0);
+        assert_eq!(p.bogie_spacing, 19.0);
+        let json = serde_json::to_value(VehicleParameters::default()).unwrap();
+        let keys: Vec<&str> = json.as_object().unwrap().keys().map(String::as_str).collect();
+        for key in [
+            "carBodyMass",
+            "carBodyPitchInertia",
+            "bogieMass",
+            "bogiePitchInertia",
+            "secondaryStiffness",
+            "secondaryDamping",
+            "bogieSpacing",
+            "wheelbase",
+            "gravity",
+        ] {
+            assert!(keys.contains(&key), "{key} missing from {keys:?}");
+        }
+        assert_eq!(keys.len(), 9);
+    }
+
+    #[test]
+    fn static_loads_balance_every_body_for_an_unequal_coach() {
+        // Statics by hand: total weight and the moments about the car centre and each bogie centre.
+        let p = VehicleParameters { wheelbase: 3.1, bogie_spacing: 17.3, ..Default::default() };
+        let wheel_mass = 500.0;
+        let q = static_wheel_loads(&p, wheel_mass);
+        let g = p.gravity;
+        let total: f64 = q.iter().sum();
+        let weight = (p.car_body_mass + 2.0 * p.bogie_mass + 4.0 * wheel_mass) * g;
+        assert!((total - weight).abs() <= 1e-12 * weight);
+        let centre = 0.5 * (p.bogie_spacing + p.wheelbase);
+        let moment: f64 = q.iter().zip(p.wheel_offsets()).map(|(q, x)| q * (x - centre)).sum();
+        assert!(moment.abs() <= 1e-12 * weight * centre, "moment {moment}");
+        for bogie in 0..2 {
+            let (a, b) = (q[2 * bogie], q[2 * bogie + 1]);
+            assert!((a - b).abs() <= 1e-12 * a, "bogie {bogie}: {a} {b}");
+        }
+    }
+
+    #[test]
+    fn matrices_are_symmetric_and_rigid_motion_strains_nothing() {
+        let bodies = Bodies::new(&VehicleParameters::default()).unwrap();
+        assert_eq!(bodies.stiffness, bodies.stiffness.transpose());
+        assert_eq!(bodies.damping, bodies.damping.transpose());
+        // The whole coach bouncing, or pitching as one rigid body (bogies following the car's
+        // line and pitching with it), stretches no secondary spring.
+        let [front, rear] = VehicleParameters::default().bogie_positions();
+        let bounce = Vector6::new(1.0, 0.0, 1.0, 0.0, 1.0, 0.0);
+        let pitch = Vector6::new(0.0, 1.0, front, 1.0, rear, 1.0);
+        assert!((bodies.stiffness * bounce).norm() <= 1e-9);
+        assert!((bodies.stiffness * pitch).norm() <= 1e-9);
+        // B's transpose gives the bogie points: pitching bogie 2 by 1 mrad lifts wheel 2's point
+        // (ahead of the centre) by b/2 mrad and lowers wheel 3's.
+        let mut x = Vector6::zeros();
+        x[BOGIE_PITCH[1]] = 1e-3;
+        let points = bodies.bogie_points(&x);
+        assert_eq!(points, [0.0, 0.0, -1.25e-3, 1.25e-3]);
+    }
+
+    #[test]
+    fn refused_inputs_leave_the_state_alone() {
+        let mut v = VehicleBodies::new(&VehicleParameters::default(), 311.0, AVERAGE_ACCELERATION).unwrap();
+        let q = v.static_loads();
+        v.step(1e-3, &[q[0] - 1e4, q[1], q[2], q[3]]).unwrap();
+        let saved = v.state();
+        assert!(matches!(v.step(1e-3, &[q[0], f64::NAN, q[2], q[3]]), Err(ModelError::Input(_))));
+        assert!(matches!(v.step(0.0, &q), Err(ModelError::BadInterval { .. })));
+        assert!(matches!(v.step(f64::INFINITY, &q), Err(ModelError::BadInterval { .. })));
+        assert_eq!(v.state(), saved);
+        let mut bad = saved;
+        bad.velocity[2] = f64::NAN;
+        assert!(v.set_state(&bad).is_err());
+        assert_eq!(v.state(), saved);
+    }
+
+    #[test]
+    fn one_factorisation_per_distinct_step_size() {
+        let mut v = VehicleBodies::new(&VehicleParameters::default(), 311.0, AVERAGE_ACCELERATION).unwrap();
+        let q = v.static_loads();
+        for _ in 0..10 {
+            v.step(1e-4, &q).unwrap();
+            v.step(2e-4, &q).unwrap();
+        }
+        assert_eq!(v.factorisations(), 2);
+        let wheel = Wheel { mass: 311.0, stiffness: 2.21e6, damping: 165.96e3 };
+        let mut car = CarOnWheels::new(&VehicleParameters::default(), [wheel; 4], q, AVERAGE_ACCELERATION).unwrap();
+        for h in [1e-4, 1e-4, 5e-5, 1e-4] {
+            car.prepare(h).unwrap();
+            car.predict();
+            car.correct(&q);
+        }
+        assert_eq!(car.factorisations(), 2);
+    }
+}
