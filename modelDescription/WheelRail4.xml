@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelRail4"
-  guid="{9c7df8d1-8abd-2f58-e118-02086b3b8e9e}"
+  guid="{fc5537c9-90be-299f-2056-e2916d66ee42}"
   description="4 wheels on one rail: each on its primary suspension with its own Hertz contact and flat, coupled through the UIC 54 rail on discrete pad-block-ballast supports, the contacts solved together every Newmark step"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -49,6 +49,14 @@
       <Enumeration>
         <Item name="profile" value="1" description="the flat&apos;s profile in the Hertz spring"/>
         <Item name="trajectory" value="2" description="wheel-centre trajectory over the flat on a rigid rail"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="IrregularitySpectrum">
+      <Enumeration>
+        <Item name="none" value="1" description="no track irregularity (perfect rail)"/>
+        <Item name="germanLow" value="2" description="German low interference spectrum"/>
+        <Item name="germanHigh" value="3" description="German high interference spectrum"/>
+        <Item name="fra" value="4" description="US FRA spectrum of class irregularity.fraClass"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -185,308 +193,332 @@
       <Enumeration declaredType="FlatInput" start="1"/>
     </ScalarVariable>
     <!-- 32 -->
+    <ScalarVariable name="irregularity.spectrum" valueReference="33" description="Spectrum of the random vertical track irregularity, one-sided in m2/(rad/m): 1 none, 2 German low interference, 3 German high interference, 4 US FRA class irregularity.fraClass" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="IrregularitySpectrum" start="1"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="irregularity.fraClass" valueReference="34" description="US FRA track class of the irregularity spectrum, 1 (worst) to 6 (best) [1]; used when irregularity.spectrum = fra" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="6" start="6"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="irregularity.seed" valueReference="35" description="Seed of the irregularity&apos;s random phases, any Integer [1]; the same seed gives the same rail bit for bit" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="irregularity.minWavelength" valueReference="36" description="Shortest wavelength of the track irregularity lambda_min [m]; below irregularity.maxWavelength" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="irregularity.maxWavelength" valueReference="37" description="Longest wavelength of the track irregularity lambda_max [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="120"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="irregularity.scale" valueReference="38" description="Factor on the track irregularity&apos;s amplitude [1] (variance times its square; 0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
+    <!-- 38 -->
     <ScalarVariable name="speed" valueReference="100" description="Train speed v [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="0" max="150" start="18"/>
     </ScalarVariable>
-    <!-- 33 -->
+    <!-- 39 -->
     <ScalarVariable name="distance" valueReference="209" description="Rolled distance s [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 40 -->
     <ScalarVariable name="wheel[1].offset" valueReference="1050" description="Distance of wheel 1 behind wheel 1 along the direction of travel [m] (wheel 1: 0; increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 41 -->
     <ScalarVariable name="wheel[1].flat.depth" valueReference="1019" description="Rounded flat depth d of wheel 1 [m] (0 = a round wheel); its flat reaches its contact at its own rolled distance flat.startDistance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="2e-4"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 42 -->
     <ScalarVariable name="wheel[1].staticLoad" valueReference="1101" description="Static load Q of wheel 1 on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 43 -->
     <ScalarVariable name="wheel[1].bogieDisplacement" valueReference="1102" description="Vertical displacement z_b of the bogie point above wheel 1, downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 44 -->
     <ScalarVariable name="wheel[1].bogieVelocity" valueReference="1103" description="Vertical velocity of the bogie point above wheel 1, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 45 -->
     <ScalarVariable name="wheel[1].railIrregularity" valueReference="1104" description="External irregularity r at wheel 1&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 46 -->
     <ScalarVariable name="wheel[1].contactForce" valueReference="1200" description="Vertical contact force F_c of wheel 1, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 47 -->
     <ScalarVariable name="wheel[1].wheelDisplacement" valueReference="1201" description="Displacement z_w of wheel 1, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 48 -->
     <ScalarVariable name="wheel[1].railDisplacement" valueReference="1202" description="Rail displacement under wheel 1, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 49 -->
     <ScalarVariable name="wheel[1].contactDeflection" valueReference="1203" description="Hertz deflection delta of wheel 1, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 50 -->
     <ScalarVariable name="wheel[1].wheelVelocity" valueReference="1204" description="Vertical velocity of wheel 1, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 51 -->
     <ScalarVariable name="wheel[1].suspensionForce" valueReference="1205" description="Force P of static load and primary suspension on wheel 1, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 52 -->
     <ScalarVariable name="wheel[1].irregularity" valueReference="1208" description="Irregularity seen at wheel 1&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 53 -->
     <ScalarVariable name="wheel[1].contactLost" valueReference="1210" description="True while wheel 1 is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 48 -->
+    <!-- 54 -->
     <ScalarVariable name="wheel[2].offset" valueReference="2050" description="Distance of wheel 2 behind wheel 1 along the direction of travel [m] (wheel 1: 0; increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="2.5"/>
     </ScalarVariable>
-    <!-- 49 -->
+    <!-- 55 -->
     <ScalarVariable name="wheel[2].flat.depth" valueReference="2019" description="Rounded flat depth d of wheel 2 [m] (0 = a round wheel); its flat reaches its contact at its own rolled distance flat.startDistance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 50 -->
+    <!-- 56 -->
     <ScalarVariable name="wheel[2].staticLoad" valueReference="2101" description="Static load Q of wheel 2 on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 57 -->
     <ScalarVariable name="wheel[2].bogieDisplacement" valueReference="2102" description="Vertical displacement z_b of the bogie point above wheel 2, downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 58 -->
     <ScalarVariable name="wheel[2].bogieVelocity" valueReference="2103" description="Vertical velocity of the bogie point above wheel 2, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 59 -->
     <ScalarVariable name="wheel[2].railIrregularity" valueReference="2104" description="External irregularity r at wheel 2&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 60 -->
     <ScalarVariable name="wheel[2].contactForce" valueReference="2200" description="Vertical contact force F_c of wheel 2, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 61 -->
     <ScalarVariable name="wheel[2].wheelDisplacement" valueReference="2201" description="Displacement z_w of wheel 2, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 62 -->
     <ScalarVariable name="wheel[2].railDisplacement" valueReference="2202" description="Rail displacement under wheel 2, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 63 -->
     <ScalarVariable name="wheel[2].contactDeflection" valueReference="2203" description="Hertz deflection delta of wheel 2, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 64 -->
     <ScalarVariable name="wheel[2].wheelVelocity" valueReference="2204" description="Vertical velocity of wheel 2, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 65 -->
     <ScalarVariable name="wheel[2].suspensionForce" valueReference="2205" description="Force P of static load and primary suspension on wheel 2, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 66 -->
     <ScalarVariable name="wheel[2].irregularity" valueReference="2208" description="Irregularity seen at wheel 2&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 67 -->
     <ScalarVariable name="wheel[2].contactLost" valueReference="2210" description="True while wheel 2 is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 68 -->
     <ScalarVariable name="wheel[3].offset" valueReference="3050" description="Distance of wheel 3 behind wheel 1 along the direction of travel [m] (wheel 1: 0; increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="19"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 69 -->
     <ScalarVariable name="wheel[3].flat.depth" valueReference="3019" description="Rounded flat depth d of wheel 3 [m] (0 = a round wheel); its flat reaches its contact at its own rolled distance flat.startDistance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 70 -->
     <ScalarVariable name="wheel[3].staticLoad" valueReference="3101" description="Static load Q of wheel 3 on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 71 -->
     <ScalarVariable name="wheel[3].bogieDisplacement" valueReference="3102" description="Vertical displacement z_b of the bogie point above wheel 3, downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 72 -->
     <ScalarVariable name="wheel[3].bogieVelocity" valueReference="3103" description="Vertical velocity of the bogie point above wheel 3, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 73 -->
     <ScalarVariable name="wheel[3].railIrregularity" valueReference="3104" description="External irregularity r at wheel 3&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 74 -->
     <ScalarVariable name="wheel[3].contactForce" valueReference="3200" description="Vertical contact force F_c of wheel 3, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 75 -->
     <ScalarVariable name="wheel[3].wheelDisplacement" valueReference="3201" description="Displacement z_w of wheel 3, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 76 -->
     <ScalarVariable name="wheel[3].railDisplacement" valueReference="3202" description="Rail displacement under wheel 3, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 77 -->
     <ScalarVariable name="wheel[3].contactDeflection" valueReference="3203" description="Hertz deflection delta of wheel 3, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 78 -->
     <ScalarVariable name="wheel[3].wheelVelocity" valueReference="3204" description="Vertical velocity of wheel 3, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 79 -->
     <ScalarVariable name="wheel[3].suspensionForce" valueReference="3205" description="Force P of static load and primary suspension on wheel 3, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 80 -->
     <ScalarVariable name="wheel[3].irregularity" valueReference="3208" description="Irregularity seen at wheel 3&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 81 -->
     <ScalarVariable name="wheel[3].contactLost" valueReference="3210" description="True while wheel 3 is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 82 -->
     <ScalarVariable name="wheel[4].offset" valueReference="4050" description="Distance of wheel 4 behind wheel 1 along the direction of travel [m] (wheel 1: 0; increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="21.5"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 83 -->
     <ScalarVariable name="wheel[4].flat.depth" valueReference="4019" description="Rounded flat depth d of wheel 4 [m] (0 = a round wheel); its flat reaches its contact at its own rolled distance flat.startDistance" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 84 -->
     <ScalarVariable name="wheel[4].staticLoad" valueReference="4101" description="Static load Q of wheel 4 on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 85 -->
     <ScalarVariable name="wheel[4].bogieDisplacement" valueReference="4102" description="Vertical displacement z_b of the bogie point above wheel 4, downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 86 -->
     <ScalarVariable name="wheel[4].bogieVelocity" valueReference="4103" description="Vertical velocity of the bogie point above wheel 4, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 87 -->
     <ScalarVariable name="wheel[4].railIrregularity" valueReference="4104" description="External irregularity r at wheel 4&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 88 -->
     <ScalarVariable name="wheel[4].contactForce" valueReference="4200" description="Vertical contact force F_c of wheel 4, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 89 -->
     <ScalarVariable name="wheel[4].wheelDisplacement" valueReference="4201" description="Displacement z_w of wheel 4, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 90 -->
     <ScalarVariable name="wheel[4].railDisplacement" valueReference="4202" description="Rail displacement under wheel 4, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 91 -->
     <ScalarVariable name="wheel[4].contactDeflection" valueReference="4203" description="Hertz deflection delta of wheel 4, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 92 -->
     <ScalarVariable name="wheel[4].wheelVelocity" valueReference="4204" description="Vertical velocity of wheel 4, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 93 -->
     <ScalarVariable name="wheel[4].suspensionForce" valueReference="4205" description="Force P of static load and primary suspension on wheel 4, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 94 -->
     <ScalarVariable name="wheel[4].irregularity" valueReference="4208" description="Irregularity seen at wheel 4&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 95 -->
     <ScalarVariable name="wheel[4].contactLost" valueReference="4210" description="True while wheel 4 is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="33"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
+      <Unknown index="39"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
       <Unknown index="88"/>
       <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

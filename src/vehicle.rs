@@ -434,7 +434,7 @@ impl VehicleBodies {
     pub fn step(&mut self, h: f64, suspension_forces: &[f64; WHEELS]) -> Result<(), ModelError> {
         if let Some(i) = suspension_forces.iter().position(|p| !p.is_finite()) {
             let name = SUSPENSION_FORCE_NAMES[i];
-            return Err(InputError::OutOfRange { name, value: suspension_forces[i], range: "finite" }.into());
+            return Err(InputError::OutOfRange { name: name.to_string(), value: suspension_forces[i], range: "finite" }.into());
         }
         self.prepare(h)?;
         let step = self.steps.get(self.current.expect("prepared"));
