@@ -216,6 +216,20 @@ impl Default for Wheels {
     }
 }
 
+/// `wheel[i].offset` … names by wheel index, for errors that name the parameter.
+const OFFSET_NAMES: [&str; MAX_WHEELS] =
+    ["wheel[1].offset", "wheel[2].offset", "wheel[3].offset", "wheel[4].offset", "wheel[5].offset", "wheel[6].offset", "wheel[7].offset", "wheel[8].offset"];
+const FLAT_DEPTH_NAMES: [&str; MAX_WHEELS] = [
+    "wheel[1].flat.depth",
+    "wheel[2].flat.depth",
+    "wheel[3].flat.depth",
+    "wheel[4].flat.depth",
+    "wheel[5].flat.depth",
+    "wheel[6].flat.depth",
+    "wheel[7].flat.depth",
+    "wheel[8].flat.depth",
+];
+
 /// Default offsets behind wheel 1 [m] (SPEC §7.1): a coach side (bogie wheelbase 2.5 m, bogie
 /// centres 19 m apart), then the next coach's, 26.4 m behind (coaches 26.4 m over buffers).
 pub const DEFAULT_OFFSETS: [f64; MAX_WHEELS] = [0.0, 2.5, 19.0, 21.5, 26.4, 28.9, 45.4, 47.9];
@@ -428,7 +442,7 @@ impl Parameters {
         if first + 1 > last_allowed || rear < rear_allowed - 1e-9 * a {
             let needed = default_support_count(span, a);
             return Err(ParameterError::Unsupported {
-                name: if count > 1 { "wheels.offset" } else { "track.supportCount" },
+                name: OFFSET_NAMES[count - 1],
                 value: span,
                 reason: format!(
                     "the wheels span {span} m, which does not fit the track proper of {proper} supports with {WHEEL_MARGIN_BAYS} bays to spare at each end: raise track.supportCount to {needed} or more"
@@ -541,7 +555,7 @@ impl Parameters {
             let site = &self.wheels.sites[i];
             if i > 0 && !(w.offset.is_finite() && w.offset > previous) {
                 return Err(ParameterError::OutOfRange {
-                    name: "wheel[i].offset",
+                    name: OFFSET_NAMES[i],
                     value: w.offset,
                     range: format!("({previous}, ∞): wheel {} must run behind wheel {}", i + 1, i),
                 });
@@ -557,10 +571,10 @@ impl Parameters {
                 non_negative("wheel[i].suspension.damping", w.suspension_damping)?;
             }
             if site.flat_depth.is_some() {
-                non_negative("wheel[i].flat.depth", w.flat.depth)?;
+                non_negative(FLAT_DEPTH_NAMES[i], w.flat.depth)?;
                 if w.flat.shape == FlatShape::Rounded && w.flat.depth >= self.wheel.radius {
                     return Err(ParameterError::OutOfRange {
-                        name: "wheel[i].flat.depth",
+                        name: FLAT_DEPTH_NAMES[i],
                         value: w.flat.depth,
                         range: format!("[0, {}) (less than wheel.radius)", self.wheel.radius),
                     });
