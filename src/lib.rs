@@ -6,7 +6,8 @@
 //! contact that can lose contact and a rounded wheel flat, integrated with Newmark's method.
 //!
 //! The physics ([`model::Simulation`] and the modules it uses) knows nothing of FMI; the FMI
-//! 2.0 Co-Simulation layer lives in [`fmi`] and translates.
+//! 2.0 Co-Simulation layer lives in [`fmi`] and translates, for every FMU of [`fmus`] (one
+//! model adapter each).
 
 pub mod banded;
 pub mod contact;
@@ -15,8 +16,10 @@ pub mod docs;
 pub mod error;
 pub mod flat;
 pub mod fmi;
+pub mod fmus;
 pub mod integrator;
 pub mod io;
+pub mod irregularity;
 pub mod modal;
 pub mod model;
 pub mod newmark;
@@ -25,6 +28,7 @@ pub mod receptance;
 pub mod track;
 pub mod truncated;
 pub mod variables;
+pub mod vehicle;
 pub mod wheel;
 
 pub use error::{InputError, ModelError, ParameterError};

@@ -13,6 +13,7 @@ use crate::flat::WheelFlat;
 use crate::integrator::TrackIntegrator;
 pub use crate::integrator::{Integrator, TrackState};
 use crate::io::{Inputs, Outputs, WheelInputs};
+use crate::irregularity::TrackIrregularity;
 use crate::modal::ModalNewmark;
 use crate::newmark::{ContactWindow, Newmark, SparseNewmark};
 use crate::params::{Parameters, TrackModel, MAX_WHEELS};
@@ -103,6 +104,8 @@ pub struct Simulation {
     count: usize,
     wheels: Vec<Wheel>,
     flats: Vec<WheelFlat>,
+    /// The rail's random vertical irregularity r(x), x along the rail from wheel 1's start.
+    rail: TrackIrregularity,
     /// Offset of each wheel behind wheel 1 [m].
     offsets: Vec<f64>,
     /// Contact position of each wheel at the start, x_i(0) [m] along the track window.
@@ -277,6 +280,7 @@ impl Simulation {
                 WheelFlat::new(&p)
             })
             .collect();
+        let rail = TrackIrregularity::new(&params.irregularity)?;
         let placeholder = SimulationState {
             clock: Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 },
             wheels: vec![WheelRun::default(); count],
@@ -293,6 +297,7 @@ impl Simulation {
             count,
             wheels,
             flats,
+            rail,
             offsets,
             origins,
             static_flexibility,
@@ -311,9 +316,11 @@ impl Simulation {
     }
 
     /// Irregularity under wheel i at wheel 1's rolled distance s [m]: its flat at its own
-    /// rolled distance s − offset_i, plus the `railIrregularity` input.
+    /// rolled distance s − offset_i, the rail's irregularity where it is, r(s − offset_i) (what
+    /// wheel 1 saw offset_i earlier), plus the `railIrregularity` input.
     fn irregularity(&self, i: usize, distance: f64, input: &WheelInputs) -> f64 {
-        self.flats[i].irregularity(distance - self.offsets[i]) + input.rail_irregularity
+        let own = distance - self.offsets[i];
+        self.flats[i].irregularity(own) + self.rail.at(own) + input.rail_irregularity
     }
 
     /// Suspension reference of every wheel for the loads `inputs`: z̄_i = Σ_j f₀_ij Q_j +
@@ -639,9 +646,9 @@ impl Simulation {
         self.state.wheels[0].contact_deflection <= 0.0
     }
 
-    /// Whether any wheel is off the rail now.
-    pub fn any_contact_lost(&self) -> bool {
-        self.state.wheels.iter().any(|w| w.contact_deflection <= 0.0)
+    /// Which wheels are off the rail now: bit i set while wheel i + 1 is in the air.
+    pub fn contacts_lost(&self) -> u8 {
+        self.state.wheels.iter().enumerate().fold(0, |bits, (i, w)| bits | (u8::from(w.contact_deflection <= 0.0) << i))
     }
 
     /// Every output of SPEC §5 (per wheel, §7.1) for the current state.

@@ -7,6 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::ParameterError;
+use crate::irregularity::IrregularityParameters;
 
 /// Wheel (rigid mass on the primary suspension).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -215,6 +216,20 @@ impl Default for Wheels {
     }
 }
 
+/// `wheel[i].offset` … names by wheel index, for errors that name the parameter.
+const OFFSET_NAMES: [&str; MAX_WHEELS] =
+    ["wheel[1].offset", "wheel[2].offset", "wheel[3].offset", "wheel[4].offset", "wheel[5].offset", "wheel[6].offset", "wheel[7].offset", "wheel[8].offset"];
+const FLAT_DEPTH_NAMES: [&str; MAX_WHEELS] = [
+    "wheel[1].flat.depth",
+    "wheel[2].flat.depth",
+    "wheel[3].flat.depth",
+    "wheel[4].flat.depth",
+    "wheel[5].flat.depth",
+    "wheel[6].flat.depth",
+    "wheel[7].flat.depth",
+    "wheel[8].flat.depth",
+];
+
 /// Default offsets behind wheel 1 [m] (SPEC §7.1): a coach side (bogie wheelbase 2.5 m, bogie
 /// centres 19 m apart), then the next coach's, 26.4 m behind (coaches 26.4 m over buffers).
 pub const DEFAULT_OFFSETS: [f64; MAX_WHEELS] = [0.0, 2.5, 19.0, 21.5, 26.4, 28.9, 45.4, 47.9];
@@ -249,6 +264,8 @@ pub struct Parameters {
     pub contact: Contact,
     pub flat: Flat,
     pub solver: Solver,
+    /// Random vertical track irregularity (SPEC §7.2; `irregularity.*`).
+    pub irregularity: IrregularityParameters,
 }
 
 /// Track proper (supports) that holds wheels spanning `span` [m] with
@@ -339,6 +356,8 @@ fn check(name: &'static str, value: f64, min: f64, max: f64, open_min: bool) -> 
 
 /// Largest accepted Hertz constant k_H [N/m^1.5].
 pub const MAX_HERTZ_CONSTANT: f64 = 1.0e14;
+/// Smallest accepted Hertz constant k_H [N/m^1.5].
+pub const MIN_HERTZ_CONSTANT: f64 = 1.0e6;
 
 fn positive(name: &'static str, value: f64) -> Result<(), ParameterError> {
     check(name, value, 0.0, f64::MAX, true)
@@ -363,8 +382,14 @@ impl Parameters {
     pub fn set_wheel_count(&mut self, count: usize) {
         let count = count.clamp(1, MAX_WHEELS);
         self.wheels.count = count as i32;
+        // One wheel keeps the shared `flat.depth`; several get their own, the paper's on wheel 1.
+        let depth = self.flat.depth;
         for (i, site) in self.wheels.sites.iter_mut().enumerate() {
-            *site = WheelSite { offset: DEFAULT_OFFSETS[i], flat_depth: (i > 0).then_some(0.0), ..WheelSite::default() };
+            *site = if i < count && count > 1 {
+                WheelSite { offset: DEFAULT_OFFSETS[i], flat_depth: Some(if i == 0 { depth } else { 0.0 }), ..WheelSite::default() }
+            } else {
+                WheelSite::default()
+            };
         }
         if count > 1 {
             self.track.support_count = default_support_count(DEFAULT_OFFSETS[count - 1], self.track.support_spacing);
@@ -417,7 +442,7 @@ impl Parameters {
         if first + 1 > last_allowed || rear < rear_allowed - 1e-9 * a {
             let needed = default_support_count(span, a);
             return Err(ParameterError::Unsupported {
-                name: if count > 1 { "wheels.offset" } else { "track.supportCount" },
+                name: OFFSET_NAMES[count - 1],
                 value: span,
                 reason: format!(
                     "the wheels span {span} m, which does not fit the track proper of {proper} supports with {WHEEL_MARGIN_BAYS} bays to spare at each end: raise track.supportCount to {needed} or more"
@@ -472,7 +497,10 @@ impl Parameters {
         // Above ~1e14 N/m^1.5 (1000× a steel wheel on a steel rail) the static compression
         // falls below the round-off of the displacements it is the difference of, and the
         // contact force becomes noise.
-        check("contact.hertzConstant", self.contact.hertz_constant, 0.0, MAX_HERTZ_CONSTANT, true)?;
+        // Below 1e6 N/m^1.5 (1e-5 of a steel wheel on a steel rail) the static compression
+        // (Q/k_H)^(2/3) of any load the model takes is metres or more, and a denormal k_H makes it
+        // infinite.
+        check("contact.hertzConstant", self.contact.hertz_constant, MIN_HERTZ_CONSTANT, MAX_HERTZ_CONSTANT, false)?;
         check("contact.position", self.contact.position, 0.0, 1.0, false)?;
         non_negative("flat.depth", self.flat.depth)?;
         positive("flat.length", self.flat.length)?;
@@ -504,6 +532,7 @@ impl Parameters {
                 range: format!("[{beta_min}, 0.5] (unconditional stability needs β ≥ (γ + 1/2)²/4)"),
             });
         }
+        self.irregularity.validate()?;
         Ok(())
     }
 
@@ -526,7 +555,7 @@ impl Parameters {
             let site = &self.wheels.sites[i];
             if i > 0 && !(w.offset.is_finite() && w.offset > previous) {
                 return Err(ParameterError::OutOfRange {
-                    name: "wheel[i].offset",
+                    name: OFFSET_NAMES[i],
                     value: w.offset,
                     range: format!("({previous}, ∞): wheel {} must run behind wheel {}", i + 1, i),
                 });
@@ -542,10 +571,10 @@ impl Parameters {
                 non_negative("wheel[i].suspension.damping", w.suspension_damping)?;
             }
             if site.flat_depth.is_some() {
-                non_negative("wheel[i].flat.depth", w.flat.depth)?;
+                non_negative(FLAT_DEPTH_NAMES[i], w.flat.depth)?;
                 if w.flat.shape == FlatShape::Rounded && w.flat.depth >= self.wheel.radius {
                     return Err(ParameterError::OutOfRange {
-                        name: "wheel[i].flat.depth",
+                        name: FLAT_DEPTH_NAMES[i],
                         value: w.flat.depth,
                         range: format!("[0, {}) (less than wheel.radius)", self.wheel.radius),
                     });
