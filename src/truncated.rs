@@ -1,7 +1,18 @@
 //! Average-acceleration Newmark of the track in a truncated complex modal basis with a
 //! residual-flexibility (static) correction, for N stationary or moving contacts.
 //!
-//! WHY-PARAGRAPH
+//! Why this integrator: moving contacts and several wheels need a track integrator whose
+//! step costs about as little as the exact modal one's with a stationary wheel. Measured
+//! (`cargo run --release --example timing`, one run, see the README for the figures): the
+//! sparse Newmark step costs 13× this one for one moving wheel and 6× for four, and the exact
+//! modal integrator of four stationary wheels keeps every mode (≈ 650) and needs the whole
+//! track's dense eigenproblem at set-up (seconds). Keeping only the modes below 6/Δt and
+//! treating the rest as static (their residual flexibility) keeps 152 modes for one wheel and
+//! 255 for four, changes the contact force by at most 5.5e-4 Q on the paper case and 8.1e-4 Q
+//! with four moving wheels against the sparse reference (`cargo run --release --example
+//! truncation`; tests/truncated.rs), and converges to it as the cutoff rises (3.6 N at
+//! 20/Δt). The cutoff is where Newmark's own period error is already 100° per step: the modes
+//! above it are not resolved by the time step anyway.
 //!
 //! # The method
 //!
