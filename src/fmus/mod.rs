@@ -22,13 +22,10 @@ use crate::fmi::fmu::AnyFmu;
 
 /// The FMUs `cargo run -p fmu-build` builds (each as `target/fmu/<modelIdentifier>.fmu`) and
 /// every parametrised test runs. The first is the single-wheel `WheelRail.fmu`.
-pub static FMUS: &[&dyn AnyFmu] = &[&wheelrail::WHEELRAIL];
+pub static FMUS: &[&dyn AnyFmu] = &[&wheelrail::WHEELRAIL, &wheelrail4::WHEELRAIL4];
 
 /// FMUs the library serves too but `fmu-build` writes only on request (`--wheels N`).
 pub static VARIANTS: &[&dyn AnyFmu] = &[
-    // WheelRail4 waits here until its long-run test passes (3 allocations after start-up
-    // over 10⁷ steps, not yet found): `fmu-build --wheels 4` builds it.
-    &wheelrail4::WHEELRAIL4,
     &wheelrail4::WHEELRAIL2,
     &wheelrail4::WHEELRAIL3,
     &wheelrail4::WHEELRAIL5,

@@ -68,7 +68,7 @@ pub struct LongRunSignals {
 }
 
 /// Every profile, one per FMU of the registry.
-pub static PROFILES: &[Profile] = &[WHEELRAIL];
+pub static PROFILES: &[Profile] = &[WHEELRAIL, WHEELRAIL4];
 
 /// `WheelRail.fmu`: tracks of few supports and elements, the sparse Newmark integrator for the
 /// fuzzer (γ = 0.6, β = (γ + ½)²/4: a valid unconditionally stable pair whose integrator builds
