@@ -17,24 +17,40 @@ use fmi_host::fmus::{cases, Case};
 use fmi_host::{resident_bytes, Host};
 use wheelrail::fmi::raw::fmi2Status::{fmi2Error, fmi2OK};
 
-/// The system allocator, counting allocations and the bytes they ask for.
+/// The system allocator, counting the allocations of the thread that runs the FMU (see
+/// [`COUNTED`]) and the bytes they ask for.
 struct Counting;
+
+thread_local! {
+    /// Whether this thread's allocations are counted: only the one that drives the FMU. The
+    /// test harness's own thread allocates when a test runs past 60 s (its "has been running
+    /// for over 60 seconds" notice), which is not the FMU's doing.
+    static COUNTED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+fn counted() -> bool {
+    COUNTED.try_with(|c| c.get()).unwrap_or(false)
+}
 
 static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
 static ALLOCATED_BYTES: AtomicU64 = AtomicU64::new(0);
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        ALLOCATED_BYTES.fetch_add(layout.size() as u64, Ordering::Relaxed);
+        if counted() {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+            ALLOCATED_BYTES.fetch_add(layout.size() as u64, Ordering::Relaxed);
+        }
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        ALLOCATED_BYTES.fetch_add(new_size as u64, Ordering::Relaxed);
+        if counted() {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+            ALLOCATED_BYTES.fetch_add(new_size as u64, Ordering::Relaxed);
+        }
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -79,6 +95,7 @@ impl Window {
 
 #[test]
 fn ten_million_steps_keep_exact_time_constant_memory_and_a_periodic_force() {
+    COUNTED.with(|c| c.set(true));
     for case in cases() {
         long_run(case);
     }
