@@ -47,6 +47,7 @@ use crate::banded::{lowest_modes, Banded, Fold, Ordering};
 use crate::error::ModelError;
 use crate::integrator::{Integrator, TrackIntegrator, TrackState};
 use crate::newmark::{ContactWindow, StepCache};
+use crate::params::MAX_WHEELS;
 use crate::track::{PointVector, Track};
 
 /// Modes are kept up to ω_c = CUTOFF/Δt [rad/s], Δt the design step (`solver.timeStep`):
@@ -140,6 +141,11 @@ pub struct TruncatedModal {
     z_im: Vec<f64>,
     p_re: Vec<f64>,
     p_im: Vec<f64>,
+    /// Whether p = Σ_i F_i π_i of the last step's forces where they act (the previous
+    /// projections) is still in `p_re`/`p_im`, as [`TrackIntegrator::correct`] leaves it: the
+    /// next predict then starts from it instead of summing it again (the same sum, so the same
+    /// bits). A window shift, a restored state or a static start clear it.
+    p_current: bool,
     /// Contact forces of the last step [N] and the rail displacement under each contact [m].
     forces: Vec<f64>,
     rail: Vec<f64>,
@@ -397,6 +403,7 @@ impl TruncatedModal {
             z_im: vec![0.0; padded],
             p_re: vec![0.0; padded],
             p_im: vec![0.0; padded],
+            p_current: false,
             forces: vec![0.0; count],
             rail: vec![0.0; count],
             rail_stale: false,
@@ -633,28 +640,6 @@ fn accumulate_simd<S: pulp::Simd>(simd: S, p: PairMut<'_>, forces: &[f64], proje
     }
 }
 
-/// Σ_k Re(a_k y_k) with four partial sums.
-#[inline(always)]
-fn real_dot_simd<S: pulp::Simd>(simd: S, a: Pair<'_>, y: Pair<'_>) -> f64 {
-    let (ar, ai, yr, yi) = (vectors::<S>(a.0), vectors::<S>(a.1), vectors::<S>(y.0), vectors::<S>(y.1));
-    let zero = simd.splat_f64s(0.0);
-    let (mut s0, mut s1, mut t0, mut t1) = (zero, zero, zero, zero);
-    let pairs = ar.len() / 2;
-    for k in 0..pairs {
-        let (j0, j1) = (2 * k, 2 * k + 1);
-        s0 = simd.mul_add_e_f64s(ar[j0], yr[j0], s0);
-        s1 = simd.mul_add_e_f64s(ar[j1], yr[j1], s1);
-        t0 = simd.mul_add_e_f64s(ai[j0], yi[j0], t0);
-        t1 = simd.mul_add_e_f64s(ai[j1], yi[j1], t1);
-    }
-    if ar.len() % 2 == 1 {
-        let j = ar.len() - 1;
-        s0 = simd.mul_add_e_f64s(ar[j], yr[j], s0);
-        t0 = simd.mul_add_e_f64s(ai[j], yi[j], t0);
-    }
-    simd.reduce_sum_f64s(simd.sub_f64s(simd.add_f64s(s0, s1), simd.add_f64s(t0, t1)))
-}
-
 /// out = Σ_a φ_a ψ_a over the contact's four DOFs (2m_p values: real parts, imaginary parts).
 /// Every projection goes through this one function, so that a restored state continues with
 /// the same round-off as the run it was saved from.
@@ -691,7 +676,8 @@ impl Kernel for Project<'_> {
     }
 }
 
-/// p = Σ_i F_i π_i(previous), z = λy + βp, then (moving contacts) the new projections π_i and
+/// p = Σ_i F_i π_i(previous) (unless `p` holds it already), then (moving contacts) the new
+/// projections π_i, then in one pass over the modes z = λy + βp and
 /// w_free,i = Σ_k Re(π_ik z_k).
 struct Predict<'a> {
     lambda: Pair<'a>,
@@ -699,6 +685,7 @@ struct Predict<'a> {
     y: Pair<'a>,
     z: PairMut<'a>,
     p: PairMut<'a>,
+    p_current: bool,
     previous: &'a [f64],
     previous_projections: &'a [f64],
     projections: &'a mut [f64],
@@ -715,29 +702,48 @@ impl Kernel for Predict<'_> {
     fn run<S: pulp::Simd>(self, simd: S) {
         let mp = self.y.0.len();
         let (pr, pi) = self.p;
-        accumulate_simd(simd, (&mut *pr, &mut *pi), self.previous, self.previous_projections);
-        {
-            let (lr, li, br, bi) =
-                (vectors::<S>(self.lambda.0), vectors::<S>(self.lambda.1), vectors::<S>(self.beta.0), vectors::<S>(self.beta.1));
-            let (yr, yi, pr, pi) = (vectors::<S>(self.y.0), vectors::<S>(self.y.1), vectors::<S>(pr), vectors::<S>(pi));
-            let (zr, zi) = (vectors_mut::<S>(&mut *self.z.0), vectors_mut::<S>(&mut *self.z.1));
-            for k in 0..zr.len() {
-                // z = λy + βp (complex).
-                let re = simd.mul_add_e_f64s(lr[k], yr[k], simd.mul_f64s(br[k], pr[k]));
-                let re_minus = simd.mul_add_e_f64s(li[k], yi[k], simd.mul_f64s(bi[k], pi[k]));
-                zr[k] = simd.sub_f64s(re, re_minus);
-                let im = simd.mul_add_e_f64s(lr[k], yi[k], simd.mul_f64s(li[k], yr[k]));
-                zi[k] = simd.mul_add_e_f64s(br[k], pi[k], simd.mul_add_e_f64s(bi[k], pr[k], im));
+        if !self.p_current {
+            accumulate_simd(simd, (&mut *pr, &mut *pi), self.previous, self.previous_projections);
+        }
+        if self.fresh {
+            for (i, contact) in self.contacts.iter().enumerate() {
+                project_simd(simd, self.columns, self.column_of, contact, &mut self.projections[i * 2 * mp..(i + 1) * 2 * mp]);
             }
         }
-        let z: Pair<'_> = (&*self.z.0, &*self.z.1);
-        for (i, contact) in self.contacts.iter().enumerate() {
-            let out = &mut self.projections[i * 2 * mp..(i + 1) * 2 * mp];
-            if self.fresh {
-                project_simd(simd, self.columns, self.column_of, contact, out);
+        let (lr, li, br, bi) =
+            (vectors::<S>(self.lambda.0), vectors::<S>(self.lambda.1), vectors::<S>(self.beta.0), vectors::<S>(self.beta.1));
+        let (yr, yi, pr, pi) = (vectors::<S>(self.y.0), vectors::<S>(self.y.1), vectors::<S>(pr), vectors::<S>(pi));
+        let (zr, zi) = (vectors_mut::<S>(&mut *self.z.0), vectors_mut::<S>(&mut *self.z.1));
+        let count = self.contacts.len();
+        let zero = simd.splat_f64s(0.0);
+        let mut sums = [zero; MAX_WHEELS];
+        let projections: [Pair<'_>; MAX_WHEELS] = std::array::from_fn(|i| {
+            if i < count {
+                self.projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp)
+            } else {
+                (&[][..], &[][..])
             }
-            let (qr, qi) = self.projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp);
-            self.free[i] = real_dot_simd(simd, (qr, qi), z);
+        });
+        let projections: [(&[S::f64s], &[S::f64s]); MAX_WHEELS] =
+            std::array::from_fn(|i| (vectors::<S>(projections[i].0), vectors::<S>(projections[i].1)));
+        for k in 0..zr.len() {
+            // z = λy + βp (complex).
+            let re = simd.mul_add_e_f64s(lr[k], yr[k], simd.mul_f64s(br[k], pr[k]));
+            let re_minus = simd.mul_add_e_f64s(li[k], yi[k], simd.mul_f64s(bi[k], pi[k]));
+            let z_re = simd.sub_f64s(re, re_minus);
+            let im = simd.mul_add_e_f64s(lr[k], yi[k], simd.mul_f64s(li[k], yr[k]));
+            let z_im = simd.mul_add_e_f64s(br[k], pi[k], simd.mul_add_e_f64s(bi[k], pr[k], im));
+            zr[k] = z_re;
+            zi[k] = z_im;
+            // Re(π z) = π_re z_re − π_im z_im, for every contact.
+            for i in 0..count {
+                let (qr, qi) = projections[i];
+                sums[i] = simd.mul_add_e_f64s(qr[k], z_re, sums[i]);
+                sums[i] = simd.mul_add_e_f64s(simd.neg_f64s(qi[k]), z_im, sums[i]);
+            }
+        }
+        for i in 0..count {
+            self.free[i] = simd.reduce_sum_f64s(sums[i]);
         }
     }
 }
@@ -932,13 +938,15 @@ impl TrackIntegrator for TruncatedModal {
         let step = self.steps.get(self.current);
         let arch = self.arch;
         // (Stationary contacts: both projections are the same, and never stale.)
-        let Self { y_re, y_im, z_re, z_im, p_re, p_im, previous_projections, projections, columns, column_of, contacts, .. } = self;
+        let Self { y_re, y_im, z_re, z_im, p_re, p_im, p_current, previous_projections, projections, columns, column_of, contacts, forces, .. } =
+            self;
         arch.dispatch(Simd(Predict {
             lambda: (&step.lambda_re[..mp], &step.lambda_im[..mp]),
             beta: (&step.beta_re[..mp], &step.beta_im[..mp]),
             y: (&y_re[..mp], &y_im[..mp]),
             z: (&mut z_re[..mp], &mut z_im[..mp]),
             p: (&mut p_re[..mp], &mut p_im[..mp]),
+            p_current: *p_current && previous[..count] == forces[..count],
             previous,
             previous_projections,
             projections,
@@ -974,6 +982,7 @@ impl TrackIntegrator for TruncatedModal {
             projections,
         }));
         self.forces.copy_from_slice(forces);
+        self.p_current = true;
         for i in 0..count {
             let coupled: f64 = (0..count).map(|j| self.flexibility[i * count + j] * forces[j]).sum();
             self.rail[i] = self.free[i] + coupled;
@@ -999,6 +1008,7 @@ impl TrackIntegrator for TruncatedModal {
         }
         self.previous_projections.copy_from_slice(&self.projections);
         self.forces.copy_from_slice(loads);
+        self.p_current = false;
         let f0 = self.window_form(&self.static_window);
         let count = loads.len();
         for i in 0..count {
@@ -1069,6 +1079,7 @@ impl TrackIntegrator for TruncatedModal {
         shift.projection = projection;
         self.contacts.copy_from_slice(back);
         self.stale = true;
+        self.p_current = false;
         self.shift = Some(shift);
     }
 
@@ -1093,6 +1104,7 @@ impl TrackIntegrator for TruncatedModal {
         self.y_im[..self.modes].copy_from_slice(&state.im);
         self.forces.copy_from_slice(&state.forces);
         self.rail_stale = true;
+        self.p_current = false;
         Ok(())
     }
 
