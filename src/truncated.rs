@@ -762,14 +762,34 @@ impl Kernel for Correct<'_> {
     type Output = ();
     #[inline(always)]
     fn run<S: pulp::Simd>(self, simd: S) {
-        let (pr, pi) = self.p;
-        accumulate_simd(simd, (&mut *pr, &mut *pi), self.forces, self.projections);
+        let mp = self.y.0.len();
+        let count = self.forces.len();
         let (br, bi, zr, zi) = (vectors::<S>(self.beta.0), vectors::<S>(self.beta.1), vectors::<S>(self.z.0), vectors::<S>(self.z.1));
-        let (pr, pi) = (vectors::<S>(pr), vectors::<S>(pi));
+        let (pr, pi) = (vectors_mut::<S>(self.p.0), vectors_mut::<S>(self.p.1));
         let (yr, yi) = (vectors_mut::<S>(self.y.0), vectors_mut::<S>(self.y.1));
+        let zero = simd.splat_f64s(0.0);
+        let forces: [S::f64s; MAX_WHEELS] = std::array::from_fn(|i| if i < count { simd.splat_f64s(self.forces[i]) } else { zero });
+        let projections: [(&[S::f64s], &[S::f64s]); MAX_WHEELS] = std::array::from_fn(|i| {
+            if i < count {
+                let (qr, qi) = self.projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp);
+                (vectors::<S>(qr), vectors::<S>(qi))
+            } else {
+                (&[][..], &[][..])
+            }
+        });
         for k in 0..yr.len() {
-            yr[k] = simd.mul_add_e_f64s(br[k], pr[k], simd.sub_f64s(zr[k], simd.mul_f64s(bi[k], pi[k])));
-            yi[k] = simd.mul_add_e_f64s(br[k], pi[k], simd.mul_add_e_f64s(bi[k], pr[k], zi[k]));
+            // p = Σ_i F_i π_i, summed in the order of `accumulate_simd` (the same bits).
+            let (q0r, q0i) = projections[0];
+            let (mut p_re, mut p_im) = (simd.mul_f64s(forces[0], q0r[k]), simd.mul_f64s(forces[0], q0i[k]));
+            for i in 1..count {
+                let (qr, qi) = projections[i];
+                p_re = simd.mul_add_e_f64s(forces[i], qr[k], p_re);
+                p_im = simd.mul_add_e_f64s(forces[i], qi[k], p_im);
+            }
+            pr[k] = p_re;
+            pi[k] = p_im;
+            yr[k] = simd.mul_add_e_f64s(br[k], p_re, simd.sub_f64s(zr[k], simd.mul_f64s(bi[k], p_im)));
+            yi[k] = simd.mul_add_e_f64s(br[k], p_im, simd.mul_add_e_f64s(bi[k], p_re, zi[k]));
         }
     }
 }
