@@ -30,9 +30,20 @@ fn main() {
     let p = Parameters::with_wheels(4);
     let sim = Simulation::new(&p, &Inputs::default()).unwrap();
     let o = sim.outputs();
-    println!("four-wheel default track: {} supports + 2 x {} absorbing, {} DOF, integrator {:?}", p.track.support_count, p.track.absorbing_bays, sim.dof_count(), sim.integrator());
+    println!(
+        "four-wheel default track: {} supports + 2 x {} absorbing, {} DOF, integrator {:?}",
+        p.track.support_count,
+        p.track.absorbing_bays,
+        sim.dof_count(),
+        sim.integrator()
+    );
     for i in 0..4 {
-        println!("wheel {}: static rail deflection {:.4} mm, contact force {:.3} N", i + 1, o.wheels[i].rail_displacement * 1e3, o.wheels[i].contact_force);
+        println!(
+            "wheel {}: static rail deflection {:.4} mm, contact force {:.3} N",
+            i + 1,
+            o.wheels[i].rail_displacement * 1e3,
+            o.wheels[i].contact_force
+        );
     }
     let (peak, low, per_step) = run(&p, 0.02);
     for i in 0..4 {

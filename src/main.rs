@@ -10,15 +10,18 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use wheelrail::docs::{format_value, variables_markdown, variables_text};
+use wheelrail::fmi::adapter::FmuModel;
+use wheelrail::fmus::wheelrail4::WheelRailN;
 use wheelrail::irregularity::TrackIrregularity;
-use wheelrail::variables::{self, Access, Value, VarType, Variable};
+use wheelrail::params::MAX_WHEELS;
+use wheelrail::variables::{Access, Causality, Value, VarType, Variable, VARIABLES};
 use wheelrail::{Inputs, Parameters, Simulation};
 
 const USAGE: &str = "\
 wheelrail — vertical wheel-rail contact force under a wheel flat (FE track, Hertz contact, Newmark)
 
 Usage:
-  wheelrail simulate [--set NAME=VALUE]... [--stop-time T] [--output-interval H] [--output FILE]
+  wheelrail simulate [--wheels N] [--set NAME=VALUE]... [--stop-time T] [--output-interval H] [--output FILE]
   wheelrail variables [--markdown]
   wheelrail receptance [--set NAME=VALUE]... [--from F1] [--to F2] [--points N] [--output FILE]
   wheelrail irregularity [--set NAME=VALUE]... [--length L] [--step DX] [--output FILE]
@@ -30,6 +33,10 @@ simulate
   (the model advances by H, split internally into ceil(H / solver.timeStep) Newmark steps);
   the last row is at the stop time (a shorter last interval if T is not a multiple of H).
   Booleans are written as 0/1; reals in shortest round-trip form (exact when parsed back).
+    --wheels N             N wheels on one rail, 1 … 8 (default 1): with N > 1 the variables
+                           are those of WheelRailN.fmu (wheel[i].offset, wheel[i].flat.depth,
+                           wheel[i].staticLoad, …, wheel[i].contactForce, …; SPEC §7.1), its
+                           defaults the N-wheel coach side
     --set NAME=VALUE       set a parameter or input (repeatable; see `wheelrail variables`);
                            Integer as an integer, Boolean as true/false/1/0, Enumeration as
                            its number or item name; inputs are held constant for the run
@@ -148,6 +155,8 @@ fn list_variables(args: &[String]) -> Result<(), Failure> {
 
 /// What `simulate` was asked to do.
 struct SimulateRequest {
+    /// The variables of the chosen wheel count (`--wheels`).
+    table: Vec<Variable>,
     parameters: Parameters,
     inputs: Inputs,
     stop_time: f64,
@@ -155,14 +164,38 @@ struct SimulateRequest {
     output: Option<PathBuf>,
 }
 
+/// The `--wheels N` of `args` (default 1), wherever it stands, so that every `--set` is read
+/// against the table of that wheel count.
+fn wheel_count(args: &[String]) -> Result<usize, Failure> {
+    let mut count = 1;
+    let mut iter = args.iter();
+    while let Some(arg) = iter.next() {
+        let (option, inline) = match arg.split_once('=') {
+            Some((o, v)) if o.starts_with("--") => (o, Some(v)),
+            _ => (arg.as_str(), None),
+        };
+        if option == "--wheels" {
+            let text = option_value(option, inline, &mut iter)?;
+            count = match text.trim().parse::<usize>() {
+                Ok(n) if (1..=MAX_WHEELS).contains(&n) => n,
+                _ => return Err(Failure::usage(format!("--wheels '{text}' is not a number of wheels from 1 to {MAX_WHEELS}"))),
+            };
+        }
+    }
+    Ok(count)
+}
+
 fn parse_simulate(args: &[String]) -> Result<Option<SimulateRequest>, Failure> {
-    let mut request = SimulateRequest {
-        parameters: Parameters::default(),
-        inputs: Inputs::default(),
-        stop_time: DEFAULT_STOP_TIME,
-        output_interval: DEFAULT_OUTPUT_INTERVAL,
-        output: None,
+    let wheels = wheel_count(args)?;
+    let (table, parameters, inputs) = if wheels == 1 {
+        (VARIABLES.to_vec(), Parameters::default(), Inputs::default())
+    } else {
+        let fmu = WheelRailN { wheels };
+        let table = fmu.variables();
+        (fmu.single_wheel_typed_rows(), table.start_parameters(), table.start_inputs())
     };
+    let mut request =
+        SimulateRequest { table, parameters, inputs, stop_time: DEFAULT_STOP_TIME, output_interval: DEFAULT_OUTPUT_INTERVAL, output: None };
     let mut iter = args.iter();
     while let Some(arg) = iter.next() {
         if arg == "-h" || arg == "--help" {
@@ -176,7 +209,10 @@ fn parse_simulate(args: &[String]) -> Result<Option<SimulateRequest>, Failure> {
         match option {
             "--set" => {
                 let assignment = option_value(option, inline, &mut iter)?;
-                set_variable(&mut request.parameters, &mut request.inputs, &assignment)?;
+                set_in(&request.table, &mut request.parameters, &mut request.inputs, &assignment)?;
+            }
+            "--wheels" => {
+                option_value(option, inline, &mut iter)?; // (read by `wheel_count`)
             }
             "--stop-time" => {
                 let text = option_value(option, inline, &mut iter)?;
@@ -209,11 +245,16 @@ fn parse_positive_time(option: &str, text: &str) -> Result<f64, Failure> {
 
 /// Applies `NAME=VALUE` to the parameters or inputs through the table's access functions.
 fn set_variable(parameters: &mut Parameters, inputs: &mut Inputs, assignment: &str) -> Result<(), Failure> {
+    set_in(VARIABLES, parameters, inputs, assignment)
+}
+
+/// Applies `NAME=VALUE` through the access functions of `table`.
+fn set_in(table: &[Variable], parameters: &mut Parameters, inputs: &mut Inputs, assignment: &str) -> Result<(), Failure> {
     let Some((name, text)) = assignment.split_once('=') else {
         return Err(Failure::usage(format!("--set '{assignment}' is not of the form NAME=VALUE")));
     };
     let name = name.trim();
-    let Some(variable) = variables::by_name(name) else {
+    let Some(variable) = table.iter().find(|v| v.name == name) else {
         return Err(Failure::usage(format!("unknown variable '{name}' in --set (see `wheelrail variables`)")));
     };
     let value = parse_value(variable, text.trim())?;
@@ -420,7 +461,7 @@ fn simulate(args: &[String]) -> Result<(), Failure> {
         simulation.substeps(last).map_err(|e| Failure::usage(format!("--stop-time: last interval: {e}")))?;
     }
 
-    let outputs: Vec<&Variable> = variables::outputs().collect();
+    let outputs: Vec<&Variable> = request.table.iter().filter(|v| v.causality == Causality::Output).collect();
     let mut run = |out: &mut dyn Write| -> Result<(), RunError> {
         let names: Vec<&str> = outputs.iter().map(|v| v.name).collect();
         writeln!(out, "time,{}", names.join(","))?;

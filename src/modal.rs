@@ -198,7 +198,9 @@ impl ModalNewmark {
         // (A NaN residue, of a parameter set the arithmetic cannot carry, keeps its mode, so that
         // the run reports itself non-finite instead of silently dropping the track.)
         let residue = |kk: usize| {
-            (0..contacts.len()).map(|j| (contact_modal[j][kk] * g_tilde[j][kk]).norm()).fold(0.0, |a: f64, b| if b.is_nan() || b > a { b } else { a })
+            (0..contacts.len())
+                .map(|j| (contact_modal[j][kk] * g_tilde[j][kk]).norm())
+                .fold(0.0, |a: f64, b| if b.is_nan() || b > a { b } else { a })
         };
         let largest = (0..2 * n).map(residue).fold(0.0, f64::max);
         let mut mu = Vec::new();
@@ -302,8 +304,7 @@ impl ModalNewmark {
             for i in 0..contacts {
                 for j in 0..contacts {
                     let (o, r) = (&output[i], j * modes);
-                    step.flexibility[i * contacts + j] =
-                        lane_sum(modes, |k| o.re[k] * step.rho_re[r + k] - o.im[k] * step.rho_im[r + k]);
+                    step.flexibility[i * contacts + j] = lane_sum(modes, |k| o.re[k] * step.rho_re[r + k] - o.im[k] * step.rho_im[r + k]);
                 }
             }
         }

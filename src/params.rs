@@ -217,8 +217,16 @@ impl Default for Wheels {
 }
 
 /// `wheel[i].offset` … names by wheel index, for errors that name the parameter.
-const OFFSET_NAMES: [&str; MAX_WHEELS] =
-    ["wheel[1].offset", "wheel[2].offset", "wheel[3].offset", "wheel[4].offset", "wheel[5].offset", "wheel[6].offset", "wheel[7].offset", "wheel[8].offset"];
+const OFFSET_NAMES: [&str; MAX_WHEELS] = [
+    "wheel[1].offset",
+    "wheel[2].offset",
+    "wheel[3].offset",
+    "wheel[4].offset",
+    "wheel[5].offset",
+    "wheel[6].offset",
+    "wheel[7].offset",
+    "wheel[8].offset",
+];
 const FLAT_DEPTH_NAMES: [&str; MAX_WHEELS] = [
     "wheel[1].flat.depth",
     "wheel[2].flat.depth",

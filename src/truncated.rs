@@ -717,13 +717,16 @@ impl Kernel for Predict<'_> {
         let count = self.contacts.len();
         let zero = simd.splat_f64s(0.0);
         let mut sums = [zero; MAX_WHEELS];
-        let projections: [Pair<'_>; MAX_WHEELS] = std::array::from_fn(|i| {
-            if i < count {
-                self.projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp)
-            } else {
-                (&[][..], &[][..])
-            }
-        });
+        let projections: [Pair<'_>; MAX_WHEELS] =
+            std::array::from_fn(
+                |i| {
+                    if i < count {
+                        self.projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp)
+                    } else {
+                        (&[][..], &[][..])
+                    }
+                },
+            );
         let projections: [(&[S::f64s], &[S::f64s]); MAX_WHEELS] =
             std::array::from_fn(|i| (vectors::<S>(projections[i].0), vectors::<S>(projections[i].1)));
         for k in 0..zr.len() {
@@ -958,8 +961,22 @@ impl TrackIntegrator for TruncatedModal {
         let step = self.steps.get(self.current);
         let arch = self.arch;
         // (Stationary contacts: both projections are the same, and never stale.)
-        let Self { y_re, y_im, z_re, z_im, p_re, p_im, p_current, previous_projections, projections, columns, column_of, contacts, forces, .. } =
-            self;
+        let Self {
+            y_re,
+            y_im,
+            z_re,
+            z_im,
+            p_re,
+            p_im,
+            p_current,
+            previous_projections,
+            projections,
+            columns,
+            column_of,
+            contacts,
+            forces,
+            ..
+        } = self;
         arch.dispatch(Simd(Predict {
             lambda: (&step.lambda_re[..mp], &step.lambda_im[..mp]),
             beta: (&step.beta_re[..mp], &step.beta_im[..mp]),

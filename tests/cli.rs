@@ -332,3 +332,38 @@ fn irregularity_refusals_name_the_value_and_write_nothing() {
     assert_eq!(std::fs::read_to_string(&file).unwrap(), stdout(&wheelrail(&args)));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn several_wheels_use_the_n_wheel_fmu_names_and_match_the_library() {
+    // `--wheels 4`: the columns of WheelRail4.fmu, and the library's four-wheel run to the bit.
+    let output = wheelrail(&[
+        "simulate",
+        "--wheels",
+        "4",
+        "--set",
+        "wheel[3].flat.depth=0.1e-3",
+        "--stop-time",
+        "0.01",
+        "--output-interval",
+        "5e-4",
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let (header, rows) = parse_csv(&stdout(&output));
+    let mut p = wheelrail::Parameters::with_wheels(4);
+    p.wheels.sites[2].flat_depth = Some(0.1e-3);
+    let inputs = wheelrail::Inputs::default();
+    let mut sim = wheelrail::Simulation::new(&p, &inputs).unwrap();
+    for row in &rows[1..] {
+        sim.advance(5e-4, &inputs).unwrap();
+        let o = sim.outputs();
+        for i in 0..4 {
+            let name = format!("wheel[{}].contactForce", i + 1);
+            assert_eq!(row[column(&header, &name)].to_bits(), o.wheels[i].contact_force.to_bits(), "{name} at t = {}", row[0]);
+        }
+    }
+    assert!(!header.iter().any(|h| h == "contactForce"), "no single-wheel names with --wheels 4");
+    // A name of another wheel count, and a wheel count out of range, are refused.
+    assert_refused(&wheelrail(&["simulate", "--wheels", "2", "--set", "wheel[3].offset=19"]), "unknown variable 'wheel[3].offset'");
+    assert_refused(&wheelrail(&["simulate", "--wheels", "9"]), "--wheels '9'");
+    assert_refused(&wheelrail(&["simulate", "--wheels", "4", "--set", "wheel[2].offset=0"]), "wheel[2].offset");
+}

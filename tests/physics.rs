@@ -6,8 +6,8 @@ use std::f64::consts::PI;
 
 use common::force_extremes;
 use wheelrail::contact::hertz_compression;
-use wheelrail::newmark::{Newmark, SparseNewmark};
 use wheelrail::integrator::{TrackIntegrator, TrackState};
+use wheelrail::newmark::{Newmark, SparseNewmark};
 use wheelrail::params::hertz_constant;
 use wheelrail::track::element::{euler_bernoulli, timoshenko};
 use wheelrail::track::Track;

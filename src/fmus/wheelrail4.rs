@@ -90,6 +90,24 @@ fn real_row(name: &'static str, vr: u32, w: usize, causality: Causality, unit: &
 }
 
 impl WheelRailN {
+    /// This FMU's rows typed as the single-wheel table's (both models run the same parameter,
+    /// input and output structs): the CLI's table for `--wheels N`, so that it reads and
+    /// writes the same names as the FMU.
+    pub fn single_wheel_typed_rows(&self) -> Vec<crate::variables::Variable> {
+        self.variables()
+            .rows()
+            .iter()
+            .map(|row| {
+                let access = match row.access {
+                    Access::Parameter { get, set } => Access::Parameter { get, set },
+                    Access::Input { get, set } => Access::Input { get, set },
+                    Access::Output { get } => Access::Output { get },
+                };
+                with_access(row.info(), access)
+            })
+            .collect()
+    }
+
     /// The per-wheel rows of wheel `w` (0-based).
     fn wheel_rows(&self, w: usize) -> Vec<Row<WheelRailN>> {
         let n = w + 1;
@@ -142,36 +160,94 @@ impl WheelRailN {
         type InputGet = fn(&Inputs, usize) -> f64;
         type InputSet = fn(&mut Inputs, usize, f64);
         let inputs: [(&str, u32, &str, f64, f64, f64, String, InputGet, InputSet); 4] = [
-            ("staticLoad", 101, "N", 61128.6, 0.0, 1.0e7, format!("Static load Q of wheel {n} on the rail, wheel weight included [N]"),
-                |i, w| i.wheels[w].static_load, |i, w, v| i.wheels[w].static_load = v),
-            ("bogieDisplacement", 102, "m", 0.0, -1.0, 1.0, format!("Vertical displacement z_b of the bogie point above wheel {n}, downward positive [m]"),
-                |i, w| i.wheels[w].bogie_displacement, |i, w, v| i.wheels[w].bogie_displacement = v),
-            ("bogieVelocity", 103, "m/s", 0.0, -100.0, 100.0, format!("Vertical velocity of the bogie point above wheel {n}, downward positive [m/s]"),
-                |i, w| i.wheels[w].bogie_velocity, |i, w, v| i.wheels[w].bogie_velocity = v),
-            ("railIrregularity", 104, "m", 0.0, -1.0, 1.0, format!("External irregularity r at wheel {n}'s contact, positive = dip [m]"),
-                |i, w| i.wheels[w].rail_irregularity, |i, w, v| i.wheels[w].rail_irregularity = v),
+            (
+                "staticLoad",
+                101,
+                "N",
+                61128.6,
+                0.0,
+                1.0e7,
+                format!("Static load Q of wheel {n} on the rail, wheel weight included [N]"),
+                |i, w| i.wheels[w].static_load,
+                |i, w, v| i.wheels[w].static_load = v,
+            ),
+            (
+                "bogieDisplacement",
+                102,
+                "m",
+                0.0,
+                -1.0,
+                1.0,
+                format!("Vertical displacement z_b of the bogie point above wheel {n}, downward positive [m]"),
+                |i, w| i.wheels[w].bogie_displacement,
+                |i, w, v| i.wheels[w].bogie_displacement = v,
+            ),
+            (
+                "bogieVelocity",
+                103,
+                "m/s",
+                0.0,
+                -100.0,
+                100.0,
+                format!("Vertical velocity of the bogie point above wheel {n}, downward positive [m/s]"),
+                |i, w| i.wheels[w].bogie_velocity,
+                |i, w, v| i.wheels[w].bogie_velocity = v,
+            ),
+            (
+                "railIrregularity",
+                104,
+                "m",
+                0.0,
+                -1.0,
+                1.0,
+                format!("External irregularity r at wheel {n}'s contact, positive = dip [m]"),
+                |i, w| i.wheels[w].rail_irregularity,
+                |i, w, v| i.wheels[w].rail_irregularity = v,
+            ),
         ];
         for (member, k, unit, start, min, max, description, get, set) in inputs {
             let row = real_row(name(member), wheel_vr(w, k), w, Causality::Input, unit, description);
-            rows.push(with_access(Variable { start: Some(Value::Real(start)), min: Some(min), max: Some(max), ..row }, Access::Input { get, set }));
+            rows.push(with_access(
+                Variable { start: Some(Value::Real(start)), min: Some(min), max: Some(max), ..row },
+                Access::Input { get, set },
+            ));
         }
         // Outputs.
         type OutputGet = fn(&Outputs, usize) -> Value;
         let outputs: [(&str, u32, &str, String, OutputGet); 7] = [
-            ("contactForce", 200, "N", format!("Vertical contact force F_c of wheel {n}, compression positive [N]"),
-                |o, w| Value::Real(o.wheels[w].contact_force)),
-            ("wheelDisplacement", 201, "m", format!("Displacement z_w of wheel {n}, downward positive from the unloaded touching position [m]"),
-                |o, w| Value::Real(o.wheels[w].wheel_displacement)),
-            ("railDisplacement", 202, "m", format!("Rail displacement under wheel {n}, downward positive [m]"),
-                |o, w| Value::Real(o.wheels[w].rail_displacement)),
-            ("contactDeflection", 203, "m", format!("Hertz deflection delta of wheel {n}, negative while separated [m]"),
-                |o, w| Value::Real(o.wheels[w].contact_deflection)),
-            ("wheelVelocity", 204, "m/s", format!("Vertical velocity of wheel {n}, downward positive [m/s]"),
-                |o, w| Value::Real(o.wheels[w].wheel_velocity)),
-            ("suspensionForce", 205, "N", format!("Force P of static load and primary suspension on wheel {n}, downward positive [N]"),
-                |o, w| Value::Real(o.wheels[w].suspension_force)),
-            ("irregularity", 208, "m", format!("Irregularity seen at wheel {n}'s contact now: its flat plus its railIrregularity [m]"),
-                |o, w| Value::Real(o.wheels[w].irregularity)),
+            ("contactForce", 200, "N", format!("Vertical contact force F_c of wheel {n}, compression positive [N]"), |o, w| {
+                Value::Real(o.wheels[w].contact_force)
+            }),
+            (
+                "wheelDisplacement",
+                201,
+                "m",
+                format!("Displacement z_w of wheel {n}, downward positive from the unloaded touching position [m]"),
+                |o, w| Value::Real(o.wheels[w].wheel_displacement),
+            ),
+            ("railDisplacement", 202, "m", format!("Rail displacement under wheel {n}, downward positive [m]"), |o, w| {
+                Value::Real(o.wheels[w].rail_displacement)
+            }),
+            ("contactDeflection", 203, "m", format!("Hertz deflection delta of wheel {n}, negative while separated [m]"), |o, w| {
+                Value::Real(o.wheels[w].contact_deflection)
+            }),
+            ("wheelVelocity", 204, "m/s", format!("Vertical velocity of wheel {n}, downward positive [m/s]"), |o, w| {
+                Value::Real(o.wheels[w].wheel_velocity)
+            }),
+            (
+                "suspensionForce",
+                205,
+                "N",
+                format!("Force P of static load and primary suspension on wheel {n}, downward positive [N]"),
+                |o, w| Value::Real(o.wheels[w].suspension_force),
+            ),
+            (
+                "irregularity",
+                208,
+                "m",
+                format!("Irregularity seen at wheel {n}'s contact now: its flat plus its railIrregularity [m]"),
+                |o, w| Value::Real(o.wheels[w].irregularity),
+            ),
         ];
         for (member, k, unit, description, get) in outputs {
             rows.push(with_access(real_row(name(member), wheel_vr(w, k), w, Causality::Output, unit, description), Access::Output { get }));
@@ -290,7 +366,9 @@ impl FmuModel for WheelRailN {
     fn event(&self, before: u8, now: u8, time: f64) -> Option<String> {
         let changes: Vec<String> = (0..self.wheels)
             .filter(|i| (before ^ now) & (1 << i) != 0)
-            .map(|i| if now & (1 << i) != 0 { format!("wheel {} lost contact", i + 1) } else { format!("wheel {} regained contact", i + 1) })
+            .map(
+                |i| if now & (1 << i) != 0 { format!("wheel {} lost contact", i + 1) } else { format!("wheel {} regained contact", i + 1) },
+            )
             .collect();
         (!changes.is_empty()).then(|| format!("{} at t = {time} s", changes.join(", ")))
     }

@@ -140,7 +140,12 @@ const WHEELRAIL4: Profile = Profile {
     ],
     nominal_integers: &[("track.supportCount", &[42, 44, 50]), ("track.absorbingBays", &[0, 1, 2])],
     other_integers: &[2, 4],
-    long_run_signals: Some(LongRunSignals { force: "wheel[1].contactForce", load: "wheel[1].staticLoad", speed: "speed", distance: "distance" }),
+    long_run_signals: Some(LongRunSignals {
+        force: "wheel[1].contactForce",
+        load: "wheel[1].staticLoad",
+        speed: "speed",
+        distance: "distance",
+    }),
 };
 
 /// One FMU under test: the registered FMU and its profile.
