@@ -30,6 +30,12 @@ docs/moving-contact.png
     a/v) and with the paper's flat (impacts every 2πR/v, each peak labelled with where in the bay
     it fell, against two short stationary runs above a support and at mid-span).
 
+docs/coach.png
+    Four wheels on one rail (`wheelrail simulate --wheels 4`, the coach side of SPEC §7.1):
+    the paper case with the flat on wheel 1, stationary, Δt = 0.1 ms, every wheel's force; and
+    the coach moving at 18 m/s without flats (`contact.moving=true wheel[1].flat.depth=0`),
+    1 s, every wheel's sleeper-passing swing about Q.
+
 Needs the release CLI (`cargo build --release --bin wheelrail`) and matplotlib (the venv of
 scripts/venv.sh). Takes about 25 s on one core.
 """
@@ -347,6 +353,63 @@ def moving_figure(cli: Path, work: Path, out: Path, v: dict[str, float]) -> None
     save(fig, out / "moving-contact.png")
 
 
+def coach_figure(cli: Path, work: Path, out: Path, v: dict[str, float]) -> None:
+    import matplotlib.pyplot as plt
+
+    colours = ["tab:red", "tab:blue", "tab:green", "tab:purple"]
+    names = [f"wheel[{i}].contactForce" for i in range(1, 5)]
+    # (a) the paper case with four wheels: the flat on wheel 1 (the default of --wheels 4),
+    # stationary, 30 ms at the default 0.1 ms (the step of SPEC §7.1's figures).
+    paper = run(cli, ["simulate", "--wheels", "4", "--stop-time", "0.03"], work / "coach-paper-case.csv")
+    # (b) the moving coach without flats: sleeper passing at every wheel, 1 s at 18 m/s.
+    moving = run(cli, ["simulate", "--wheels", "4", *sets("contact.moving=true", "wheel[1].flat.depth=0"),
+                       "--stop-time", "1"], work / "coach-moving.csv")
+    load, speed, a = v["staticLoad"], v["speed"], v["track.supportSpacing"]
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 8), constrained_layout=True)
+    t = paper["time"] * 1e3
+    for name, colour in zip(names, colours):
+        f = paper[_col(paper, name)]
+        top.plot(t, f * 1e-3, color=colour, lw=1.0,
+                 label=f"{name.split('.')[0]}: {f.min() * 1e-3:.1f}\u2013{f.max() * 1e-3:.1f} kN")
+    top.axhline(load * 1e-3, color="0.3", lw=0.8, ls=":")
+    top.set_xlim(0, 30)
+    top.set_xlabel("time [ms]")
+    top.set_ylabel("contact force [kN]")
+    top.legend(loc="upper right", fontsize=9, title="offsets 0, 2.5, 19, 21.5 m; min\u2013max", title_fontsize=9)
+    top.set_title("(a) paper case with four wheels, stationary (wheelrail simulate --wheels 4, \u0394t = 0.1 ms): "
+                  "the flat on wheel 1;\nwheel 2, 2.5 m behind, swings from the rail waves alone", loc="left",
+                  fontsize=10.5)
+    top.grid(True, axis="y", lw=0.4, alpha=0.6)
+    t = moving["time"]
+    settled = t > 0.3
+    for name, colour in zip(names, colours):
+        f = moving[_col(moving, name)]
+        swing = f[settled].max() - f[settled].min()
+        bottom.plot(t * 1e3, (f - load) + 0.0, color=colour, lw=0.9,
+                    label=f"{name.split('.')[0]}: swing {swing:.0f} N after 0.3 s")
+    bottom.set_xlim(300, 500)
+    bottom.set_ylim(-150, 150)
+    bottom.set_xlabel("time [ms]")
+    bottom.set_ylabel("contact force \u2212 Q [N]")
+    bottom.legend(loc="upper right", fontsize=9, ncol=2)
+    bottom.set_title(f"(b) the coach at {speed:g} m/s without flats (contact.moving=true): sleeper passing at every "
+                     f"wheel, a/v = {a / speed * 1e3:.1f} ms ({speed / a:.0f} Hz)", loc="left",
+                     fontsize=10.5)
+    bottom.grid(True, axis="y", lw=0.4, alpha=0.6)
+    fig.suptitle("Four wheels on one rail: a coach side (SPEC \u00a77.1), Q = "
+                 f"{load * 1e-3:.2f} kN per wheel", fontsize=11)
+    save(fig, out / "coach.png")
+
+
+def _col(table: np.ndarray, name: str) -> str:
+    """The structured-array field of CSV column `name` (genfromtxt drops '[', ']' and '.')."""
+    wanted = "".join(c for c in name if c.isalnum() or c == "_")
+    for field in table.dtype.names:
+        if field == wanted:
+            return field
+    raise KeyError(f"{name} (as {wanted}) not in {table.dtype.names}")
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--cli", default=str(DEFAULT_CLI), help="the wheelrail CLI (default: %(default)s)")
@@ -368,6 +431,7 @@ def main(argv=None) -> int:
         receptance_figure(cli, work, out)
         flat_inputs_figure(cli, work, out, v)
         moving_figure(cli, work, out, v)
+        coach_figure(cli, work, out, v)
     return 0
 
 
