@@ -118,6 +118,8 @@ pub struct Simulation {
     contact_range_start: f64,
     /// ... until it reaches this one, where the window shifts back by a bay [m].
     contact_range_end: f64,
+    /// Each wheel's last load Q [N] and its (Q/k_H)^{2/3} [m] (see `hertz_compression_of`).
+    hertz_memo: std::cell::Cell<[(f64, f64); MAX_WHEELS]>,
     state: SimulationState,
 }
 
@@ -304,6 +306,7 @@ impl Simulation {
             reported_supports,
             contact_range_start: track_support_first,
             contact_range_end,
+            hertz_memo: std::cell::Cell::new([(f64::NAN, 0.0); MAX_WHEELS]),
             state: placeholder,
         };
         simulation.set_static(inputs);
@@ -335,10 +338,21 @@ impl Simulation {
         }
         SuspensionInput {
             load: own.static_load,
-            reference: deflection + hertz_compression(self.params.contact.hertz_constant, own.static_load),
+            reference: deflection + self.hertz_compression_of(i, own.static_load),
             bogie_displacement: own.bogie_displacement,
             bogie_velocity: own.bogie_velocity,
         }
+    }
+
+    /// (Q/k_H)^{2/3} [m] for wheel i's load Q [N], remembered per wheel: the load is constant
+    /// for most runs, and the power costs more than the rest of a one-wheel step's bookkeeping.
+    fn hertz_compression_of(&self, i: usize, load: f64) -> f64 {
+        let mut memo = self.hertz_memo.get();
+        if memo[i].0.to_bits() != load.to_bits() {
+            memo[i] = (load, hertz_compression(self.params.contact.hertz_constant, load));
+            self.hertz_memo.set(memo);
+        }
+        memo[i].1
     }
 
     /// Static equilibrium under `inputs` at t = 0, s = 0.
@@ -540,7 +554,10 @@ impl Simulation {
         inputs.validate(n)?;
         let (steps, h) = self.substeps(interval)?;
         self.integrator.prepare(h)?;
-        let suspensions: [SuspensionInput; MAX_WHEELS] = std::array::from_fn(|i| self.suspension_input(i.min(n - 1), inputs));
+        let mut suspensions = [SuspensionInput { load: 0.0, reference: 0.0, bogie_displacement: 0.0, bogie_velocity: 0.0 }; MAX_WHEELS];
+        for (i, suspension) in suspensions.iter_mut().enumerate().take(n) {
+            *suspension = self.suspension_input(i, inputs);
+        }
         let hertz = self.params.contact.hertz_constant;
         let start_distance = self.state.distance;
         let moving = self.params.contact.moving;
