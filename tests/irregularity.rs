@@ -506,3 +506,50 @@ fn parameters_come_through_the_variables_table_and_serde() {
     assert_eq!(round_trip, expected);
     assert!(serde_json::to_string(&expected).unwrap().contains("\"fraClass\":3"));
 }
+
+/// `wheelrail irregularity` writes what the library's `TrackIrregularity::at` gives, bit for
+/// bit: the CLI prints reals in Rust's shortest round-trip form, so each parsed value must be
+/// the library's f64 at the parsed distance, and the distances must be j·DX (and L at the end).
+#[test]
+fn the_cli_writes_the_librarys_values_bit_for_bit() {
+    let runs: [(&[&str], IrregularityParameters, f64, f64); 4] = [
+        (&["--set", "irregularity.spectrum=germanLow"], parameters(Spectrum::GermanLow, 6), 3000.0, 0.25),
+        (&["--set", "irregularity.spectrum=germanHigh", "--set", "irregularity.seed=-17"], IrregularityParameters { seed: -17, ..parameters(Spectrum::GermanHigh, 6) }, 3000.0, 0.25),
+        (&["--set", "irregularity.spectrum=fra", "--set", "irregularity.fraClass=6"], parameters(Spectrum::Fra, 6), 3000.0, 0.25),
+        // A step that is not a binary fraction, a length that is not a multiple of it, a
+        // narrower band and a scale: the last row is at L itself.
+        (
+            &["--set", "irregularity.spectrum=3", "--set", "irregularity.seed=99", "--set", "irregularity.minWavelength=2.5", "--set", "irregularity.maxWavelength=70", "--set", "irregularity.scale=0.7"],
+            IrregularityParameters { seed: 99, min_wavelength: 2.5, max_wavelength: 70.0, scale: 0.7, ..parameters(Spectrum::GermanHigh, 6) },
+            1234.567,
+            0.1,
+        ),
+    ];
+    for (sets, p, length, step) in runs {
+        let (length_text, step_text) = (length.to_string(), step.to_string());
+        let mut args = vec!["irregularity", "--length", &length_text, "--step", &step_text];
+        args.extend_from_slice(sets);
+        let output = std::process::Command::new(env!("CARGO_BIN_EXE_wheelrail")).args(&args).output().expect("the wheelrail binary runs");
+        assert!(output.status.success(), "{args:?}: {}", String::from_utf8_lossy(&output.stderr));
+        let text = String::from_utf8(output.stdout).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some("distance,irregularity"));
+        let rail = TrackIrregularity::new(&p).unwrap();
+        let full = (length / step).floor() as usize;
+        let mut rows = 0;
+        let mut largest: f64 = 0.0;
+        for (j, line) in lines.enumerate() {
+            let (x, r) = line.split_once(',').unwrap();
+            let (x, r): (f64, f64) = (x.parse().unwrap(), r.parse().unwrap());
+            let expected_x = if j <= full { j as f64 * step } else { length };
+            assert_eq!(x.to_bits(), expected_x.to_bits(), "{args:?}: row {j}: distance {x} != {expected_x}");
+            assert_eq!(r.to_bits(), rail.at(x).to_bits(), "{args:?}: row {j} at {x} m: CLI {r:e} != library {:e}", rail.at(x));
+            largest = largest.max(r.abs());
+            rows += 1;
+        }
+        let expected_rows = full + 1 + usize::from((length / step).fract() != 0.0);
+        assert_eq!(rows, expected_rows, "{args:?}: rows");
+        assert!(largest > 1e-4, "{args:?}: a real rail, not zeros (largest {largest:e} m)");
+        eprintln!("cli == library bit for bit: {rows} rows, {args:?}");
+    }
+}
