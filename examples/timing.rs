@@ -5,9 +5,12 @@
 //! measured in one run under the same load.
 //!
 //! `cargo run --release --example timing` (or `scripts/bench.sh`, which also runs criterion).
-//! `--quick` runs 3 rounds instead of 5 and leaves out the slow references.
+//! `--quick` runs 3 rounds instead of 5 and leaves out the slow references. `--irregularity
+//! [ROUNDS]` runs only the four cases of the track irregularity's cost (1 wheel stationary and 4 wheels
+//! moving, `irregularity.spectrum` none and germanHigh) and their ratios.
 use std::time::Instant;
 
+use wheelrail::irregularity::Spectrum;
 use wheelrail::params::TrackModel;
 use wheelrail::{Inputs, Integrator, Parameters, Simulation};
 
@@ -28,6 +31,12 @@ fn case(name: &str, params: Parameters, integrator: Integrator) -> Case {
 fn wheels(count: usize, moving: bool) -> Parameters {
     let mut p = Parameters::with_wheels(count);
     p.contact.moving = moving;
+    p
+}
+
+/// The same with the German high interference track irregularity (seed 1, default band).
+fn german_high(mut p: Parameters) -> Parameters {
+    p.irregularity.spectrum = Spectrum::GermanHigh;
     p
 }
 
@@ -53,7 +62,15 @@ fn round(case: &mut Case) {
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
+    let only_irregularity = std::env::args().any(|a| a == "--irregularity");
     let rounds = if quick { 3 } else { 5 };
+    if only_irregularity {
+        // `--irregularity [ROUNDS]`: more rounds on a loaded machine (default 5).
+        let args: Vec<String> = std::env::args().collect();
+        let given = args.iter().position(|a| a == "--irregularity").and_then(|i| args.get(i + 1)).and_then(|n| n.parse().ok());
+        let rounds = given.unwrap_or(rounds);
+        return irregularity_cost(rounds);
+    }
     let mut cases = vec![
         case("1 wheel stationary (paper case)", wheels(1, false), Integrator::Auto),
         case("1 wheel moving", wheels(1, true), Integrator::Auto),
@@ -63,6 +80,8 @@ fn main() {
         case("8 wheels moving", wheels(8, true), Integrator::Auto),
         case("1 wheel moving, sparse reference", wheels(1, true), Integrator::Sparse),
         case("4 wheels moving, sparse reference", wheels(4, true), Integrator::Sparse),
+        case("1 wheel stationary, germanHigh track", german_high(wheels(1, false)), Integrator::Auto),
+        case("4 wheels moving, germanHigh track", german_high(wheels(4, true)), Integrator::Auto),
     ];
     let mut continuous = Parameters::default();
     continuous.track.model = TrackModel::Continuous;
@@ -108,7 +127,32 @@ fn main() {
     println!("#   4 wheels moving / stationary: {:.2}", run(3) / run(2));
     println!("#   sparse / truncated, 1 wheel moving: {:.1}; 4 wheels moving: {:.1}", run(6) / run(1), run(7) / run(3));
     println!("#   4 wheels set-up: {:.0} ms (target <= 300)", cases[3].setup.max(cases[2].setup) * 1e3);
+    println!("#   germanHigh track / none, 1 wheel stationary: {:.3}; 4 wheels moving: {:.3}", run(8) / run(0), run(9) / run(3));
     if !quick {
         println!("#   exact modal / truncated set-up, 4 stationary wheels: {:.1}", exact.setup / cases[2].setup);
     }
+}
+
+/// `--irregularity`: the per-step cost with and without the track irregularity, the cases
+/// interleaved round after round so that each ratio is measured under the same load.
+fn irregularity_cost(rounds: usize) {
+    let mut cases = vec![
+        case("1 wheel stationary, spectrum none", wheels(1, false), Integrator::Auto),
+        case("1 wheel stationary, germanHigh", german_high(wheels(1, false)), Integrator::Auto),
+        case("4 wheels moving, spectrum none", wheels(4, true), Integrator::Auto),
+        case("4 wheels moving, germanHigh", german_high(wheels(4, true)), Integrator::Auto),
+    ];
+    for _ in 0..rounds {
+        for c in cases.iter_mut() {
+            round(c);
+        }
+    }
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    println!("# best of {rounds} rounds; load average {}", load.split_whitespace().take(3).collect::<Vec<_>>().join(" "));
+    println!("case,integrator,setup_ms,us_per_step");
+    for c in &cases {
+        println!("{},{:?},{:.1},{:.3}", c.name, c.kind.0, c.setup * 1e3, c.run * 1e6 / 1e4);
+    }
+    println!("# germanHigh / none per step: 1 wheel stationary {:.3}, 4 wheels moving {:.3}", cases[1].run / cases[0].run, cases[3].run / cases[2].run);
+    println!("# germanHigh - none: set-up {:+.1} ms and {:+.1} ms", (cases[1].setup - cases[0].setup) * 1e3, (cases[3].setup - cases[2].setup) * 1e3);
 }
