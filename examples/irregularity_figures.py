@@ -20,7 +20,7 @@ docs/irregularity-coach.png
 
 Needs the release CLI (`cargo build --release --bin wheelrail`), the FMU
 (`cargo run --release -p fmu-build`) and the venv of scripts/venv.sh (fmpy, numpy,
-matplotlib). Takes about 20 s on one core.
+matplotlib). Takes about 20 s.
 """
 
 from __future__ import annotations
