@@ -153,6 +153,14 @@ fn irregularity_cost(rounds: usize) {
     for c in &cases {
         println!("{},{:?},{:.1},{:.3}", c.name, c.kind.0, c.setup * 1e3, c.run * 1e6 / 1e4);
     }
-    println!("# germanHigh / none per step: 1 wheel stationary {:.3}, 4 wheels moving {:.3}", cases[1].run / cases[0].run, cases[3].run / cases[2].run);
-    println!("# germanHigh - none: set-up {:+.1} ms and {:+.1} ms", (cases[1].setup - cases[0].setup) * 1e3, (cases[3].setup - cases[2].setup) * 1e3);
+    println!(
+        "# germanHigh / none per step: 1 wheel stationary {:.3}, 4 wheels moving {:.3}",
+        cases[1].run / cases[0].run,
+        cases[3].run / cases[2].run
+    );
+    println!(
+        "# germanHigh - none: set-up {:+.1} ms and {:+.1} ms",
+        (cases[1].setup - cases[0].setup) * 1e3,
+        (cases[3].setup - cases[2].setup) * 1e3
+    );
 }

@@ -514,13 +514,35 @@ fn parameters_come_through_the_variables_table_and_serde() {
 fn the_cli_writes_the_librarys_values_bit_for_bit() {
     let runs: [(&[&str], IrregularityParameters, f64, f64); 4] = [
         (&["--set", "irregularity.spectrum=germanLow"], parameters(Spectrum::GermanLow, 6), 3000.0, 0.25),
-        (&["--set", "irregularity.spectrum=germanHigh", "--set", "irregularity.seed=-17"], IrregularityParameters { seed: -17, ..parameters(Spectrum::GermanHigh, 6) }, 3000.0, 0.25),
+        (
+            &["--set", "irregularity.spectrum=germanHigh", "--set", "irregularity.seed=-17"],
+            IrregularityParameters { seed: -17, ..parameters(Spectrum::GermanHigh, 6) },
+            3000.0,
+            0.25,
+        ),
         (&["--set", "irregularity.spectrum=fra", "--set", "irregularity.fraClass=6"], parameters(Spectrum::Fra, 6), 3000.0, 0.25),
         // A step that is not a binary fraction, a length that is not a multiple of it, a
         // narrower band and a scale: the last row is at L itself.
         (
-            &["--set", "irregularity.spectrum=3", "--set", "irregularity.seed=99", "--set", "irregularity.minWavelength=2.5", "--set", "irregularity.maxWavelength=70", "--set", "irregularity.scale=0.7"],
-            IrregularityParameters { seed: 99, min_wavelength: 2.5, max_wavelength: 70.0, scale: 0.7, ..parameters(Spectrum::GermanHigh, 6) },
+            &[
+                "--set",
+                "irregularity.spectrum=3",
+                "--set",
+                "irregularity.seed=99",
+                "--set",
+                "irregularity.minWavelength=2.5",
+                "--set",
+                "irregularity.maxWavelength=70",
+                "--set",
+                "irregularity.scale=0.7",
+            ],
+            IrregularityParameters {
+                seed: 99,
+                min_wavelength: 2.5,
+                max_wavelength: 70.0,
+                scale: 0.7,
+                ..parameters(Spectrum::GermanHigh, 6)
+            },
             1234.567,
             0.1,
         ),
