@@ -106,6 +106,30 @@ pub struct WheelOutputs {
     pub contact_lost: bool,
 }
 
+/// The car body's motion (SPEC §7.3; FMI `carBody.*`), from static equilibrium, downward
+/// positive; 0 without a car (`vehicle.model = 1`).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct CarBodyOutputs {
+    /// Displacement z_car of the body centre [m].
+    pub displacement: f64,
+    /// Acceleration z̈_car of the body centre [m/s²].
+    pub acceleration: f64,
+    /// Pitch θ_car, positive when the rear goes down [rad].
+    pub pitch: f64,
+}
+
+/// A bogie frame's motion (FMI `bogie[j].*`), from static equilibrium, downward positive;
+/// 0 without a car.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct BogieOutputs {
+    /// Bounce z_bogie of the frame's centre [m].
+    pub displacement: f64,
+    /// Pitch θ_bogie, positive when the rear goes down [rad].
+    pub pitch: f64,
+}
+
 /// Everything the model reports after a step.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
@@ -114,6 +138,10 @@ pub struct Outputs {
     pub distance: f64,
     /// Each wheel's outputs (the first `wheels.count` are meaningful).
     pub wheels: [WheelOutputs; MAX_WHEELS],
+    /// The car body (0 unless `vehicle.model = 2`).
+    pub car_body: CarBodyOutputs,
+    /// The two bogie frames, bogie 1 (wheels 1, 2) first (0 unless `vehicle.model = 2`).
+    pub bogies: [BogieOutputs; 2],
 }
 
 /// A one-wheel run reads and writes its wheel's inputs directly (`inputs.static_load`):

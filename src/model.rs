@@ -10,14 +10,15 @@ use crate::contact::{hertz_compression, solve_contacts};
 use crate::continuous::ContinuousTrack;
 use crate::error::{ModelError, ParameterError};
 use crate::flat::WheelFlat;
-pub use crate::integrator::{Integrator, TrackState};
 use crate::integrator::TrackIntegrator;
-use crate::io::{Inputs, Outputs, WheelInputs};
+pub use crate::integrator::{Integrator, TrackState};
+use crate::io::{BogieOutputs, CarBodyOutputs, Inputs, Outputs, WheelInputs};
 use crate::irregularity::TrackIrregularity;
 use crate::modal::ModalNewmark;
 use crate::newmark::{ContactWindow, Newmark, SparseNewmark};
-use crate::params::{Parameters, TrackModel, MAX_WHEELS};
+use crate::params::{Parameters, TrackModel, VehicleModel, MAX_WHEELS};
 use crate::track::{PointVector, Track};
+use crate::vehicle::{static_wheel_loads, CarOnWheels, CarOnWheelsState, WHEELS as CAR_WHEELS};
 use crate::wheel::{SuspensionInput, Wheel, WheelPrediction, WheelState};
 
 /// Largest number of internal steps one call to [`Simulation::advance`] may take.
@@ -54,7 +55,7 @@ impl Clock {
         self.origin + self.steps as f64 * self.step
     }
 
-    fn advance(&mut self, step: f64, steps: u64) {
+    pub(crate) fn advance(&mut self, step: f64, steps: u64) {
         if step.to_bits() != self.step.to_bits() {
             self.origin = self.time();
             self.step = step;
@@ -90,6 +91,10 @@ pub struct SimulationState {
     /// Moving contacts: bays the track window has shifted by so far.
     pub shifts: u64,
     pub track: TrackState,
+    /// The car's bodies and wheels (`vehicle.model = 2`; None without a car). The wheels'
+    /// entries of `wheels` mirror its wheel coordinates.
+    #[serde(default)]
+    pub car: Option<CarOnWheelsState>,
 }
 
 /// One run of the model: N wheels on one track.
@@ -111,6 +116,8 @@ pub struct Simulation {
     origins: Vec<f64>,
     /// Static flexibility between the contacts f₀ (N × N, row-major) [m/N].
     static_flexibility: Vec<f64>,
+    /// The half coach on the four wheels (`vehicle.model = 2`), stepped with the track.
+    car: Option<CarOnWheels>,
     /// Support whose block is reported, per wheel (stationary contacts).
     reported_supports: Vec<usize>,
     /// Moving contacts: wheel 1 runs from this position [m] (its bay's left support) ...
@@ -219,12 +226,7 @@ impl Simulation {
             Box::new(sparse)
         };
         let static_flexibility = integrator.static_flexibility();
-        let wheels = (0..count)
-            .map(|i| {
-                let w = params.wheel_values(i);
-                Wheel { mass: w.mass, stiffness: w.suspension_stiffness, damping: w.suspension_damping }
-            })
-            .collect();
+        let wheels = (0..count).map(|i| wheels_of(params, i)).collect();
         let flats = (0..count)
             .map(|i| {
                 let mut p = *params;
@@ -233,6 +235,13 @@ impl Simulation {
             })
             .collect();
         let rail = TrackIrregularity::new(&params.irregularity)?;
+        let car = match params.vehicle.model {
+            VehicleModel::None => None,
+            VehicleModel::Car => {
+                let car_wheels: [Wheel; CAR_WHEELS] = std::array::from_fn(|i| wheels_of(params, i));
+                Some(CarOnWheels::new(&params.vehicle.car, car_wheels, car_static_loads(params), scheme)?)
+            }
+        };
         let placeholder = SimulationState {
             clock: Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 },
             wheels: vec![WheelRun::default(); count],
@@ -240,6 +249,7 @@ impl Simulation {
             inputs: *inputs,
             shifts: 0,
             track: integrator.state(),
+            car: None,
         };
         let mut simulation = Self {
             params: *params,
@@ -253,6 +263,7 @@ impl Simulation {
             offsets,
             origins,
             static_flexibility,
+            car,
             reported_supports,
             contact_range_start: track_support_first,
             contact_range_end,
@@ -275,6 +286,22 @@ impl Simulation {
         self.flats[i].irregularity(own) + self.rail.at(own) + input.rail_irregularity
     }
 
+    /// The inputs as the wheels feel them: with the car (`vehicle.model = 2`), the static
+    /// loads are the coach's ([`car_static_loads`]) and the bogie points are the car's, so the
+    /// `wheel[i].staticLoad`, `bogieDisplacement` and `bogieVelocity` inputs are ignored (set
+    /// to Q_i and 0 here); without a car, `inputs` themselves.
+    fn effective_inputs(&self, inputs: &Inputs) -> Inputs {
+        let mut effective = *inputs;
+        if let Some(car) = &self.car {
+            for (wheel, load) in effective.wheels.iter_mut().zip(car.static_loads()) {
+                wheel.static_load = load;
+                wheel.bogie_displacement = 0.0;
+                wheel.bogie_velocity = 0.0;
+            }
+        }
+        effective
+    }
+
     /// Suspension reference of every wheel for the loads `inputs`: z̄_i = Σ_j f₀_ij Q_j +
     /// (Q_i/k_H)^{2/3} [m], the rail deflection under all the loads together plus the Hertz
     /// compression, so that at constant loads every static contact force is its own load.
@@ -294,8 +321,17 @@ impl Simulation {
     }
 
     /// Static equilibrium under `inputs` at t = 0, s = 0.
+    ///
+    /// With the car, under its own static loads (the inputs' static loads and bogie motion are
+    /// ignored): each primary suspension's reference is the wheel's static displacement under
+    /// all the loads, the bodies sit at 0. On a perfect track that is the exact rest of the
+    /// whole system: every contact force is Q_i and nothing moves. An irregularity (flat, rail)
+    /// under a wheel at t = 0 moves that wheel as for a fixed bogie and the bodies start from
+    /// 0, so the coach then starts with a small transient (not its static equilibrium).
     fn set_static(&mut self, inputs: &Inputs) {
         let n = self.count;
+        let requested = *inputs;
+        let inputs = &self.effective_inputs(inputs);
         let start: Vec<PointVector> = self.origins.iter().map(|&x| self.track.point_vector(x)).collect();
         self.integrator.set_contacts(&start);
         let irregularities: Vec<f64> = (0..n).map(|i| self.irregularity(i, 0.0, &inputs.wheels[i])).collect();
@@ -321,9 +357,20 @@ impl Simulation {
                 }
             })
             .collect();
+        if self.car.is_some() {
+            let references: [f64; CAR_WHEELS] = std::array::from_fn(|i| self.suspension_input(i, inputs).reference);
+            let displacements: [f64; CAR_WHEELS] = std::array::from_fn(|i| self.state.wheels[i].wheel.displacement);
+            let car = self.car.as_mut().expect("checked");
+            car.set_static(references);
+            let mut state = car.state();
+            for (i, z) in displacements.into_iter().enumerate() {
+                state.displacement[crate::vehicle::BODY_DOFS + i] = z;
+            }
+            car.set_state(&state).expect("a static state is finite");
+        }
         self.state.clock = Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 };
         self.state.distance = 0.0;
-        self.state.inputs = *inputs;
+        self.state.inputs = requested;
         self.state.shifts = 0;
         self.state.track = self.integrator.state();
     }
@@ -492,6 +539,9 @@ impl Simulation {
         inputs.validate(n)?;
         let (steps, h) = self.substeps(interval)?;
         self.integrator.prepare(h)?;
+        if let Some(car) = self.car.as_mut() {
+            car.prepare(h)?;
+        }
         let suspensions: [SuspensionInput; MAX_WHEELS] = std::array::from_fn(|i| self.suspension_input(i.min(n - 1), inputs));
         let hertz = self.params.contact.hertz_constant;
         let start_distance = self.state.distance;
@@ -523,10 +573,18 @@ impl Simulation {
                 let previous = distance - inputs.speed * h;
                 while self.origins[0] + distance - shifts as f64 * spacing >= bay_end {
                     let at: [PointVector; MAX_WHEELS] = std::array::from_fn(|i| {
-                        if i < n { self.track.point_vector(self.origins[i] + previous - shifts as f64 * spacing) } else { unit }
+                        if i < n {
+                            self.track.point_vector(self.origins[i] + previous - shifts as f64 * spacing)
+                        } else {
+                            unit
+                        }
                     });
                     let back: [PointVector; MAX_WHEELS] = std::array::from_fn(|i| {
-                        if i < n { self.track.point_vector(self.origins[i] + previous - (shifts + 1) as f64 * spacing) } else { unit }
+                        if i < n {
+                            self.track.point_vector(self.origins[i] + previous - (shifts + 1) as f64 * spacing)
+                        } else {
+                            unit
+                        }
                     });
                     self.integrator.shift_one_bay(&work.forces[..n], &at[..n], &back[..n]);
                     shifts += 1;
@@ -538,18 +596,42 @@ impl Simulation {
             }
             // Free response of wheels and rail, then the N contacts together, then the step's end.
             self.integrator.predict(&work.forces[..n], &mut work.rail_free[..n], &mut work.flexibility[..n * n]);
-            for i in 0..n {
-                wheels[i].irregularity = self.irregularity(i, distance, &inputs.wheels[i]);
-                let prediction = self.wheels[i].predict(&wheels[i].wheel, &suspensions[i], h, self.scheme);
-                work.free[i] = prediction.free - work.rail_free[i] - wheels[i].irregularity;
-                work.flexibility[i * n + i] += prediction.flexibility;
-                work.predictions[i] = Some(prediction);
+            for (i, wheel) in wheels[..n].iter_mut().enumerate() {
+                wheel.irregularity = self.irregularity(i, distance, &inputs.wheels[i]);
+            }
+            if let Some(car) = self.car.as_mut() {
+                // The car's four wheels: their free displacement and the 4 × 4 flexibility
+                // through wheels and bodies, added to the rail's.
+                let (free, flexibility) = car.predict();
+                for i in 0..n {
+                    work.free[i] = free[i] - work.rail_free[i] - wheels[i].irregularity;
+                    for j in 0..n {
+                        work.flexibility[i * n + j] += flexibility[(i, j)];
+                    }
+                }
+            } else {
+                for i in 0..n {
+                    let prediction = self.wheels[i].predict(&wheels[i].wheel, &suspensions[i], h, self.scheme);
+                    work.free[i] = prediction.free - work.rail_free[i] - wheels[i].irregularity;
+                    work.flexibility[i * n + i] += prediction.flexibility;
+                    work.predictions[i] = Some(prediction);
+                }
             }
             solve_contacts(hertz, &work.free[..n], &work.flexibility[..n * n], &mut work.forces[..n], &mut work.deflections[..n]);
             self.integrator.correct(&work.forces[..n]);
+            if let Some(car) = self.car.as_mut() {
+                car.correct(&std::array::from_fn(|i| work.forces[i]));
+                let (z, v, a) = (car.wheel_displacements(), car.wheel_velocities(), car.wheel_accelerations());
+                for i in 0..n {
+                    wheels[i].wheel = WheelState { displacement: z[i], velocity: v[i], acceleration: a[i] };
+                }
+            } else {
+                for i in 0..n {
+                    let prediction = work.predictions[i].as_ref().expect("predicted above");
+                    wheels[i].wheel = Wheel::correct(prediction, work.forces[i], h, self.scheme);
+                }
+            }
             for i in 0..n {
-                let prediction = work.predictions[i].as_ref().expect("predicted above");
-                wheels[i].wheel = Wheel::correct(prediction, work.forces[i], h, self.scheme);
                 wheels[i].contact_force = work.forces[i];
                 wheels[i].contact_deflection = work.deflections[i];
             }
@@ -562,7 +644,10 @@ impl Simulation {
         // A run that overflowed is reported, not carried on silently (the track's state has
         // moved with it, so the caller cannot continue from here).
         for w in &wheels[..n] {
-            if !(w.contact_force.is_finite() && w.contact_deflection.is_finite() && w.wheel.displacement.is_finite() && w.wheel.velocity.is_finite())
+            if !(w.contact_force.is_finite()
+                && w.contact_deflection.is_finite()
+                && w.wheel.displacement.is_finite()
+                && w.wheel.velocity.is_finite())
             {
                 return Err(ModelError::NonFinite { time: self.time(), contact_force: w.contact_force });
             }
@@ -596,15 +681,29 @@ impl Simulation {
     pub fn outputs(&self) -> Outputs {
         let s = &self.state;
         let mut outputs = Outputs { distance: s.distance, ..Outputs::default() };
+        let inputs = self.effective_inputs(&s.inputs);
+        let car_suspension_forces = self.car.as_ref().map(CarOnWheels::suspension_forces);
+        if let Some(car) = &self.car {
+            outputs.car_body = CarBodyOutputs {
+                displacement: car.car_body_displacement(),
+                acceleration: car.car_body_acceleration(),
+                pitch: car.car_body_pitch(),
+            };
+            let (bounce, pitch) = (car.bogie_bounce(), car.bogie_pitch());
+            outputs.bogies = std::array::from_fn(|j| BogieOutputs { displacement: bounce[j], pitch: pitch[j] });
+        }
         for (i, (run, out)) in s.wheels.iter().zip(outputs.wheels.iter_mut()).enumerate() {
-            let suspension = self.suspension_input(i, &s.inputs);
+            let suspension = self.suspension_input(i, &inputs);
             let (block_displacement, block_velocity) = self.block_motion(i);
             out.contact_force = run.contact_force;
             out.wheel_displacement = run.wheel.displacement;
             out.rail_displacement = self.integrator.rail_displacement(i);
             out.contact_deflection = run.contact_deflection;
             out.wheel_velocity = run.wheel.velocity;
-            out.suspension_force = self.wheels[i].suspension_force(&run.wheel, &suspension);
+            out.suspension_force = match &car_suspension_forces {
+                Some(forces) => forces[i],
+                None => self.wheels[i].suspension_force(&run.wheel, &suspension),
+            };
             out.block_displacement = block_displacement;
             out.ballast_force = self.params.ballast.stiffness * block_displacement + self.params.ballast.damping * block_velocity;
             out.irregularity = run.irregularity;
@@ -622,6 +721,7 @@ impl Simulation {
     pub fn save_state(&self) -> SimulationState {
         let mut state = self.state.clone();
         state.track = self.integrator.state();
+        state.car = self.car.as_ref().map(CarOnWheels::state);
         state
     }
 
@@ -645,7 +745,25 @@ impl Simulation {
         if self.params.contact.moving && !(self.contact_range_start <= x && x <= self.contact_range_end) {
             return Err(ModelError::State { reason: "the moving contact lies outside its bay".into() });
         }
+        match (&self.car, &state.car) {
+            (None, None) => {}
+            (Some(_), Some(car)) => {
+                let values = car.displacement.iter().chain(&car.velocity).chain(&car.acceleration).chain(&car.references);
+                if !values.into_iter().all(|x| x.is_finite()) {
+                    return Err(ModelError::State { reason: "the car's state is not finite".into() });
+                }
+            }
+            (Some(_), None) => {
+                return Err(ModelError::State { reason: "the state has no car; the model has one (vehicle.model = 2)".into() })
+            }
+            (None, Some(_)) => {
+                return Err(ModelError::State { reason: "the state has a car; the model has none (vehicle.model = 1)".into() })
+            }
+        }
         self.integrator.set_state(&state.track)?;
+        if let (Some(car), Some(saved)) = (self.car.as_mut(), &state.car) {
+            car.set_state(saved).expect("checked finite above");
+        }
         if self.params.contact.moving {
             let moved: Vec<PointVector> =
                 self.origins.iter().map(|o| self.track.point_vector(o + state.distance - state.shifts as f64 * spacing)).collect();
@@ -661,4 +779,18 @@ impl Simulation {
         self.set_static(inputs);
         Ok(())
     }
+}
+
+/// Wheel i's mass and primary suspension.
+fn wheels_of(params: &Parameters, i: usize) -> Wheel {
+    let w = params.wheel_values(i);
+    Wheel { mass: w.mass, stiffness: w.suspension_stiffness, damping: w.suspension_damping }
+}
+
+/// The car's static wheel loads Q_i [N]: the coach's share of car body and bogie frames by the
+/// lever rule ([`static_wheel_loads`] with no wheel mass) plus wheel i's own weight m_w,i g.
+/// With the defaults, 9.81 × (311 + 700 + 5 220.25) = 61 128.5625 N on every wheel.
+pub fn car_static_loads(params: &Parameters) -> [f64; CAR_WHEELS] {
+    let bodies = static_wheel_loads(&params.vehicle.car, 0.0);
+    std::array::from_fn(|i| bodies[i] + params.wheel_values(i).mass * params.vehicle.car.gravity)
 }

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::ParameterError;
 use crate::irregularity::IrregularityParameters;
+use crate::vehicle::{VehicleParameters, WHEELS as CAR_WHEELS};
 
 /// Wheel (rigid mass on the primary suspension).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -161,6 +162,41 @@ pub struct Flat {
     pub input: FlatInput,
 }
 
+/// What carries the wheels' primary suspensions (SPEC §7.3, `vehicle.model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum VehicleModel {
+    /// No vehicle: the `wheel[i].bogieDisplacement` / `bogieVelocity` inputs drive the
+    /// suspensions and the `wheel[i].staticLoad` inputs load them.
+    None = 1,
+    /// The half coach of SPEC §7.3 (car body and two bogie frames) on the four wheels,
+    /// integrated with the track; the static loads come from its statics.
+    Car = 2,
+}
+
+/// The vehicle above the wheels (`vehicle.*`): which model, and the half coach's parameters
+/// (used when `model` is [`VehicleModel::Car`]; serde keys as the FMI names,
+/// `{"model": "Car", "carBodyMass": 20881.0}`).
+///
+/// In the car, each wheel's mass and primary suspension are its own (`wheel[i].mass` …,
+/// else `wheel.mass`, `suspension.*`), its static load is the coach's share plus its own
+/// weight, Q_i = [`crate::vehicle::static_wheel_loads`] with m_w = 0, + m_w,i g, and the
+/// wheels sit where the coach puts them: offsets 0, b, L, L + b.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default)]
+pub struct Vehicle {
+    /// Vehicle model.
+    pub model: VehicleModel,
+    /// The half coach (SPEC §7.3 defaults).
+    #[serde(flatten)]
+    pub car: VehicleParameters,
+}
+
+impl Default for Vehicle {
+    fn default() -> Self {
+        Self { model: VehicleModel::None, car: VehicleParameters::default() }
+    }
+}
+
 /// Time integration.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", default)]
@@ -217,8 +253,16 @@ impl Default for Wheels {
 }
 
 /// `wheel[i].offset` … names by wheel index, for errors that name the parameter.
-const OFFSET_NAMES: [&str; MAX_WHEELS] =
-    ["wheel[1].offset", "wheel[2].offset", "wheel[3].offset", "wheel[4].offset", "wheel[5].offset", "wheel[6].offset", "wheel[7].offset", "wheel[8].offset"];
+const OFFSET_NAMES: [&str; MAX_WHEELS] = [
+    "wheel[1].offset",
+    "wheel[2].offset",
+    "wheel[3].offset",
+    "wheel[4].offset",
+    "wheel[5].offset",
+    "wheel[6].offset",
+    "wheel[7].offset",
+    "wheel[8].offset",
+];
 const FLAT_DEPTH_NAMES: [&str; MAX_WHEELS] = [
     "wheel[1].flat.depth",
     "wheel[2].flat.depth",
@@ -266,6 +310,8 @@ pub struct Parameters {
     pub solver: Solver,
     /// Random vertical track irregularity (SPEC §7.2; `irregularity.*`).
     pub irregularity: IrregularityParameters,
+    /// The vehicle above the wheels (SPEC §7.3; `vehicle.*`).
+    pub vehicle: Vehicle,
 }
 
 /// Track proper (supports) that holds wheels spanning `span` [m] with
@@ -337,6 +383,25 @@ impl Default for Flat {
         Self { depth: 0.2e-3, length: 25e-3, start_distance: 0.1, shape: FlatShape::Rounded, input: FlatInput::Profile }
     }
 }
+impl Solver {
+    /// Refuses a time step outside [1e-8, 1e-2] s or a Newmark pair that is not
+    /// unconditionally stable, naming the parameter.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        check("solver.timeStep", self.time_step, 1e-8, 1e-2, false)?;
+        check("solver.newmarkGamma", self.newmark_gamma, 0.5, 1.0, false)?;
+        let gamma = self.newmark_gamma;
+        let beta_min = 0.25 * (gamma + 0.5) * (gamma + 0.5);
+        if !self.newmark_beta.is_finite() || self.newmark_beta < beta_min - 1e-12 || self.newmark_beta > 0.5 {
+            return Err(ParameterError::OutOfRange {
+                name: "solver.newmarkBeta",
+                value: self.newmark_beta,
+                range: format!("[{beta_min}, 0.5] (unconditional stability needs β ≥ (γ + 1/2)²/4)"),
+            });
+        }
+        Ok(())
+    }
+}
+
 impl Default for Solver {
     fn default() -> Self {
         Self { time_step: 1e-4, newmark_gamma: 0.5, newmark_beta: 0.25 }
@@ -521,18 +586,50 @@ impl Parameters {
         }
         non_negative("flat.startDistance", self.flat.start_distance)?;
         self.validate_wheels()?;
-        check("solver.timeStep", self.solver.time_step, 1e-8, 1e-2, false)?;
-        check("solver.newmarkGamma", self.solver.newmark_gamma, 0.5, 1.0, false)?;
-        let gamma = self.solver.newmark_gamma;
-        let beta_min = 0.25 * (gamma + 0.5) * (gamma + 0.5);
-        if !self.solver.newmark_beta.is_finite() || self.solver.newmark_beta < beta_min - 1e-12 || self.solver.newmark_beta > 0.5 {
-            return Err(ParameterError::OutOfRange {
-                name: "solver.newmarkBeta",
-                value: self.solver.newmark_beta,
-                range: format!("[{beta_min}, 0.5] (unconditional stability needs β ≥ (γ + 1/2)²/4)"),
+        self.solver.validate()?;
+        self.irregularity.validate()?;
+        self.validate_vehicle()?;
+        Ok(())
+    }
+
+    /// The car (`vehicle.model = 2`) needs exactly four wheels at the coach's offsets on the
+    /// discrete track, and valid `vehicle.*` parameters.
+    fn validate_vehicle(&self) -> Result<(), ParameterError> {
+        if self.vehicle.model != VehicleModel::Car {
+            return Ok(());
+        }
+        self.vehicle.car.validate()?;
+        let count = self.wheel_count();
+        if count != CAR_WHEELS {
+            return Err(ParameterError::Unsupported {
+                name: "vehicle.model",
+                value: 2.0,
+                reason: format!("the car runs on {CAR_WHEELS} wheels; the parameter set has wheels.count = {count}"),
             });
         }
-        self.irregularity.validate()?;
+        if self.track.model != TrackModel::Discrete {
+            return Err(ParameterError::Unsupported {
+                name: "vehicle.model",
+                value: 2.0,
+                reason: "the car runs on the discrete FE track (track.model = 1)".into(),
+            });
+        }
+        let car = &self.vehicle.car;
+        for (i, expected) in car.wheel_offsets().into_iter().enumerate() {
+            let offset = self.wheel_values(i).offset;
+            if (offset - expected).abs() > 1e-9 * car.bogie_spacing {
+                return Err(ParameterError::Unsupported {
+                    name: OFFSET_NAMES[i],
+                    value: offset,
+                    reason: format!(
+                        "the car puts wheel {} at {expected} m behind wheel 1 (offsets 0, b, L, L + b with b = vehicle.wheelbase = {}, L = vehicle.bogieSpacing = {})",
+                        i + 1,
+                        car.wheelbase,
+                        car.bogie_spacing
+                    ),
+                });
+            }
+        }
         Ok(())
     }
 

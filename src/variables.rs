@@ -12,7 +12,7 @@
 pub use crate::fmi::table::{Causality, EnumItem, EnumType, Unit, Value, VarType, Variability};
 use crate::fmus::wheelrail::WheelRail;
 use crate::irregularity::Spectrum;
-use crate::params::{BeamTheory, FlatInput, FlatShape, TrackModel};
+use crate::params::{BeamTheory, FlatInput, FlatShape, TrackModel, VehicleModel};
 
 /// A row of this table.
 pub type Variable = crate::fmi::table::Row<WheelRail>;
@@ -74,6 +74,22 @@ pub static IRREGULARITY_SPECTRUM: EnumType = EnumType {
         EnumItem { name: "fra", value: 4, description: "US FRA spectrum of class irregularity.fraClass" },
     ],
 };
+
+pub static VEHICLE_MODEL: EnumType = EnumType {
+    name: "VehicleModel",
+    items: &[
+        EnumItem { name: "none", value: 1, description: "no vehicle: the bogie-side inputs drive the primary suspensions" },
+        EnumItem { name: "car", value: 2, description: "the half coach (car body, two bogie frames) on the four wheels" },
+    ],
+};
+
+/// The units the vehicle rows ([`VEHICLE_VARIABLES`]) add to [`UNITS`]. `rad` is declared
+/// dimensionless (the table's units carry kg, m and s exponents only).
+pub const VEHICLE_UNITS: &[Unit] = &[
+    Unit { name: "kg.m2", kg: 1, m: 2, s: 0, m_half: false },
+    Unit { name: "m/s2", kg: 0, m: 1, s: -2, m_half: false },
+    Unit { name: "rad", kg: 0, m: 0, s: 0, m_half: false },
+];
 
 /// Every enumeration type the table uses.
 pub const ENUM_TYPES: &[&EnumType] = &[&TRACK_MODEL, &BEAM_THEORY, &FLAT_SHAPE, &FLAT_INPUT, &IRREGULARITY_SPECTRUM];
@@ -310,9 +326,179 @@ pub static VARIABLES: &[Variable] = &[
     },
 ];
 
-/// The row with this name.
+macro_rules! vehicle_output {
+    ($name:literal, $vr:literal, $unit:literal, $desc:literal, |$o:ident| $value:expr) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            index: 0,
+            ty: VarType::Real,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            unit: Some($unit),
+            start: None,
+            min: None,
+            max: None,
+            description: $desc,
+            access: Access::Output { get: |$o, _| Value::Real($value) },
+        }
+    };
+}
+
+/// The vehicle's rows (SPEC §7.3): `vehicle.model`, the half coach's `vehicle.*` parameters
+/// and the `carBody.*` / `bogie[j].*` outputs. They belong to the four-wheel table
+/// ([`crate::fmus::wheelrail4`]) and the CLI's `--set`, not to the single-wheel
+/// `WheelRail.fmu` (a car needs four wheels). Value references: parameters 60–69, outputs
+/// 220–233; `Vehicle.fmu` uses the same numbers for the same quantities.
+pub static VEHICLE_VARIABLES: &[Variable] = &[
+    enum_parameter!("vehicle.model", 60, VEHICLE_MODEL,
+        "Vehicle above the wheels: 1 none (the wheel[i].bogie* and wheel[i].staticLoad inputs drive the suspensions), 2 car (the half coach of vehicle.* on the four wheels, integrated with the track; the static loads come from its statics and those inputs are ignored)",
+        vehicle.model, VehicleModel { 1 => None, 2 => Car }),
+    real_parameter!(
+        "vehicle.carBodyMass",
+        61,
+        "kg",
+        20_881.0,
+        POS,
+        None,
+        "Car body mass m_c, the half on this rail [kg]",
+        vehicle.car.car_body_mass
+    ),
+    real_parameter!(
+        "vehicle.carBodyPitchInertia",
+        62,
+        "kg.m2",
+        1.0e6,
+        POS,
+        None,
+        "Car body pitch moment of inertia about its centre J_c, the half on this rail [kg.m2]",
+        vehicle.car.car_body_pitch_inertia
+    ),
+    real_parameter!(
+        "vehicle.bogieMass",
+        63,
+        "kg",
+        1_400.0,
+        POS,
+        None,
+        "Bogie frame mass m_b, each bogie, the half on this rail [kg]",
+        vehicle.car.bogie_mass
+    ),
+    real_parameter!(
+        "vehicle.bogiePitchInertia",
+        64,
+        "kg.m2",
+        1_400.0,
+        POS,
+        None,
+        "Bogie frame pitch moment of inertia about its centre J_b, each bogie, the half on this rail [kg.m2]",
+        vehicle.car.bogie_pitch_inertia
+    ),
+    real_parameter!(
+        "vehicle.secondaryStiffness",
+        65,
+        "N/m",
+        0.41e6,
+        POS,
+        None,
+        "Secondary suspension stiffness k_s between each bogie centre and the car body, the half on this rail [N/m]",
+        vehicle.car.secondary_stiffness
+    ),
+    real_parameter!(
+        "vehicle.secondaryDamping",
+        66,
+        "N.s/m",
+        26.0e3,
+        POS,
+        None,
+        "Secondary suspension damping c_s, each bogie, the half on this rail [N.s/m]",
+        vehicle.car.secondary_damping
+    ),
+    real_parameter!(
+        "vehicle.bogieSpacing",
+        67,
+        "m",
+        19.0,
+        POS,
+        None,
+        "Distance L between the bogie centres [m]; the wheels sit at offsets 0, b, L, L + b",
+        vehicle.car.bogie_spacing
+    ),
+    real_parameter!(
+        "vehicle.wheelbase",
+        68,
+        "m",
+        2.5,
+        POS,
+        None,
+        "Bogie wheelbase b, distance between a bogie's two wheels [m]; less than vehicle.bogieSpacing",
+        vehicle.car.wheelbase
+    ),
+    real_parameter!(
+        "vehicle.gravity",
+        69,
+        "m/s2",
+        9.81,
+        POS,
+        None,
+        "Gravitational acceleration g [m/s2]: the static wheel loads are g (m_w + m_b/2 + m_c/4) for the symmetric coach",
+        vehicle.car.gravity
+    ),
+    vehicle_output!(
+        "carBody.displacement",
+        220,
+        "m",
+        "Car body centre displacement from static equilibrium, downward positive [m] (0 without a car)",
+        |o| o.car_body.displacement
+    ),
+    vehicle_output!(
+        "carBody.acceleration",
+        221,
+        "m/s2",
+        "Car body centre vertical acceleration, downward positive [m/s2] (0 without a car)",
+        |o| o.car_body.acceleration
+    ),
+    vehicle_output!(
+        "carBody.pitch",
+        222,
+        "rad",
+        "Car body pitch from static equilibrium, positive when the rear goes down [rad] (0 without a car)",
+        |o| o.car_body.pitch
+    ),
+    vehicle_output!(
+        "bogie[1].displacement",
+        230,
+        "m",
+        "Bounce of bogie 1's frame centre (wheels 1 and 2) from static equilibrium, downward positive [m] (0 without a car)",
+        |o| o.bogies[0].displacement
+    ),
+    vehicle_output!(
+        "bogie[1].pitch",
+        231,
+        "rad",
+        "Pitch of bogie 1's frame, positive when the rear goes down [rad] (0 without a car)",
+        |o| o.bogies[0].pitch
+    ),
+    vehicle_output!(
+        "bogie[2].displacement",
+        232,
+        "m",
+        "Bounce of bogie 2's frame centre (wheels 3 and 4) from static equilibrium, downward positive [m] (0 without a car)",
+        |o| o.bogies[1].displacement
+    ),
+    vehicle_output!(
+        "bogie[2].pitch",
+        233,
+        "rad",
+        "Pitch of bogie 2's frame, positive when the rear goes down [rad] (0 without a car)",
+        |o| o.bogies[1].pitch
+    ),
+];
+
+/// The row with this name: the single-wheel table's, else a vehicle row
+/// ([`VEHICLE_VARIABLES`], for the CLI's `--set vehicle.model=2`).
 pub fn by_name(name: &str) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.name == name)
+    VARIABLES.iter().chain(VEHICLE_VARIABLES).find(|v| v.name == name)
 }
 
 /// The row with this value reference.
