@@ -511,24 +511,7 @@ impl Simulation {
     /// `output_interval = Δt` would be split into two half steps whenever the difference came
     /// out one ulp long, and each distinct h would be a new factorisation.
     pub fn substeps(&self, interval: f64) -> Result<(u64, f64), ModelError> {
-        if !interval.is_finite() || interval <= 0.0 {
-            return Err(ModelError::BadInterval { interval });
-        }
-        let time_step = self.params.solver.time_step;
-        let ratio = interval / time_step;
-        let nearest = ratio.round().max(1.0);
-        let slack = 8.0 * f64::EPSILON * (self.time().abs() + interval);
-        let (steps, snapped) = if (interval - nearest * time_step).abs() <= slack {
-            (nearest, true)
-        } else {
-            // A ratio within round-off of an integer is that integer (H = 3Δt is 3 steps).
-            ((ratio * (1.0 - 4.0 * f64::EPSILON)).ceil().max(1.0), false)
-        };
-        if steps > MAX_STEPS_PER_CALL as f64 {
-            return Err(ModelError::TooManySteps { interval, steps, max: MAX_STEPS_PER_CALL });
-        }
-        let steps = steps as u64;
-        Ok((steps, if snapped { time_step } else { interval / steps as f64 }))
+        substeps(self.time(), interval, self.params.solver.time_step)
     }
 
     /// Advances the run by the communication interval `interval` [s] with `inputs` held
@@ -793,4 +776,26 @@ fn wheels_of(params: &Parameters, i: usize) -> Wheel {
 pub fn car_static_loads(params: &Parameters) -> [f64; CAR_WHEELS] {
     let bodies = static_wheel_loads(&params.vehicle.car, 0.0);
     std::array::from_fn(|i| bodies[i] + params.wheel_values(i).mass * params.vehicle.car.gravity)
+}
+
+/// [`Simulation::substeps`] at time `time` [s] for the internal step `time_step` [s] (shared
+/// with the co-simulated coach, [`crate::vehicle::CoachRun`]).
+pub(crate) fn substeps(time: f64, interval: f64, time_step: f64) -> Result<(u64, f64), ModelError> {
+    if !interval.is_finite() || interval <= 0.0 {
+        return Err(ModelError::BadInterval { interval });
+    }
+    let ratio = interval / time_step;
+    let nearest = ratio.round().max(1.0);
+    let slack = 8.0 * f64::EPSILON * (time.abs() + interval);
+    let (steps, snapped) = if (interval - nearest * time_step).abs() <= slack {
+        (nearest, true)
+    } else {
+        // A ratio within round-off of an integer is that integer (H = 3Δt is 3 steps).
+        ((ratio * (1.0 - 4.0 * f64::EPSILON)).ceil().max(1.0), false)
+    };
+    if steps > MAX_STEPS_PER_CALL as f64 {
+        return Err(ModelError::TooManySteps { interval, steps, max: MAX_STEPS_PER_CALL });
+    }
+    let steps = steps as u64;
+    Ok((steps, if snapped { time_step } else { interval / steps as f64 }))
 }

@@ -849,6 +849,192 @@ impl CarOnWheels {
     }
 }
 
+// --- the co-simulated coach (Vehicle.fmu) ----------------------------------------------------
+
+/// Largest magnitude of a suspension force input the co-simulated coach accepts [N].
+pub const MAX_SUSPENSION_FORCE: f64 = 1.0e8;
+
+/// The wheel's mass, the one wheel parameter the bodies need (for the static loads):
+/// FMI `wheel.mass`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default)]
+pub struct WheelMass {
+    /// Wheel mass m_w [kg], each wheel.
+    pub mass: f64,
+}
+
+impl Default for WheelMass {
+    fn default() -> Self {
+        Self { mass: crate::params::Wheel::default().mass }
+    }
+}
+
+/// Parameters of the co-simulated coach (`Vehicle.fmu`), nested as their FMI names read:
+/// `vehicle.*`, `wheel.mass`, `solver.*` (the internal step and the Newmark pair).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "camelCase", default)]
+pub struct CoachParameters {
+    pub vehicle: VehicleParameters,
+    pub wheel: WheelMass,
+    pub solver: crate::params::Solver,
+}
+
+impl CoachParameters {
+    /// Refuses a set the coach cannot compute, naming the parameter.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        self.vehicle.validate()?;
+        positive("wheel.mass", self.wheel.mass)?;
+        self.solver.validate()
+    }
+
+    fn scheme(&self) -> Newmark {
+        Newmark { gamma: self.solver.newmark_gamma, beta: self.solver.newmark_beta }
+    }
+}
+
+/// Inputs of the co-simulated coach, held over a communication step.
+///
+/// **Convention**: `suspension_forces[i]` is the wheel model's `wheel[i].suspensionForce`
+/// itself, the *total* force P_i of static load and primary suspension on wheel i, downward
+/// positive (P_i = Q_i at rest), not its dynamic part. The bodies feel Q_i − P_i downward at
+/// the bogie point above wheel i; gravity and the preloads cancel inside (the bodies move from
+/// static equilibrium). So a wheel model fed this coach's `wheel[i].staticLoad` Q_i and bogie
+/// motion, and feeding back its P_i, is at rest exactly where the monolithic car is.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default)]
+pub struct CoachInputs {
+    /// P_i [N], wheel 1 … 4.
+    pub suspension_forces: [f64; WHEELS],
+}
+
+impl Default for CoachInputs {
+    /// At rest under the default coach: P_i = Q_i = 61 128.5625 N.
+    fn default() -> Self {
+        Self { suspension_forces: static_wheel_loads(&VehicleParameters::default(), WheelMass::default().mass) }
+    }
+}
+
+impl CoachInputs {
+    /// Refuses a non-finite force or one beyond ±[`MAX_SUSPENSION_FORCE`], naming it.
+    pub fn validate(&self) -> Result<(), InputError> {
+        for (i, &p) in self.suspension_forces.iter().enumerate() {
+            if !p.is_finite() || p.abs() > MAX_SUSPENSION_FORCE {
+                return Err(InputError::OutOfRange { name: SUSPENSION_FORCE_NAMES[i].to_string(), value: p, range: "[-1e8, 1e8] N" });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What the co-simulated coach reports.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct CoachOutputs {
+    /// Displacement of the bogie point above each wheel z_bp,i [m] (`wheel[i].bogieDisplacement`).
+    pub bogie_displacement: [f64; WHEELS],
+    /// Its velocity [m/s] (`wheel[i].bogieVelocity`).
+    pub bogie_velocity: [f64; WHEELS],
+    /// Static wheel loads Q_i [N] (`wheel[i].staticLoad`), constant.
+    pub static_load: [f64; WHEELS],
+    /// The car body (`carBody.*`).
+    pub car_body: crate::io::CarBodyOutputs,
+    /// The bogie frames (`bogie[j].*`).
+    pub bogies: [crate::io::BogieOutputs; 2],
+}
+
+/// The saved run of the co-simulated coach.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct CoachState {
+    pub clock: crate::model::Clock,
+    pub bodies: VehicleBodiesState,
+    pub inputs: CoachInputs,
+}
+
+/// One run of the co-simulated coach: [`VehicleBodies`] stepped with a fixed internal step
+/// (`solver.timeStep`, the communication step split as the track model splits it), the
+/// suspension forces held over each communication step.
+#[derive(Debug, Clone)]
+pub struct CoachRun {
+    params: CoachParameters,
+    bodies: VehicleBodies,
+    clock: crate::model::Clock,
+    inputs: CoachInputs,
+}
+
+impl CoachRun {
+    /// The coach at rest in static equilibrium (the inputs are only checked and kept).
+    pub fn new(params: &CoachParameters, inputs: &CoachInputs) -> Result<Self, ModelError> {
+        params.validate()?;
+        inputs.validate()?;
+        let bodies = VehicleBodies::new(&params.vehicle, params.wheel.mass, params.scheme())?;
+        let clock = crate::model::Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 };
+        Ok(Self { params: *params, bodies, clock, inputs: *inputs })
+    }
+
+    /// The parameters of this run.
+    pub fn parameters(&self) -> &CoachParameters {
+        &self.params
+    }
+
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.clock.time()
+    }
+
+    /// Advances by `interval` [s] with `inputs` held; a bad input or interval is refused
+    /// before anything changes.
+    pub fn advance(&mut self, interval: f64, inputs: &CoachInputs) -> Result<(), ModelError> {
+        inputs.validate()?;
+        let (steps, h) = crate::model::substeps(self.time(), interval, self.params.solver.time_step)?;
+        self.bodies.prepare(h)?;
+        for _ in 0..steps {
+            self.bodies.step(h, &inputs.suspension_forces)?;
+        }
+        self.clock.advance(h, steps);
+        self.inputs = *inputs;
+        let state = self.bodies.state();
+        if !(all_finite(&state.displacement) && all_finite(&state.velocity) && all_finite(&state.acceleration)) {
+            return Err(ModelError::NonFinite { time: self.time(), contact_force: f64::NAN });
+        }
+        Ok(())
+    }
+
+    /// The outputs now.
+    pub fn outputs(&self) -> CoachOutputs {
+        let b = &self.bodies;
+        let (bounce, pitch) = (b.bogie_bounce(), b.bogie_pitch());
+        CoachOutputs {
+            bogie_displacement: b.bogie_point_displacements(),
+            bogie_velocity: b.bogie_point_velocities(),
+            static_load: b.static_loads(),
+            car_body: crate::io::CarBodyOutputs {
+                displacement: b.car_body_displacement(),
+                acceleration: b.car_body_acceleration(),
+                pitch: b.car_body_pitch(),
+            },
+            bogies: std::array::from_fn(|j| crate::io::BogieOutputs { displacement: bounce[j], pitch: pitch[j] }),
+        }
+    }
+
+    /// A copy of everything that changes during the run.
+    pub fn save_state(&self) -> CoachState {
+        CoachState { clock: self.clock, bodies: self.bodies.state(), inputs: self.inputs }
+    }
+
+    /// Continues from a saved state; one that does not fit is refused and nothing changes.
+    pub fn restore_state(&mut self, state: &CoachState) -> Result<(), ModelError> {
+        let c = &state.clock;
+        if ![c.origin, c.step].iter().all(|x| x.is_finite()) || state.inputs.validate().is_err() {
+            return Err(ModelError::State { reason: "non-finite or out-of-range values".into() });
+        }
+        self.bodies.set_state(&state.bodies)?;
+        self.clock = state.clock;
+        self.inputs = state.inputs;
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

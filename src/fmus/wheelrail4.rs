@@ -19,7 +19,7 @@ use crate::fmus::wheelrail::{WheelRail, WHEELRAIL};
 use crate::io::{Inputs, Outputs};
 use crate::model::{Simulation, SimulationState};
 use crate::params::{default_support_count, Parameters, DEFAULT_OFFSETS};
-use crate::variables::{ENUM_TYPES, UNITS, VARIABLES};
+use crate::variables::{ENUM_TYPES, UNITS, VARIABLES, VEHICLE_MODEL, VEHICLE_UNITS, VEHICLE_VARIABLES};
 
 /// N wheels on one rail as an FMU.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -55,7 +55,7 @@ fn shared(row: &Row<WheelRail>) -> Row<WheelRailN> {
 }
 
 /// The row `v` with access functions `access`.
-fn with_access<A, B>(v: Variable<A>, access: B) -> Variable<B> {
+pub(crate) fn with_access<A, B>(v: Variable<A>, access: B) -> Variable<B> {
     Variable {
         name: v.name,
         value_reference: v.value_reference,
@@ -244,6 +244,14 @@ impl FmuModel for WheelRailN {
         }
         for w in 0..self.wheels {
             rows.extend(self.wheel_rows(w));
+        }
+        if self.wheels == crate::vehicle::WHEELS {
+            // The car (SPEC §7.3) runs on four wheels: vehicle.*, carBody.*, bogie[j].*.
+            rows.extend(VEHICLE_VARIABLES.iter().map(shared));
+            let units: Vec<_> = UNITS.iter().chain(VEHICLE_UNITS).copied().collect();
+            let enum_types: Vec<_> = ENUM_TYPES.iter().copied().chain([&VEHICLE_MODEL]).collect();
+            // Built once per process (see crate::fmi::fmu::Fmu), like the generated names.
+            return Variables::new(rows, Box::leak(units.into_boxed_slice()), Box::leak(enum_types.into_boxed_slice()));
         }
         Variables::new(rows, UNITS, ENUM_TYPES)
     }
