@@ -11,7 +11,7 @@ use std::process::ExitCode;
 
 use wheelrail::docs::{format_value, variables_markdown, variables_text};
 use wheelrail::irregularity::TrackIrregularity;
-use wheelrail::variables::{self, Access, Value, VarType, Variable};
+use wheelrail::variables::{self, Access, Causality, Value, VarType, Variable};
 use wheelrail::{Inputs, Parameters, Simulation};
 
 const USAGE: &str = "\
@@ -19,6 +19,7 @@ wheelrail — vertical wheel-rail contact force under a wheel flat (FE track, He
 
 Usage:
   wheelrail simulate [--set NAME=VALUE]... [--stop-time T] [--output-interval H] [--output FILE]
+  wheelrail simulate --wheels N [--set NAME=VALUE]... [--stop-time T] [...]
   wheelrail variables [--markdown]
   wheelrail receptance [--set NAME=VALUE]... [--from F1] [--to F2] [--points N] [--output FILE]
   wheelrail irregularity [--set NAME=VALUE]... [--length L] [--step DX] [--output FILE]
@@ -30,6 +31,10 @@ simulate
   (the model advances by H, split internally into ceil(H / solver.timeStep) Newmark steps);
   the last row is at the stop time (a shorter last interval if T is not a multiple of H).
   Booleans are written as 0/1; reals in shortest round-trip form (exact when parsed back).
+    --wheels N             N wheels (1…8) at the default offsets, wheel 1 with the flat (give
+                           it before --set); the CSV has wheel 1's outputs, and with
+                           --set vehicle.model=2 (the car, N = 4; vehicle.* parameters) the
+                           carBody.* and bogie[j].* outputs after them
     --set NAME=VALUE       set a parameter or input (repeatable; see `wheelrail variables`);
                            Integer as an integer, Boolean as true/false/1/0, Enumeration as
                            its number or item name; inputs are held constant for the run
@@ -177,6 +182,13 @@ fn parse_simulate(args: &[String]) -> Result<Option<SimulateRequest>, Failure> {
             "--set" => {
                 let assignment = option_value(option, inline, &mut iter)?;
                 set_variable(&mut request.parameters, &mut request.inputs, &assignment)?;
+            }
+            "--wheels" => {
+                let text = option_value(option, inline, &mut iter)?;
+                match text.trim().parse::<usize>() {
+                    Ok(n) if (1..=wheelrail::params::MAX_WHEELS).contains(&n) => request.parameters.set_wheel_count(n),
+                    _ => return Err(Failure::usage(format!("--wheels '{text}' is not a number of wheels 1…8"))),
+                }
             }
             "--stop-time" => {
                 let text = option_value(option, inline, &mut iter)?;
@@ -420,7 +432,9 @@ fn simulate(args: &[String]) -> Result<(), Failure> {
         simulation.substeps(last).map_err(|e| Failure::usage(format!("--stop-time: last interval: {e}")))?;
     }
 
-    let outputs: Vec<&Variable> = variables::outputs().collect();
+    let car = request.parameters.vehicle.model == wheelrail::params::VehicleModel::Car;
+    let vehicle_outputs = variables::VEHICLE_VARIABLES.iter().filter(|v| car && v.causality == Causality::Output);
+    let outputs: Vec<&Variable> = variables::outputs().chain(vehicle_outputs).collect();
     let mut run = |out: &mut dyn Write| -> Result<(), RunError> {
         let names: Vec<&str> = outputs.iter().map(|v| v.name).collect();
         writeln!(out, "time,{}", names.join(","))?;

@@ -174,8 +174,9 @@ pub enum VehicleModel {
 }
 
 /// The vehicle above the wheels (`vehicle.*`): which model, and the half coach's parameters
-/// (used when `model` is [`VehicleModel::Car`]; serde keys as the FMI names,
-/// `{"model": "Car", "carBodyMass": 20881.0}`).
+/// (used when `model` is [`VehicleModel::Car`]). The FMI name `vehicle.carBodyMass` is
+/// `vehicle.car.car_body_mass` here, serde `{"model": "Car", "car": {"carBodyMass": 20881.0}}`
+/// (not flattened: the FMU state's bincode encoding needs every struct's length known).
 ///
 /// In the car, each wheel's mass and primary suspension are its own (`wheel[i].mass` …,
 /// else `wheel.mass`, `suspension.*`), its static load is the coach's share plus its own
@@ -187,7 +188,6 @@ pub struct Vehicle {
     /// Vehicle model.
     pub model: VehicleModel,
     /// The half coach (SPEC §7.3 defaults).
-    #[serde(flatten)]
     pub car: VehicleParameters,
 }
 

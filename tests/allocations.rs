@@ -47,6 +47,13 @@ fn steps_do_not_allocate() {
     assert_eq!(allocations_in_steps(&p, Integrator::Sparse), 0, "sparse");
     p.contact.moving = true; // 0.3 s: the window shifts 8 times
     assert_eq!(allocations_in_steps(&p, Integrator::Sparse), 0, "moving");
+    // The monolithic car (vehicle.model = 2) on the four-wheel coach side, modal and sparse.
+    let mut car = Parameters::with_wheels(4);
+    car.vehicle.model = wheelrail::params::VehicleModel::Car;
+    car.track.elements_per_bay = 2;
+    car.track.absorbing_bays = 2;
+    assert_eq!(allocations_in_steps(&car, Integrator::Modal), 0, "car, modal");
+    assert_eq!(allocations_in_steps(&car, Integrator::Sparse), 0, "car, sparse");
     // The counter does see allocations (the check can fail).
     let before = ALLOCATIONS.load(Ordering::Relaxed);
     std::hint::black_box(vec![1u8; 16]);

@@ -9,7 +9,7 @@
 use wheelrail::irregularity::Spectrum;
 use wheelrail::model::car_static_loads;
 use wheelrail::params::VehicleModel;
-use wheelrail::vehicle::{VehicleBodies, AVERAGE_ACCELERATION};
+use wheelrail::vehicle::{CoachInputs, CoachParameters, CoachRun, VehicleBodies, AVERAGE_ACCELERATION};
 use wheelrail::{Inputs, ModelError, ParameterError, Parameters, Simulation};
 
 const DT: f64 = 1e-4;
@@ -239,4 +239,44 @@ fn the_cosimulated_coach_converges_to_the_monolithic_car() {
     let (body_error, force_error) = errors[errors.len() - 1];
     assert!(body_error <= 0.02 * body_scale, "{errors:?}");
     assert!(force_error <= 0.02 * force_swing, "{errors:?}");
+}
+
+#[test]
+fn the_coupled_pair_at_rest_is_the_monolithic_car_at_rest() {
+    // Vehicle.fmu's run (CoachRun) and the four-wheel model without car, connected name to
+    // name as a host connects the two FMUs: staticLoad, bogieDisplacement, bogieVelocity one
+    // way, suspensionForce (the total P) the other, at H = 1 ms over 1 s.
+    let mut p = car(false);
+    p.vehicle.model = VehicleModel::None;
+    let coach_parameters = CoachParameters { vehicle: p.vehicle.car, ..CoachParameters::default() };
+    let mut coach = CoachRun::new(&coach_parameters, &CoachInputs::default()).unwrap();
+    let q = coach.outputs().static_load;
+    assert_eq!(q, car_static_loads(&car(false)), "the same static loads, bit for bit");
+    let mut inputs = Inputs::default();
+    let mut coach_inputs = CoachInputs::default();
+    let mut sim: Option<Simulation> = None;
+    let (mut force_error, mut body): (f64, f64) = (0.0, 0.0);
+    for _ in 0..1000 {
+        let c = coach.outputs();
+        for i in 0..4 {
+            inputs.wheels[i].static_load = c.static_load[i];
+            inputs.wheels[i].bogie_displacement = c.bogie_displacement[i];
+            inputs.wheels[i].bogie_velocity = c.bogie_velocity[i];
+        }
+        let s = sim.get_or_insert_with(|| Simulation::new(&p, &inputs).unwrap());
+        let o = s.outputs();
+        coach_inputs.suspension_forces = std::array::from_fn(|i| o.wheels[i].suspension_force);
+        s.advance(1e-3, &inputs).unwrap();
+        coach.advance(1e-3, &coach_inputs).unwrap();
+        for i in 0..4 {
+            force_error = force_error.max((s.outputs().wheels[i].contact_force - q[i]).abs());
+        }
+        body = body
+            .max(coach.outputs().car_body.displacement.abs())
+            .max(coach.outputs().bogie_displacement.iter().fold(0.0, |a, x| a.max(x.abs())));
+    }
+    println!("coupled pair at rest over 1 s: max |F - Q| = {force_error:e} N, max body displacement = {body:e} m");
+    // The same round-off bounds as the monolithic car at rest.
+    assert!(force_error <= 1e-6, "{force_error}");
+    assert!(body <= 1e-11, "{body}");
 }

@@ -254,6 +254,32 @@ fn readme_variables_table_is_what_the_cli_prints() {
 }
 
 #[test]
+fn the_car_runs_from_the_command_line_with_its_outputs() {
+    let out = wheelrail(&[
+        "simulate",
+        "--wheels",
+        "4",
+        "--set",
+        "vehicle.model=2",
+        "--set",
+        "track.elementsPerBay=2",
+        "--stop-time",
+        "0.001",
+        "--output-interval",
+        "0.0005",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = stdout(&out);
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    for name in ["contactForce", "carBody.displacement", "carBody.acceleration", "bogie[2].pitch"] {
+        assert!(header.contains(&name), "{name} in {header:?}");
+    }
+    assert_eq!(text.lines().count(), 4);
+    // The car on one wheel is refused, naming vehicle.model.
+    assert_refused(&wheelrail(&["simulate", "--set", "vehicle.model=2"]), "vehicle.model");
+}
+
+#[test]
 fn help_and_bad_commands() {
     let out = wheelrail(&["--help"]);
     assert!(out.status.success());

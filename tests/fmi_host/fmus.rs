@@ -68,7 +68,7 @@ pub struct LongRunSignals {
 }
 
 /// Every profile, one per FMU of the registry.
-pub static PROFILES: &[Profile] = &[WHEELRAIL];
+pub static PROFILES: &[Profile] = &[WHEELRAIL, VEHICLE];
 
 /// `WheelRail.fmu`: tracks of few supports and elements, the sparse Newmark integrator for the
 /// fuzzer (γ = 0.6, β = (γ + ½)²/4: a valid unconditionally stable pair whose integrator builds
@@ -107,6 +107,31 @@ const WHEELRAIL: Profile = Profile {
     nominal_integers: &[("track.supportCount", &[4, 5, 6]), ("track.absorbingBays", &[0, 1, 2])],
     other_integers: &[2, 4],
     long_run_signals: Some(LongRunSignals { force: "contactForce", load: "staticLoad", speed: "speed", distance: "distance" }),
+};
+
+/// `Vehicle.fmu`: six bodies, no Integer parameter and no mesh (every instance is small and
+/// starts in microseconds); its start inputs hold it at rest, so the other inputs push it.
+const VEHICLE: Profile = Profile {
+    model_identifier: "Vehicle",
+    small: &[],
+    tiny: &[],
+    cheap: &[],
+    cheap_percent: 0,
+    time_step: "solver.timeStep",
+    medium: &[],
+    long_run: &[],
+    other_inputs: &[("wheel[1].suspensionForce", 55_000.0), ("wheel[3].suspensionForce", 65_000.0)],
+    other_parameter: ("vehicle.carBodyMass", 25_000.0),
+    // In the table's range (> 0), refused by the model: the bogies would overlap.
+    refused_at_initialization: ("vehicle.wheelbase", 30.0),
+    // The table has no Integer parameter (no test reads this for an FMU without one).
+    integer_refused_at_initialization: ("none", 0),
+    // Wheel 1 pushed 0.1 … 20 kN off its static load, a car body 20.0 … 22.0 t heavy.
+    variant: |k| vec![("wheel[1].suspensionForce", 61_000.0 - 100.0 * (1 + k) as f64), ("vehicle.carBodyMass", 20_000.0 + 10.0 * k as f64)],
+    nominal_reals: &[(".suspensionForce", &[61_128.5625, 0.0, 1e5, -1e4, 6e4]), ("solver.timeStep", &[1e-4, 5e-5, 2e-4, 1e-3])],
+    nominal_integers: &[],
+    other_integers: &[1],
+    long_run_signals: None,
 };
 
 /// `WheelRail4.fmu`: the four wheels need a track proper of 41 supports or more for their

@@ -98,4 +98,23 @@ FMUS = {
             ("track.elementsPerBay", 3),
         ],
     ),
+    "Vehicle": dict(
+        # At rest under the start inputs (the static loads); the other runs push wheel 1.
+        relative_outputs=[],
+        reset_parameters={"vehicle.carBodyMass": 25e3, "vehicle.secondaryDamping": 20e3},
+        foreign_parameters={"vehicle.bogieMass": 2000.0},
+        interleaved=({}, {"vehicle.carBodyMass": 25e3}, {"wheel[1].suspensionForce": 55e3}),
+        bad_inputs=[
+            ("wheel[1].suspensionForce", float("nan")),
+            ("wheel[2].suspensionForce", float("inf")),
+            ("wheel[4].suspensionForce", 2e8),
+        ],
+        bad_parameters=[
+            ("vehicle.carBodyMass", -1.0),
+            ("vehicle.carBodyMass", float("nan")),
+            ("vehicle.wheelbase", 30.0),
+            ("solver.timeStep", 0.0),
+            ("wheel.mass", 0.0),
+        ],
+    ),
 }
