@@ -278,7 +278,9 @@ fn concurrent_instances_of(case: Case) {
     for (what, bytes) in [("this track", per_instance), ("the default track", default_instance as f64)] {
         assert!(bytes < (1 << 20) as f64, "{bytes} bytes per instance on {what}");
     }
-    assert!(default_peak > 8 * default_instance, "the transient workspace is not kept: peak {default_peak}, kept {default_instance}");
+    if case.profile.builds_track {
+        assert!(default_peak > 8 * default_instance, "the transient workspace is not kept: peak {default_peak}, kept {default_instance}");
+    }
     assert!(per_instance > state_size as f64, "an instance holds at least its state");
     assert!(leaked.abs() < 64 * 1024, "{leaked} bytes not freed with the instances");
 }

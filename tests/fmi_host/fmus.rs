@@ -57,6 +57,9 @@ pub struct Profile {
     /// A force output, the load input it carries on average, and the speed input and
     /// distance output (the long run's periodicity and distance checks); None: not checked.
     pub long_run_signals: Option<LongRunSignals>,
+    /// Whether instantiation builds a track (whose eigensolver's dense workspace, far larger
+    /// than what an instance keeps, the threads test checks is freed).
+    pub builds_track: bool,
 }
 
 /// See [`Profile::long_run_signals`].
@@ -107,6 +110,7 @@ const WHEELRAIL: Profile = Profile {
     nominal_integers: &[("track.supportCount", &[4, 5, 6]), ("track.absorbingBays", &[0, 1, 2])],
     other_integers: &[2, 4],
     long_run_signals: Some(LongRunSignals { force: "contactForce", load: "staticLoad", speed: "speed", distance: "distance" }),
+    builds_track: true,
 };
 
 /// `Vehicle.fmu`: six bodies, no Integer parameter and no mesh (every instance is small and
@@ -115,8 +119,10 @@ const VEHICLE: Profile = Profile {
     model_identifier: "Vehicle",
     small: &[],
     tiny: &[],
-    cheap: &[],
-    cheap_percent: 0,
+    // Not cheaper (the bodies cost nothing either way), but the fuzzer keeps a valid Newmark pair
+    // through this: half the instances γ = 0.6, β = 0.3025, the others the start 1/2, 1/4.
+    cheap: &[("solver.newmarkGamma", 0.6), ("solver.newmarkBeta", 0.3025)],
+    cheap_percent: 50,
     time_step: "solver.timeStep",
     medium: &[],
     long_run: &[],
@@ -132,6 +138,7 @@ const VEHICLE: Profile = Profile {
     nominal_integers: &[],
     other_integers: &[1],
     long_run_signals: None,
+    builds_track: false,
 };
 
 /// `WheelRail4.fmu`: the four wheels need a track proper of 41 supports or more for their
@@ -166,6 +173,7 @@ const WHEELRAIL4: Profile = Profile {
     nominal_integers: &[("track.supportCount", &[42, 44, 50]), ("track.absorbingBays", &[0, 1, 2])],
     other_integers: &[2, 4],
     long_run_signals: Some(LongRunSignals { force: "wheel[1].contactForce", load: "wheel[1].staticLoad", speed: "speed", distance: "distance" }),
+    builds_track: true,
 };
 
 /// One FMU under test: the registered FMU and its profile.
