@@ -357,10 +357,9 @@ impl Simulation {
                 }
             })
             .collect();
-        if self.car.is_some() {
-            let references: [f64; CAR_WHEELS] = std::array::from_fn(|i| self.suspension_input(i, inputs).reference);
-            let displacements: [f64; CAR_WHEELS] = std::array::from_fn(|i| self.state.wheels[i].wheel.displacement);
-            let car = self.car.as_mut().expect("checked");
+        let references: [f64; CAR_WHEELS] = std::array::from_fn(|i| self.suspension_input(i.min(n - 1), inputs).reference);
+        let displacements: [f64; CAR_WHEELS] = std::array::from_fn(|i| self.state.wheels[i.min(n - 1)].wheel.displacement);
+        if let Some(car) = self.car.as_mut() {
             car.set_static(references);
             let mut state = car.state();
             for (i, z) in displacements.into_iter().enumerate() {
@@ -605,18 +604,18 @@ impl Simulation {
             if let Some(car) = self.car.as_mut() {
                 car.correct(&std::array::from_fn(|i| work.forces[i]));
                 let (z, v, a) = (car.wheel_displacements(), car.wheel_velocities(), car.wheel_accelerations());
-                for i in 0..n {
-                    wheels[i].wheel = WheelState { displacement: z[i], velocity: v[i], acceleration: a[i] };
+                for (i, wheel) in wheels[..n].iter_mut().enumerate() {
+                    wheel.wheel = WheelState { displacement: z[i], velocity: v[i], acceleration: a[i] };
                 }
             } else {
-                for i in 0..n {
+                for (i, wheel) in wheels[..n].iter_mut().enumerate() {
                     let prediction = work.predictions[i].as_ref().expect("predicted above");
-                    wheels[i].wheel = Wheel::correct(prediction, work.forces[i], h, self.scheme);
+                    wheel.wheel = Wheel::correct(prediction, work.forces[i], h, self.scheme);
                 }
             }
-            for i in 0..n {
-                wheels[i].contact_force = work.forces[i];
-                wheels[i].contact_deflection = work.deflections[i];
+            for (i, wheel) in wheels[..n].iter_mut().enumerate() {
+                wheel.contact_force = work.forces[i];
+                wheel.contact_deflection = work.deflections[i];
             }
         }
         self.state.clock.advance(h, steps);

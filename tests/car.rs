@@ -268,8 +268,8 @@ fn the_coupled_pair_at_rest_is_the_monolithic_car_at_rest() {
         coach_inputs.suspension_forces = std::array::from_fn(|i| o.wheels[i].suspension_force);
         s.advance(1e-3, &inputs).unwrap();
         coach.advance(1e-3, &coach_inputs).unwrap();
-        for i in 0..4 {
-            force_error = force_error.max((s.outputs().wheels[i].contact_force - q[i]).abs());
+        for (w, load) in s.outputs().wheels.iter().zip(q) {
+            force_error = force_error.max((w.contact_force - load).abs());
         }
         body = body
             .max(coach.outputs().car_body.displacement.abs())

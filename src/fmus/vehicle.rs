@@ -124,7 +124,7 @@ impl Vehicle {
             rows.push(with_access(info, Access::Parameter { get, set }));
         }
         let rest = CoachInputs::default().suspension_forces;
-        for w in 0..WHEELS {
+        for (w, rest) in rest.into_iter().enumerate() {
             let n = w + 1;
             let name = |member: &str| indexed_name("wheel", w, member);
             let input = real_row(
@@ -139,7 +139,7 @@ impl Vehicle {
                 ),
             );
             rows.push(with_access(
-                Variable { start: Some(Value::Real(rest[w])), min: Some(-MAX_SUSPENSION_FORCE), max: Some(MAX_SUSPENSION_FORCE), ..input },
+                Variable { start: Some(Value::Real(rest)), min: Some(-MAX_SUSPENSION_FORCE), max: Some(MAX_SUSPENSION_FORCE), ..input },
                 Access::Input {
                     get: |i: &CoachInputs, w| i.suspension_forces[w],
                     set: |i: &mut CoachInputs, w, v| i.suspension_forces[w] = v,

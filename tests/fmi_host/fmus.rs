@@ -134,7 +134,7 @@ const VEHICLE: Profile = Profile {
     integer_refused_at_initialization: ("none", 0),
     // Wheel 1 pushed 0.1 … 20 kN off its static load, a car body 20.0 … 22.0 t heavy.
     variant: |k| vec![("wheel[1].suspensionForce", 61_000.0 - 100.0 * (1 + k) as f64), ("vehicle.carBodyMass", 20_000.0 + 10.0 * k as f64)],
-    nominal_reals: &[(".suspensionForce", &[61_128.5625, 0.0, 1e5, -1e4, 6e4]), ("solver.timeStep", &[1e-4, 5e-5, 2e-4, 1e-3])],
+    nominal_reals: &[(".suspensionForce", &[61_128.562_5, 0.0, 1e5, -1e4, 6e4]), ("solver.timeStep", &[1e-4, 5e-5, 2e-4, 1e-3])],
     nominal_integers: &[],
     other_integers: &[1],
     long_run_signals: None,
