@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelRail4"
-  guid="{fc5537c9-90be-299f-2056-e2916d66ee42}"
+  guid="{8122270a-1300-8020-2897-e67dc6362507}"
   description="4 wheels on one rail: each on its primary suspension with its own Hertz contact and flat, coupled through the UIC 54 rail on discrete pad-block-ballast supports, the contacts solved together every Newmark step"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -25,6 +25,9 @@
     <!-- N/m1.5 = kg.m^-0.5.s^-2: no integer BaseUnit exists, so none is declared -->
     <Unit name="N/m1.5"/>
     <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit/></Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="TrackModel">
@@ -57,6 +60,12 @@
         <Item name="germanLow" value="2" description="German low interference spectrum"/>
         <Item name="germanHigh" value="3" description="German high interference spectrum"/>
         <Item name="fra" value="4" description="US FRA spectrum of class irregularity.fraClass"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="VehicleModel">
+      <Enumeration>
+        <Item name="none" value="1" description="no vehicle: the bogie-side inputs drive the primary suspensions"/>
+        <Item name="car" value="2" description="the half coach (car body, two bogie frames) on the four wheels"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -448,6 +457,74 @@
     <ScalarVariable name="wheel[4].contactLost" valueReference="4210" description="True while wheel 4 is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="vehicle.model" valueReference="60" description="Vehicle above the wheels: 1 none (the wheel[i].bogie* and wheel[i].staticLoad inputs drive the suspensions), 2 car (the half coach of vehicle.* on the four wheels, integrated with the track; the static loads come from its statics and those inputs are ignored)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="VehicleModel" start="1"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="vehicle.carBodyMass" valueReference="61" description="Car body mass m_c, the half on this rail [kg]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="20881"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="vehicle.carBodyPitchInertia" valueReference="62" description="Car body pitch moment of inertia about its centre J_c, the half on this rail [kg.m2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="1000000"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="vehicle.bogieMass" valueReference="63" description="Bogie frame mass m_b, each bogie, the half on this rail [kg]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1400"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="vehicle.bogiePitchInertia" valueReference="64" description="Bogie frame pitch moment of inertia about its centre J_b, each bogie, the half on this rail [kg.m2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="1400"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="vehicle.secondaryStiffness" valueReference="65" description="Secondary suspension stiffness k_s between each bogie centre and the car body, the half on this rail [N/m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="410000"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="vehicle.secondaryDamping" valueReference="66" description="Secondary suspension damping c_s, each bogie, the half on this rail [N.s/m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="26000"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="vehicle.bogieSpacing" valueReference="67" description="Distance L between the bogie centres [m]; the wheels sit at offsets 0, b, L, L + b" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="19"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="vehicle.wheelbase" valueReference="68" description="Bogie wheelbase b, distance between a bogie&apos;s two wheels [m]; less than vehicle.bogieSpacing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="2.5"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="vehicle.gravity" valueReference="69" description="Gravitational acceleration g [m/s2]: the static wheel loads are g (m_w + m_b/2 + m_c/4) for the symmetric coach" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="carBody.displacement" valueReference="220" description="Car body centre displacement from static equilibrium, downward positive [m] (0 without a car)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="carBody.acceleration" valueReference="221" description="Car body centre vertical acceleration, downward positive [m/s2] (0 without a car)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="carBody.pitch" valueReference="222" description="Car body pitch from static equilibrium, positive when the rear goes down [rad] (0 without a car)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="bogie[1].displacement" valueReference="230" description="Bounce of bogie 1&apos;s frame centre (wheels 1 and 2) from static equilibrium, downward positive [m] (0 without a car)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="bogie[1].pitch" valueReference="231" description="Pitch of bogie 1&apos;s frame, positive when the rear goes down [rad] (0 without a car)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="bogie[2].displacement" valueReference="232" description="Bounce of bogie 2&apos;s frame centre (wheels 3 and 4) from static equilibrium, downward positive [m] (0 without a car)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="bogie[2].pitch" valueReference="233" description="Pitch of bogie 2&apos;s frame, positive when the rear goes down [rad] (0 without a car)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -484,6 +561,13 @@
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="39"/>
@@ -519,6 +603,13 @@
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
