@@ -1,0 +1,557 @@
+"""The coach on the track, monolithic or co-simulated in libcosim, ecos or a plain fmpy master.
+
+    python examples/cosim.py --host {monolithic,libcosim,ecos,fmpy} [--algorithm fixed|ecco]
+        --step H --stop-time T --speed V --spectrum {none,germanLow,germanHigh,fra} --seed N
+        [--flat-depth D] --output FILE.csv
+
+The system is SPEC §7.3's half coach over one rail: the car body and two bogie frames (bounce and
+pitch) on the secondary suspension, the four wheels on their primary suspensions, the track under
+them. Hosts:
+
+- `monolithic`: WheelRail4.fmu alone with `vehicle.model` = 2 (car), the bodies integrated inside
+  it with the rest, driven by fmpy's FMU2Slave at communication step H (the FMU's own solver step
+  stays `solver.timeStep`, 0.1 ms; H only sets how often a row is written: the reference is
+  H = 0.1 ms, a row every solver step). The bogie-side inputs are not used in this mode.
+- `fmpy`: WheelRail4.fmu (`vehicle.model` = 1, none) coupled to Vehicle.fmu by the fixed-step
+  master of this file: Jacobi, at each communication point every output of both FMUs is read,
+  then every connected input set, then both FMUs step by H with their inputs held constant.
+- `libcosim`: Open Simulation Platform's libcosim (libcosimpy) from examples/cosim/OspSystemStructure.xml,
+  with its fixed-step algorithm (`--algorithm fixed`, Jacobi as well) or ECCO
+  (`--algorithm ecco`: the communication step follows the energy residual of the four
+  force × velocity power bonds, suspension force × bogie velocity, starting from H).
+- `ecos`: Vico's ecos (ecospy) from examples/cosim/SystemStructure.ssd, zipped with the FMUs into
+  an .ssp; its fixed-step algorithm is Jacobi too.
+
+The connections (the same in every host, read from SystemStructure.ssd), i = 1…4:
+WheelRail4.wheel[i].suspensionForce → Vehicle.wheel[i].suspensionForce;
+Vehicle.wheel[i].bogieDisplacement / bogieVelocity / staticLoad → WheelRail4's inputs of the
+same names.
+
+Every host gets the same settings: the input `speed` = V [m/s]; the parameters
+`irregularity.spectrum` (1 none, 2 germanLow, 3 germanHigh, 4 fra), `irregularity.seed` = N,
+`wheel[1].flat.depth` = D [m] (default 0, a round wheel; the paper's flat is 0.2e-3) and
+`wheel[2…4].flat.depth` = 0; everything else at the FMUs' defaults.
+
+libcosim 0.11 and ecos 0.7 do not import FMI 2.0 Enumeration variables at all (they drop them
+from the model description, so they can be neither set nor read). FMI 2.0 sets an Enumeration
+through fmi2SetInteger, so for these two hosts the script hands over a copy of WheelRail4.fmu whose
+modelDescription.xml declares the Enumeration parameters this run sets (`irregularity.spectrum`)
+as Integer with the same value reference: the host then makes exactly the fmi2SetInteger call
+that fmpy makes. The binary and the GUID are unchanged. The run files (the OSP copy or the .ssp)
+are written to a temporary directory, or to --run-dir, which is kept.
+
+Output: a CSV with the columns `time` [s], `wheel[1…4].contactForce` [N],
+`carBody.displacement` [m], `carBody.acceleration` [m/s²] (positive downward), one row per
+communication step from t = H on (ECCO: at each of its communication points). The wall time of
+the run (loading, initialization and stepping; not writing the CSV) goes to stderr.
+
+The FMUs are looked up in target/fmu/ (or $CARGO_TARGET_DIR/fmu/, or --fmu-dir), where
+`cargo run --release -p fmu-build` builds them. Needs only fmpy, libcosimpy, ecospy and numpy
+(examples/requirements.txt); ecos needs Debian's libtbb12.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import os
+import shutil
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+COSIM_DIR = REPO / "examples" / "cosim"
+OSP_FILE = COSIM_DIR / "OspSystemStructure.xml"
+SSD_FILE = COSIM_DIR / "SystemStructure.ssd"
+
+TRACK = "WheelRail4"  # the track-and-wheels FMU, and its instance name in every host
+VEHICLE = "Vehicle"  # the half-coach FMU, and its instance name
+WHEELS = 4
+CONTACT_FORCES = [f"wheel[{i}].contactForce" for i in range(1, WHEELS + 1)]
+CAR_BODY = ["carBody.displacement", "carBody.acceleration"]
+COLUMNS = ["time", *CONTACT_FORCES, *CAR_BODY]
+SPECTRA = {"none": 1, "germanLow": 2, "germanHigh": 3, "fra": 4}
+VEHICLE_MODEL_NONE, VEHICLE_MODEL_CAR = 1, 2
+
+OSP_NS = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
+SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
+SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
+SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+OSPA_NS = "http://opensimulationplatform.com/SSP/OSPAnnotations"
+
+
+class CosimError(RuntimeError):
+    """A run that cannot go on; main() prints it and exits with 1."""
+
+
+# --- what every host shares ----------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Connection:
+    """One coupling: `source_element.source` (an output) drives `target_element.target` (an input)."""
+
+    source_element: str
+    source: str
+    target_element: str
+    target: str
+
+
+def connections() -> list[Connection]:
+    """The couplings of examples/cosim/SystemStructure.ssd, in its order (the fmpy master uses the
+    same file as ecos; tests/python/test_cosim.py checks that OspSystemStructure.xml has the same)."""
+    root = ET.parse(SSD_FILE).getroot()
+    found = []
+    for c in root.iter(f"{{{SSD_NS}}}Connection"):
+        found.append(Connection(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector")))
+    return found
+
+
+def settings(args: argparse.Namespace, monolithic: bool) -> dict[str, float | int]:
+    """WheelRail4's parameters and unconnected inputs for this run, by name."""
+    values: dict[str, float | int] = {
+        "speed": float(args.speed),
+        "irregularity.spectrum": SPECTRA[args.spectrum],
+        "irregularity.seed": int(args.seed),
+    }
+    for i in range(1, WHEELS + 1):
+        values[f"wheel[{i}].flat.depth"] = float(args.flat_depth) if i == 1 else 0.0
+    if monolithic:
+        values["vehicle.model"] = VEHICLE_MODEL_CAR
+    return values
+
+
+@dataclass(frozen=True)
+class Variable:
+    name: str
+    value_reference: int
+    kind: str  # Real, Integer, Boolean, String, Enumeration
+    causality: str
+    start: str | None
+
+
+def read_model_description(fmu: Path) -> tuple[ET.Element, dict[str, Variable]]:
+    with zipfile.ZipFile(fmu) as archive:
+        root = ET.fromstring(archive.read("modelDescription.xml"))
+    variables = {}
+    for sv in root.iter("ScalarVariable"):
+        kind = next(child for child in sv if child.tag in ("Real", "Integer", "Boolean", "String", "Enumeration"))
+        variables[sv.get("name")] = Variable(sv.get("name"), int(sv.get("valueReference")), kind.tag, sv.get("causality", "local"), kind.get("start"))
+    return root, variables
+
+
+def check_names(fmu: Path, names) -> dict[str, Variable]:
+    """The FMU's variables; fails naming every one of `names` the FMU does not have."""
+    _, variables = read_model_description(fmu)
+    missing = [n for n in names if n not in variables]
+    if missing:
+        raise CosimError(f"{fmu} has no variable {', '.join(missing)} (is it the FMU this script expects?)")
+    return variables
+
+
+def check_vehicle_model_default(fmu: Path) -> None:
+    """The co-simulated runs leave `vehicle.model` at its default, which must be 1 (none)."""
+    variables = check_names(fmu, ["vehicle.model"])
+    start = variables["vehicle.model"].start
+    if start is not None and int(start) != VEHICLE_MODEL_NONE:
+        raise CosimError(f"{fmu}: vehicle.model starts at {start}, not 1 (none): the co-simulated runs rely on that default")
+
+
+def host_copy(fmu: Path, names, destination: Path) -> Path:
+    """A copy of `fmu` at `destination` whose modelDescription.xml declares the Enumeration
+    variables among `names` as Integer (same value reference, start, and the items' range), for
+    hosts that do not import Enumerations (libcosim 0.11, ecos 0.7). Every other entry of the
+    archive is copied byte for byte."""
+    with zipfile.ZipFile(fmu) as archive:
+        root = ET.fromstring(archive.read("modelDescription.xml"))
+        items: dict[str, list[int]] = {}
+        for simple in root.iter("SimpleType"):
+            enum = simple.find("Enumeration")
+            if enum is not None:
+                items[simple.get("name")] = [int(item.get("value")) for item in enum.iter("Item")]
+        changed = []
+        for sv in root.iter("ScalarVariable"):
+            enum = sv.find("Enumeration")
+            if sv.get("name") not in names or enum is None:
+                continue
+            values = items.get(enum.get("declaredType"), [])
+            enum.tag = "Integer"
+            enum.attrib.pop("declaredType", None)
+            if values:
+                enum.set("min", enum.get("min", str(min(values))))
+                enum.set("max", enum.get("max", str(max(values))))
+            changed.append(sv.get("name"))
+        xml = ET.tostring(root, encoding="utf-8", xml_declaration=True)
+        with zipfile.ZipFile(destination, "w", zipfile.ZIP_DEFLATED) as out:
+            for info in archive.infolist():
+                data = xml if info.filename == "modelDescription.xml" else archive.read(info)
+                out.writestr(info, data)
+    if changed:
+        print(f"cosim.py: the host's copy of {fmu.name} declares {', '.join(changed)} as Integer (it drops Enumerations)", file=sys.stderr)
+    return destination
+
+
+class Recorder:
+    """The CSV's rows as the run produces them."""
+
+    def __init__(self):
+        self.rows: list[list[float]] = []
+
+    def add(self, t: float, forces, car_body) -> None:
+        row = [float(t), *map(float, forces), *map(float, car_body)]
+        if not all(math.isfinite(v) for v in row):
+            raise CosimError(f"non-finite output at t = {t} s: {dict(zip(COLUMNS, row))}")
+        self.rows.append(row)
+
+    def write(self, path: Path) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with open(path, "w", newline="") as f:
+            writer = csv.writer(f)
+            writer.writerow(COLUMNS)
+            for row in self.rows:
+                writer.writerow([repr(v) for v in row])
+
+
+def step_count(step: float, stop_time: float) -> int:
+    """The number of fixed communication steps H in T; T must be a whole number of them."""
+    n = round(stop_time / step)
+    if n < 1 or abs(n * step - stop_time) > 1e-9 * max(stop_time, 1.0):
+        raise CosimError(f"--stop-time {stop_time} is not a whole number of --step {step}")
+    return n
+
+
+# --- fmpy: the monolithic run and the Jacobi master -----------------------------------------
+
+
+class Slave:
+    """One FMU instance through fmpy's FMU2Slave, its variables by name."""
+
+    def __init__(self, fmu: Path, instance_name: str, work: Path):
+        from fmpy import extract
+        from fmpy import read_model_description as fmpy_model_description
+        from fmpy.fmi2 import FMU2Slave
+
+        description = fmpy_model_description(str(fmu))
+        self.name = instance_name
+        self.variables = {v.name: v for v in description.modelVariables}
+        unzipped = extract(str(fmu), unzipdir=str(work / instance_name))
+        self.fmu = FMU2Slave(
+            guid=description.guid,
+            unzipDirectory=unzipped,
+            modelIdentifier=description.coSimulation.modelIdentifier,
+            instanceName=instance_name,
+        )
+        self.fmu.instantiate(loggingOn=False)
+
+    def references(self, names) -> list[int]:
+        missing = [n for n in names if n not in self.variables]
+        if missing:
+            raise CosimError(f"{self.name} has no variable {', '.join(missing)}")
+        return [self.variables[n].valueReference for n in names]
+
+    def set(self, values: dict[str, float | int]) -> None:
+        reals = [(self.variables[n].valueReference, float(v)) for n, v in values.items() if self.variables[n].type == "Real"]
+        integers = [(self.variables[n].valueReference, int(v)) for n, v in values.items() if self.variables[n].type in ("Integer", "Enumeration")]
+        other = [n for n in values if self.variables[n].type not in ("Real", "Integer", "Enumeration")]
+        if other:
+            raise CosimError(f"{self.name}: cannot set {other}")
+        if reals:
+            self.fmu.setReal([r for r, _ in reals], [v for _, v in reals])
+        if integers:
+            self.fmu.setInteger([r for r, _ in integers], [v for _, v in integers])
+
+
+def run_monolithic(args, fmus: dict[str, Path], work: Path) -> Recorder:
+    check_names(fmus[TRACK], [*settings(args, True), *CONTACT_FORCES, *CAR_BODY])
+    n = step_count(args.step, args.stop_time)
+    track = Slave(fmus[TRACK], TRACK, work)
+    outputs = track.references(CONTACT_FORCES + CAR_BODY)
+    track.set(settings(args, True))
+    track.fmu.setupExperiment(startTime=0.0, stopTime=args.stop_time)
+    track.fmu.enterInitializationMode()
+    track.fmu.exitInitializationMode()
+    recorder = Recorder()
+    for k in range(n):
+        track.fmu.doStep(currentCommunicationPoint=k * args.step, communicationStepSize=args.step)
+        values = track.fmu.getReal(outputs)
+        recorder.add((k + 1) * args.step, values[:WHEELS], values[WHEELS:])
+    track.fmu.terminate()
+    track.fmu.freeInstance()
+    return recorder
+
+
+def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
+    """The fixed-step Jacobi master: at each communication point t_k = k H, read every connected
+    output of both FMUs, set every connected input, then step both FMUs from t_k by H."""
+    check_vehicle_model_default(fmus[TRACK])
+    n = step_count(args.step, args.stop_time)
+    slaves = {TRACK: Slave(fmus[TRACK], TRACK, work), VEHICLE: Slave(fmus[VEHICLE], VEHICLE, work)}
+    # For each FMU, the FMU its outputs feed and both ends' value references, in the SSD's order.
+    links = {}
+    for name, slave in slaves.items():
+        group = [c for c in connections() if c.source_element == name]
+        targets = {c.target_element for c in group}
+        if len(targets) != 1 or not targets <= set(slaves):
+            raise CosimError(f"{name}'s outputs feed {sorted(targets)}: this master couples two FMUs both ways")
+        target = targets.pop()
+        links[name] = (slaves[target], slave.references([c.source for c in group]), slaves[target].references([c.target for c in group]))
+
+    def transfer(name: str) -> None:
+        target, outputs, inputs = links[name]
+        target.fmu.setReal(inputs, slaves[name].fmu.getReal(outputs))
+
+    track, vehicle = slaves[TRACK], slaves[VEHICLE]
+    forces = track.references(CONTACT_FORCES)
+    car_body = vehicle.references(CAR_BODY)
+    track.set(settings(args, False))
+    for slave in slaves.values():
+        slave.fmu.setupExperiment(startTime=0.0, stopTime=args.stop_time)
+        slave.fmu.enterInitializationMode()
+    # Initialization: the vehicle's outputs (bogie points at rest, static wheel loads) first, into
+    # the wheel model before it computes its static equilibrium; then its suspension forces back.
+    vehicle.fmu.exitInitializationMode()
+    transfer(VEHICLE)
+    track.fmu.exitInitializationMode()
+    transfer(TRACK)
+
+    recorder = Recorder()
+    for k in range(n):
+        t = k * args.step
+        # Jacobi: all outputs at t_k are read before any input is set.
+        values = {name: slaves[name].fmu.getReal(outputs) for name, (_, outputs, _) in links.items()}
+        for name, (target, _, inputs) in links.items():
+            target.fmu.setReal(inputs, values[name])
+        for slave in slaves.values():
+            slave.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=args.step)
+        recorder.add((k + 1) * args.step, track.fmu.getReal(forces), vehicle.fmu.getReal(car_body))
+    for slave in slaves.values():
+        slave.fmu.terminate()
+        slave.fmu.freeInstance()
+    return recorder
+
+
+# --- libcosim ----------------------------------------------------------------------------
+
+
+def model_name(fmu: Path) -> str:
+    root, _ = read_model_description(fmu)
+    return root.get("modelName")
+
+
+def osp_run_directory(args, fmus: dict[str, Path], run_dir: Path) -> Path:
+    """The run's copy of OspSystemStructure.xml in `run_dir`, with the FMUs (WheelRail4's as the
+    host's copy) and the OSP model descriptions (named by each FMU's modelName) beside it."""
+    values = settings(args, False)
+    track_variables = check_names(fmus[TRACK], values)
+    check_names(fmus[VEHICLE], [c.source for c in connections() if c.source_element == VEHICLE] + CAR_BODY)
+    check_vehicle_model_default(fmus[TRACK])
+    host_copy(fmus[TRACK], values, run_dir / f"{TRACK}.fmu")
+    shutil.copyfile(fmus[VEHICLE], run_dir / f"{VEHICLE}.fmu")
+    for name in (TRACK, VEHICLE):
+        shutil.copyfile(COSIM_DIR / f"{name}_OspModelDescription.xml", run_dir / f"{model_name(fmus[name])}_OspModelDescription.xml")
+
+    ET.register_namespace("", OSP_NS)
+    tree = ET.parse(OSP_FILE)
+    root = tree.getroot()
+
+    def child(parent, tag):
+        found = parent.find(f"{{{OSP_NS}}}{tag}")
+        if found is None:
+            raise CosimError(f"{OSP_FILE}: no <{tag}>")
+        return found
+
+    child(root, "BaseStepSize").text = repr(args.step)
+    child(root, "Algorithm").text = "ecco" if args.algorithm == "ecco" else "fixedStep"
+    ecco = child(root, "EccoConfiguration")
+    minimum = args.ecco_min_step if args.ecco_min_step is not None else float(child(ecco, "MinimumStepSize").text)
+    maximum = args.ecco_max_step if args.ecco_max_step is not None else float(child(ecco, "MaximumStepSize").text)
+    child(ecco, "StepSize").text = repr(args.step)
+    child(ecco, "MinimumStepSize").text = repr(min(minimum, args.step))
+    child(ecco, "MaximumStepSize").text = repr(max(maximum, args.step))
+    if args.ecco_rtol is not None:
+        child(ecco, "RelativeTolerance").text = repr(args.ecco_rtol)
+    if args.ecco_atol is not None:
+        child(ecco, "AbsoluteTolerance").text = repr(args.ecco_atol)
+    for simulator in child(root, "Simulators"):
+        simulator.set("source", f"{simulator.get('name')}.fmu")
+        if simulator.get("name") != TRACK:
+            continue
+        initial = ET.SubElement(simulator, f"{{{OSP_NS}}}InitialValues")
+        for name, value in values.items():
+            kind = "Real" if track_variables[name].kind == "Real" else "Integer"
+            entry = ET.SubElement(initial, f"{{{OSP_NS}}}InitialValue", {"variable": name})
+            ET.SubElement(entry, f"{{{OSP_NS}}}{kind}", {"value": repr(value)})
+    path = run_dir / "OspSystemStructure.xml"
+    tree.write(path, encoding="utf-8", xml_declaration=True)
+    return path
+
+
+def run_libcosim(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
+    from libcosimpy._internal import get_last_error_message
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
+    config = osp_run_directory(args, fmus, run_dir)
+    execution = CosimExecution.from_osp_config_file(str(config))
+    observer = CosimObserver.create_last_value()
+    if not execution.add_observer(observer=observer):
+        raise CosimError(f"libcosim: add_observer failed: {get_last_error_message()}")
+    index = {name: execution.slave_index_from_instance_name(name) for name in (TRACK, VEHICLE)}
+    references = {}
+    for name, slave in index.items():
+        if slave is None:
+            raise CosimError(f"libcosim has no simulator {name}")
+        references[name] = {v.name.decode(): v.reference for v in execution.slave_variables(slave)}
+    forces = [references[TRACK][n] for n in CONTACT_FORCES]
+    car_body = [references[VEHICLE][n] for n in CAR_BODY]
+
+    recorder = Recorder()
+    stop_ns = round(args.stop_time * 1e9)
+    if args.algorithm == "fixed":
+        step_count(args.step, args.stop_time)
+    now = 0
+    while now < stop_ns:
+        if not execution.step():
+            raise CosimError(f"libcosim: step failed at t = {now * 1e-9} s: {get_last_error_message()}")
+        now = execution.status().current_time
+        recorder.add(now * 1e-9, observer.last_real_values(index[TRACK], forces), observer.last_real_values(index[VEHICLE], car_body))
+    execution.stop()
+    return recorder
+
+
+# --- ecos --------------------------------------------------------------------------------
+
+
+def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
+    """The run's .ssp in `run_dir`: SystemStructure.ssd with the run's parameter set "run" on
+    WheelRail4, resources/WheelRail4.fmu (the host's copy) and resources/Vehicle.fmu."""
+    values = settings(args, False)
+    track_variables = check_names(fmus[TRACK], values)
+    check_vehicle_model_default(fmus[TRACK])
+    track_copy = host_copy(fmus[TRACK], values, run_dir / f"{TRACK}.fmu")
+    for prefix, uri in (("ssc", SSC_NS), ("ssd", SSD_NS), ("ssv", SSV_NS), ("osp", OSPA_NS)):
+        ET.register_namespace(prefix, uri)  # ecos reads the prefixes literally: keep them
+    tree = ET.parse(SSD_FILE)
+    root = tree.getroot()
+    for component in root.iter(f"{{{SSD_NS}}}Component"):
+        if component.get("name") != TRACK:
+            continue
+        # Connectors of the parameters the host sees as Integer (see host_copy).
+        for connector in component.iter(f"{{{SSD_NS}}}Connector"):
+            enum = connector.find(f"{{{SSC_NS}}}Enumeration")
+            if enum is not None and connector.get("name") in values:
+                enum.tag = f"{{{SSC_NS}}}Integer"
+                enum.attrib.pop("name", None)
+        bindings = ET.SubElement(component, f"{{{SSD_NS}}}ParameterBindings")
+        binding = ET.SubElement(bindings, f"{{{SSD_NS}}}ParameterBinding")
+        inline = ET.SubElement(binding, f"{{{SSD_NS}}}ParameterValues")
+        parameter_set = ET.SubElement(inline, f"{{{SSV_NS}}}ParameterSet", {"version": "1.0", "name": "run"})
+        parameters = ET.SubElement(parameter_set, f"{{{SSV_NS}}}Parameters")
+        for name, value in values.items():
+            kind = "Real" if track_variables[name].kind == "Real" else "Integer"
+            parameter = ET.SubElement(parameters, f"{{{SSV_NS}}}Parameter", {"name": name})
+            ET.SubElement(parameter, f"{{{SSV_NS}}}{kind}", {"value": repr(value)})
+    ssd = run_dir / "SystemStructure.ssd"
+    tree.write(ssd, encoding="utf-8", xml_declaration=True)
+    path = run_dir / "coach.ssp"
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as archive:
+        archive.write(ssd, "SystemStructure.ssd")
+        archive.write(track_copy, f"resources/{TRACK}.fmu")
+        archive.write(fmus[VEHICLE], f"resources/{VEHICLE}.fmu")
+    return path
+
+
+def run_ecos(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
+    from ecospy import EcosLib, EcosSimulation
+
+    EcosLib.set_log_level("warn")
+    path = ssp_file(args, fmus, run_dir)
+    n = step_count(args.step, args.stop_time)
+    forces = [f"{TRACK}::{name}" for name in CONTACT_FORCES]
+    car_body = [f"{VEHICLE}::{name}" for name in CAR_BODY]
+    recorder = Recorder()
+    with EcosSimulation(ssp_path=str(path), step_size=args.step) as sim:
+        if not sim.init(parameter_set="run"):
+            raise CosimError(f"ecos: init failed: {EcosLib.get_last_error()}")
+        for _ in range(n):
+            sim.step()
+            recorder.add(sim.get_time(), [sim.get_real(f) for f in forces], [sim.get_real(c) for c in car_body])
+        sim.terminate()
+    return recorder
+
+
+# --- command line ------------------------------------------------------------------------
+
+HOSTS = {"monolithic": run_monolithic, "fmpy": run_fmpy, "libcosim": run_libcosim, "ecos": run_ecos}
+
+
+def default_fmu_dir() -> Path:
+    target = Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
+    if not target.is_absolute():
+        target = REPO / target
+    return target / "fmu"
+
+
+def parse(argv) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--host", choices=list(HOSTS), required=True)
+    parser.add_argument("--algorithm", choices=["fixed", "ecco"], default="fixed", help="libcosim's master algorithm (the other hosts: fixed only)")
+    parser.add_argument("--step", type=float, default=1e-4, help="communication step H [s] (ECCO: the first one); default 1e-4")
+    parser.add_argument("--stop-time", type=float, required=True, help="T [s]")
+    parser.add_argument("--speed", type=float, default=18.0, help="train speed V [m/s]; default 18")
+    parser.add_argument("--spectrum", choices=list(SPECTRA), default="none", help="track irregularity spectrum; default none")
+    parser.add_argument("--seed", type=int, default=1, help="irregularity.seed; default 1")
+    parser.add_argument("--flat-depth", type=float, default=0.0, help="wheel 1's flat depth D [m] (the others: 0); default 0, the paper's flat is 0.2e-3")
+    parser.add_argument("--output", type=Path, required=True, help="the CSV to write")
+    parser.add_argument("--fmu-dir", type=Path, default=default_fmu_dir(), help="where WheelRail4.fmu and Vehicle.fmu are (default target/fmu)")
+    parser.add_argument("--run-dir", type=Path, help="write the host's run files here and keep them (default: a temporary directory)")
+    parser.add_argument("--ecco-min-step", type=float, help="ECCO's minimum step [s] (default: OspSystemStructure.xml's)")
+    parser.add_argument("--ecco-max-step", type=float, help="ECCO's maximum step [s] (default: OspSystemStructure.xml's)")
+    parser.add_argument("--ecco-rtol", type=float, help="ECCO's relative tolerance (default: OspSystemStructure.xml's)")
+    parser.add_argument("--ecco-atol", type=float, help="ECCO's absolute tolerance on the energy residual [J] (default: OspSystemStructure.xml's)")
+    args = parser.parse_args(argv)
+    if args.algorithm == "ecco" and args.host != "libcosim":
+        parser.error("--algorithm ecco needs --host libcosim")
+    if not (args.step > 0 and math.isfinite(args.step)) or not (args.stop_time > 0 and math.isfinite(args.stop_time)):
+        parser.error("--step and --stop-time must be positive")
+    return args
+
+
+def main(argv=None) -> int:
+    args = parse(sys.argv[1:] if argv is None else argv)
+    names = [TRACK] if args.host == "monolithic" else [TRACK, VEHICLE]
+    fmus = {name: args.fmu_dir / f"{name}.fmu" for name in names}
+    missing = [str(p) for p in fmus.values() if not p.is_file()]
+    if missing:
+        print(f"cosim.py: {', '.join(missing)} not found: build the FMUs with `cargo run --release -p fmu-build`", file=sys.stderr)
+        return 2
+    with tempfile.TemporaryDirectory(prefix="cosim-") as temporary:
+        run_dir = args.run_dir if args.run_dir is not None else Path(temporary)
+        run_dir.mkdir(parents=True, exist_ok=True)
+        try:
+            start = time.perf_counter()
+            recorder = HOSTS[args.host](args, fmus, run_dir)
+            wall = time.perf_counter() - start
+        except CosimError as e:
+            print(f"cosim.py: {e}", file=sys.stderr)
+            return 1
+    recorder.write(args.output)
+    label = f"{args.host}" + (f" ({args.algorithm})" if args.host == "libcosim" else "")
+    print(
+        f"cosim.py: {label}: wall time {wall:.3f} s for {args.stop_time:g} s simulated, "
+        f"{len(recorder.rows)} communication steps (H = {args.step:g} s)",
+        file=sys.stderr,
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,131 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!--
+  The coach on the track for libcosim (Open Simulation Platform): WheelRail4.fmu (the track and
+  the four wheels) coupled to Vehicle.fmu (the half coach: car body and two bogie frames on the
+  secondary suspension), SPEC §7.3. Connected name to name, for i = 1…4:
+
+    WheelRail4.wheel[i].suspensionForce   → Vehicle.wheel[i].suspensionForce     [N, downward +]
+    Vehicle.wheel[i].bogieVelocity        → WheelRail4.wheel[i].bogieVelocity    [m/s, downward +]
+    Vehicle.wheel[i].bogieDisplacement    → WheelRail4.wheel[i].bogieDisplacement [m, downward +]
+    Vehicle.wheel[i].staticLoad           → WheelRail4.wheel[i].staticLoad       [N]
+
+  Each wheel's suspension force and bogie velocity form a force × velocity power bond (the
+  primary suspension is the port between the two FMUs), which libcosim's ECCO algorithm uses to
+  choose its step. libcosim 0.11 reads a bond from the `powerBond` attribute of the two
+  VariableConnections that form it, each Variable with its causality: the velocity connection
+  first, then the force connection, so that ECCO compares
+  WheelRail4.bogieVelocity × WheelRail4.suspensionForce with
+  Vehicle.suspensionForce × Vehicle.bogieVelocity. The same ports are declared as
+  LinearMechanicalPort variable groups (Force + LinearVelocity) in WheelRail4_OspModelDescription.xml
+  and Vehicle_OspModelDescription.xml beside this file.
+
+  The sources are relative to this file: the FMUs where the README's build command (cargo run
+  of the package fmu-build, release profile) leaves them, target/fmu/, so that libcosim's
+  command line runs this directory in place (it finds the <modelName>_OspModelDescription.xml
+  files next to this file). examples/cosim.py does not run this file in place: for each run it
+  writes a copy into a temporary directory, with the sources pointing at the FMUs it found
+  (target/fmu/, $CARGO_TARGET_DIR/fmu/ or its fmu-dir option), BaseStepSize, Algorithm and
+  EccoConfiguration from its options, the run's parameters as InitialValues, and the two
+  OspModelDescription files beside it.
+
+  Times in seconds. The default here is the fixed-step (Jacobi) master at 0.1 ms, the FMUs' own
+  solver.timeStep; no InitialValues: every parameter and unconnected input at its FMU default.
+-->
+<OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">
+    <StartTime>0.0</StartTime>
+    <BaseStepSize>0.0001</BaseStepSize>
+    <Algorithm>fixedStep</Algorithm>
+    <Simulators>
+        <Simulator name="WheelRail4" source="../../target/fmu/WheelRail4.fmu"/>
+        <Simulator name="Vehicle" source="../../target/fmu/Vehicle.fmu"/>
+    </Simulators>
+    <Connections>
+        <!-- wheel 1 -->
+        <VariableConnection powerBond="wheel[1].primarySuspension">
+            <Variable simulator="Vehicle" name="wheel[1].bogieVelocity" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[1].bogieVelocity" causality="input"/>
+        </VariableConnection>
+        <VariableConnection powerBond="wheel[1].primarySuspension">
+            <Variable simulator="WheelRail4" name="wheel[1].suspensionForce" causality="output"/>
+            <Variable simulator="Vehicle" name="wheel[1].suspensionForce" causality="input"/>
+        </VariableConnection>
+        <VariableConnection>
+            <Variable simulator="Vehicle" name="wheel[1].bogieDisplacement" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[1].bogieDisplacement" causality="input"/>
+        </VariableConnection>
+        <VariableConnection>
+            <Variable simulator="Vehicle" name="wheel[1].staticLoad" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[1].staticLoad" causality="input"/>
+        </VariableConnection>
+        <!-- wheel 2 -->
+        <VariableConnection powerBond="wheel[2].primarySuspension">
+            <Variable simulator="Vehicle" name="wheel[2].bogieVelocity" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[2].bogieVelocity" causality="input"/>
+        </VariableConnection>
+        <VariableConnection powerBond="wheel[2].primarySuspension">
+            <Variable simulator="WheelRail4" name="wheel[2].suspensionForce" causality="output"/>
+            <Variable simulator="Vehicle" name="wheel[2].suspensionForce" causality="input"/>
+        </VariableConnection>
+        <VariableConnection>
+            <Variable simulator="Vehicle" name="wheel[2].bogieDisplacement" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[2].bogieDisplacement" causality="input"/>
+        </VariableConnection>
+        <VariableConnection>
+            <Variable simulator="Vehicle" name="wheel[2].staticLoad" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[2].staticLoad" causality="input"/>
+        </VariableConnection>
+        <!-- wheel 3 -->
+        <VariableConnection powerBond="wheel[3].primarySuspension">
+            <Variable simulator="Vehicle" name="wheel[3].bogieVelocity" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[3].bogieVelocity" causality="input"/>
+        </VariableConnection>
+        <VariableConnection powerBond="wheel[3].primarySuspension">
+            <Variable simulator="WheelRail4" name="wheel[3].suspensionForce" causality="output"/>
+            <Variable simulator="Vehicle" name="wheel[3].suspensionForce" causality="input"/>
+        </VariableConnection>
+        <VariableConnection>
+            <Variable simulator="Vehicle" name="wheel[3].bogieDisplacement" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[3].bogieDisplacement" causality="input"/>
+        </VariableConnection>
+        <VariableConnection>
+            <Variable simulator="Vehicle" name="wheel[3].staticLoad" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[3].staticLoad" causality="input"/>
+        </VariableConnection>
+        <!-- wheel 4 -->
+        <VariableConnection powerBond="wheel[4].primarySuspension">
+            <Variable simulator="Vehicle" name="wheel[4].bogieVelocity" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[4].bogieVelocity" causality="input"/>
+        </VariableConnection>
+        <VariableConnection powerBond="wheel[4].primarySuspension">
+            <Variable simulator="WheelRail4" name="wheel[4].suspensionForce" causality="output"/>
+            <Variable simulator="Vehicle" name="wheel[4].suspensionForce" causality="input"/>
+        </VariableConnection>
+        <VariableConnection>
+            <Variable simulator="Vehicle" name="wheel[4].bogieDisplacement" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[4].bogieDisplacement" causality="input"/>
+        </VariableConnection>
+        <VariableConnection>
+            <Variable simulator="Vehicle" name="wheel[4].staticLoad" causality="output"/>
+            <Variable simulator="WheelRail4" name="wheel[4].staticLoad" causality="input"/>
+        </VariableConnection>
+    </Connections>
+    <!--
+      ECCO (Algorithm ecco): StepSize is the first communication step; the step then follows the
+      energy residual of the four bonds between MinimumStepSize (the FMUs' 0.1 ms solver step:
+      a shorter one only makes the FMUs take shorter internal steps) and MaximumStepSize.
+      Tolerances are on the energy residual per step [J]: a bond carries about
+      Q·|v| ≈ 61 kN × 1 mm/s ≈ 60 W on a rough track, 6 mJ per 0.1 ms.
+    -->
+    <EccoConfiguration>
+        <SafetyFactor>0.8</SafetyFactor>
+        <StepSize>0.0001</StepSize>
+        <MinimumStepSize>0.0001</MinimumStepSize>
+        <MaximumStepSize>0.002</MaximumStepSize>
+        <MinimumChangeRate>0.2</MinimumChangeRate>
+        <MaximumChangeRate>1.5</MaximumChangeRate>
+        <ProportionalGain>0.2</ProportionalGain>
+        <IntegralGain>0.15</IntegralGain>
+        <RelativeTolerance>1e-3</RelativeTolerance>
+        <AbsoluteTolerance>1e-4</AbsoluteTolerance>
+    </EccoConfiguration>
+</OspSystemStructure>

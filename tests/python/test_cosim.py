@@ -1,0 +1,387 @@
+"""The coach on the track coupled in co-simulation masters (examples/cosim.py, examples/cosim/).
+
+WheelRail4.fmu (track and four wheels) coupled to Vehicle.fmu (the half coach of SPEC §7.3)
+under the fmpy master of examples/cosim.py, libcosim (fixed step and ECCO) and ecos, against
+the monolithic run (WheelRail4.fmu alone with `vehicle.model` = 2). Every run is
+examples/cosim.py in its own Python process, so a crash inside a host or an FMU fails that test
+only.
+
+- The files: OspSystemStructure.xml against the schema libcosim validates it with (the one
+  compiled into the pinned libcosimpy's libcosimc.so, read out of it here), the
+  *_OspModelDescription.xml against libcosim's OspModelDescription.xsd (tests/python/schemas/,
+  with fmpy's fmi2Unit.xsd), SystemStructure.ssd against the SSP 1.0 schemas that fmpy ships;
+  the copies cosim.py writes for a run as well. The OSP file, the SSD and the power bonds
+  declare the same couplings, and every name exists in the FMUs with the right causality.
+- At rest (no flat, spectrum none, standing): every contact force stays the static wheel load
+  Q = 61 128.6 N to 1e-6 Q over 2 s and the car body does not move, in every host.
+- At H = 0.1 ms every co-simulation equals the monolithic run within COSIM_TOLERANCE (see there
+  for why); libcosim's and ecos's fixed-step masters equal the fmpy master (the same Jacobi
+  scheme) to round-off; and the coupling error shrinks as H does (1 ms, 0.5 ms, 0.1 ms).
+
+The FMUs are built by `cargo run --release -p fmu-build` (scripts/test.sh and CI build them
+before pytest); the tests that run them skip, saying so, only when they are not built.
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import re
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+HERE = Path(__file__).resolve().parent
+COSIM = REPO / "examples" / "cosim.py"
+COSIM_DIR = REPO / "examples" / "cosim"
+TARGET = Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
+if not TARGET.is_absolute():
+    TARGET = REPO / TARGET
+FMU_DIR = Path(os.environ.get("WHEELRAIL_FMU_DIR", TARGET / "fmu"))
+TRACK_FMU = FMU_DIR / "WheelRail4.fmu"
+VEHICLE_FMU = FMU_DIR / "Vehicle.fmu"
+
+Q = 61128.6  # static wheel load [N], SPEC §7.3
+WHEELS = 4
+FORCES = [f"wheel[{i}].contactForce" for i in range(1, WHEELS + 1)]
+
+OSP_NS = "{http://opensimulationplatform.com/MSMI/OSPSystemStructure}"
+OMD_NS = "{http://opensimulationplatform.com/MSMI/OSPModelDescription}"
+SSD_NS = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+
+needs_fmus = pytest.mark.skipif(
+    not (TRACK_FMU.is_file() and VEHICLE_FMU.is_file()),
+    reason=f"{TRACK_FMU} and {VEHICLE_FMU} are not built (cargo run --release -p fmu-build; CI builds them first)",
+)
+
+# The measured case of issue 11, shortened: 30 m/s over a German high-interference track (seed 1)
+# with the paper's flat on wheel 1 (0.2 mm). 0.3 s covers three impacts of the flat (the first
+# at 3.3 ms, then every wheel revolution, ≈ 96 ms) and the rail waves they send to wheel 2.
+CASE = dict(speed=30.0, spectrum="germanHigh", seed=1, flat_depth=0.2e-3, stop_time=0.3)
+
+# Why co-simulation at H = 0.1 ms must equal the monolithic run to within 0.1 % of Q (rms of the
+# contact-force difference, all four wheels) and 0.5 % of Q at the worst instant.
+# The Jacobi coupling holds each input constant over a communication step: the wheel model sees
+# the bogie point up to one step H late, the vehicle sees the suspension force up to H late. The
+# primary suspension (k_r ≈ 2.2 MN/m, c_r ≈ 0.17 MN·s/m: the wheel hangs at 13.4 Hz, ζ ≈ 3.2)
+# turns that lag into a suspension-force error δP ≈ H (k_r |ż_b| + c_r |z̈_b|), and the contact
+# force follows the suspension force quasi-statically (the 311 kg wheel is light against the
+# track's 47.6 MN/m). The bogie frames, 1.4 t on the 0.41 MN/m secondary suspension and the
+# primary springs, move at the car's few Hz and their own ≈ 10–20 Hz, with |ż_b| ≲ 10 mm/s and
+# |z̈_b| ≲ 2 m/s² over this track at 30 m/s, so δP ≲ 1e-4 × (2.2e6 × 0.01 + 0.17e6 × 2) ≈ 36 N
+# ≈ 0.06 % of Q at H = 0.1 ms. The bounds leave that estimate a factor ≈ 2 (rms) and ≈ 8
+# (peak, the flat's impacts excite the bogie hardest) of room, and sit far below what a wrong
+# coupling gives (a sign or a missing static load: tens of % of Q; one step of extra delay:
+# twice the error).
+COSIM_RMS_TOLERANCE = 1e-3 * Q
+COSIM_MAX_TOLERANCE = 5e-3 * Q
+# Hosts running the same Jacobi scheme on the same FMUs make the same FMI calls with the same
+# values (up to the few ulps by which their communication points differ): round-off.
+SAME_SCHEME_TOLERANCE = 1e-6 * Q
+# At rest every output is its static value up to the round-off of the static solve.
+REST_TOLERANCE = 1e-6 * Q
+
+
+# --- running examples/cosim.py -----------------------------------------------------------
+
+
+def read_csv(path: Path) -> np.ndarray:
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    data = np.array([[float(x) for x in row] for row in body], dtype=np.float64)
+    return np.rec.fromarrays([data[:, i] for i in range(len(header))], names=header)
+
+
+def run_cosim(tmp_path: Path, host: str, *, step: float, stop_time: float, speed: float, spectrum: str, seed: int,
+              flat_depth: float, algorithm: str = "fixed", run_dir: Path | None = None, timeout: float = 900.0):
+    """examples/cosim.py in its own process; returns (result array, stderr)."""
+    label = f"{host}-{algorithm}-{step:g}-{spectrum}-{flat_depth:g}-{stop_time:g}"
+    output = tmp_path / f"{label}.csv"
+    args = [
+        sys.executable, str(COSIM), "--host", host, "--algorithm", algorithm, "--step", repr(step),
+        "--stop-time", repr(stop_time), "--speed", repr(speed), "--spectrum", spectrum, "--seed", str(seed),
+        "--flat-depth", repr(flat_depth), "--output", str(output), "--fmu-dir", str(FMU_DIR),
+    ]
+    if run_dir is not None:
+        args += ["--run-dir", str(run_dir)]
+    done = subprocess.run(args, capture_output=True, text=True, timeout=timeout)
+    report = f"cosim.py {' '.join(args[2:])} exited with {done.returncode}\n--- stdout\n{done.stdout[-3000:]}\n--- stderr\n{done.stderr[-3000:]}"
+    assert done.returncode == 0, report
+    assert "wall time" in done.stderr, report
+    result = read_csv(output)
+    assert list(result.dtype.names) == ["time", *FORCES, "carBody.displacement", "carBody.acceleration"]
+    return result, done.stderr
+
+
+def forces(result: np.ndarray) -> np.ndarray:
+    return np.column_stack([result[name] for name in FORCES])
+
+
+def on_reference_times(reference: np.ndarray, result: np.ndarray) -> np.ndarray:
+    """The monolithic rows (every 0.1 ms) at `result`'s times: the rows themselves where the
+    times are multiples of 0.1 ms (fixed steps), linear interpolation otherwise (ECCO)."""
+    index = np.rint(result["time"] / 1e-4).astype(int) - 1
+    exact = np.abs(result["time"] - (index + 1) * 1e-4) < 1e-9
+    if np.all(exact) and index.max() < len(reference):
+        return forces(reference)[index]
+    return np.column_stack([np.interp(result["time"], reference["time"], reference[name]) for name in FORCES])
+
+
+def coupling_error(reference: np.ndarray, result: np.ndarray) -> tuple[float, float]:
+    """(rms, max) over all rows and wheels of the contact-force difference from the monolithic run [N]."""
+    difference = forces(result) - on_reference_times(reference, result)
+    return float(np.sqrt(np.mean(difference**2))), float(np.max(np.abs(difference)))
+
+
+# --- the files -----------------------------------------------------------------------------
+
+
+def osp_system_structure_schema():
+    """The OspSystemStructure schema libcosim validates with: libcosim compiles it into the library,
+    so it is read out of the pinned libcosimpy's libcosimc.so."""
+    import libcosimpy
+    import xmlschema
+
+    library = next(Path(libcosimpy.__file__).parent.glob("libcosimc/libcosimc.so*"))
+    text = library.read_bytes()
+    found = re.search(rb"<xs:schema[^>]*OSPSystemStructure.*?</xs:schema>", text, re.S)
+    assert found, f"no OspSystemStructure schema in {library}"
+    return xmlschema.XMLSchema(found.group(0).decode("utf-8"))
+
+
+def osp_model_description_schema():
+    import fmpy
+    import xmlschema
+
+    fmi2 = Path(fmpy.__file__).parent / "schema" / "fmi2"  # its fmi2Unit.xsd is libcosim's
+    return xmlschema.XMLSchema((HERE / "schemas" / "OspModelDescription.xsd").read_text(), base_url=str(fmi2))
+
+
+def ssp_schema():
+    import fmpy
+    import xmlschema
+
+    return xmlschema.XMLSchema(str(Path(fmpy.__file__).parent / "ssp" / "schema" / "SystemStructureDescription.xsd"))
+
+
+def test_osp_files_are_valid():
+    schema = osp_system_structure_schema()
+    schema.validate(str(COSIM_DIR / "OspSystemStructure.xml"))
+    # The schema is the real one: it refuses what libcosim refuses.
+    assert not schema.is_valid((COSIM_DIR / "OspSystemStructure.xml").read_text().replace("<BaseStepSize>0.0001", "<BaseStepSize>fast"))
+    descriptions = osp_model_description_schema()
+    for name in ("WheelRail4", "Vehicle"):
+        descriptions.validate(str(COSIM_DIR / f"{name}_OspModelDescription.xml"))
+    bad = (COSIM_DIR / "Vehicle_OspModelDescription.xml").read_text().replace("</Force>", "</Force><Force name='x'><Variable ref='y'/></Force>", 1)
+    assert not descriptions.is_valid(bad), "a LinearMechanicalPort holds one Force and one LinearVelocity"
+
+
+def test_ssd_is_valid():
+    ssp_schema().validate(str(COSIM_DIR / "SystemStructure.ssd"))
+
+
+def osp_connections(path: Path) -> dict[tuple[str, str, str, str], str | None]:
+    """{(output simulator, output, input simulator, input): power bond name or None}."""
+    found = {}
+    for connection in ET.parse(path).getroot().iter(f"{OSP_NS}VariableConnection"):
+        ends = connection.findall(f"{OSP_NS}Variable")
+        assert len(ends) == 2
+        causality = {e.get("causality") for e in ends}
+        assert causality == {"input", "output"}, "every end says its causality (ECCO's power bonds need it)"
+        source = next(e for e in ends if e.get("causality") == "output")
+        target = next(e for e in ends if e.get("causality") == "input")
+        key = (source.get("simulator"), source.get("name"), target.get("simulator"), target.get("name"))
+        assert key not in found
+        found[key] = connection.get("powerBond")
+    return found
+
+
+def ssd_connections(path: Path) -> set[tuple[str, str, str, str]]:
+    root = ET.parse(path).getroot()
+    return {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector")) for c in root.iter(f"{SSD_NS}Connection")}
+
+
+def expected_connections() -> set[tuple[str, str, str, str]]:
+    """SPEC §7.3's couplings, name to name."""
+    found = set()
+    for i in range(1, WHEELS + 1):
+        w = f"wheel[{i}]"
+        found.add(("WheelRail4", f"{w}.suspensionForce", "Vehicle", f"{w}.suspensionForce"))
+        for name in ("bogieDisplacement", "bogieVelocity", "staticLoad"):
+            found.add(("Vehicle", f"{w}.{name}", "WheelRail4", f"{w}.{name}"))
+    return found
+
+
+def test_osp_ssd_and_power_bonds_declare_the_same_couplings():
+    osp = osp_connections(COSIM_DIR / "OspSystemStructure.xml")
+    assert set(osp) == expected_connections()
+    assert ssd_connections(COSIM_DIR / "SystemStructure.ssd") == expected_connections()
+    # One power bond per wheel: the velocity connection first, then the force connection (libcosim
+    # then compares WheelRail4's bogieVelocity × suspensionForce with Vehicle's).
+    root = ET.parse(COSIM_DIR / "OspSystemStructure.xml").getroot()
+    bonds: dict[str, list[str]] = {}
+    for connection in root.iter(f"{OSP_NS}VariableConnection"):
+        if connection.get("powerBond"):
+            bonds.setdefault(connection.get("powerBond"), []).append(connection.find(f"{OSP_NS}Variable").get("name"))
+    assert bonds == {f"wheel[{i}].primarySuspension": [f"wheel[{i}].bogieVelocity", f"wheel[{i}].suspensionForce"] for i in range(1, WHEELS + 1)}
+    # The OSP model descriptions declare the same ports as LinearMechanicalPort (Force + LinearVelocity).
+    for model in ("WheelRail4", "Vehicle"):
+        ports = {}
+        for port in ET.parse(COSIM_DIR / f"{model}_OspModelDescription.xml").getroot().iter(f"{OMD_NS}LinearMechanicalPort"):
+            force = [v.get("ref") for v in port.find(f"{OMD_NS}Force").iter(f"{OMD_NS}Variable")]
+            velocity = [v.get("ref") for v in port.find(f"{OMD_NS}LinearVelocity").iter(f"{OMD_NS}Variable")]
+            ports[port.get("name")] = (force, velocity)
+        assert ports == {f"wheel[{i}].primarySuspension": ([f"wheel[{i}].suspensionForce"], [f"wheel[{i}].bogieVelocity"]) for i in range(1, WHEELS + 1)}, model
+
+
+def fmu_variables(fmu: Path) -> tuple[ET.Element, dict[str, ET.Element]]:
+    with zipfile.ZipFile(fmu) as archive:
+        root = ET.fromstring(archive.read("modelDescription.xml"))
+    return root, {sv.get("name"): sv for sv in root.iter("ScalarVariable")}
+
+
+@needs_fmus
+def test_the_files_name_what_the_fmus_have():
+    models = {"WheelRail4": fmu_variables(TRACK_FMU), "Vehicle": fmu_variables(VEHICLE_FMU)}
+    for source, output, target, input_ in expected_connections():
+        assert models[source][1][output].get("causality") == "output", f"{source}.{output}"
+        assert models[target][1][input_].get("causality") == "input", f"{target}.{input_}"
+        assert models[source][1][output].find("Real") is not None and models[target][1][input_].find("Real") is not None
+    for model, (root, _) in models.items():
+        # libcosim looks for <modelName>_OspModelDescription.xml; cosim.py copies ours to that name.
+        assert root.get("modelName"), model
+    track = models["WheelRail4"][1]
+    for name in ("speed", "irregularity.spectrum", "irregularity.seed", "vehicle.model", *[f"wheel[{i}].flat.depth" for i in range(1, 5)],
+                 *FORCES, "carBody.displacement", "carBody.acceleration"):
+        assert name in track, f"WheelRail4.fmu has no {name}"
+
+
+@needs_fmus
+def test_the_run_copies_are_valid(tmp_path):
+    """The OSP file and the SSD that cosim.py writes for a run (parameters, step, algorithm, the
+    host's copy of WheelRail4.fmu) are valid too."""
+    args = dict(step=1e-3, stop_time=2e-3, speed=30.0, spectrum="germanHigh", seed=7, flat_depth=0.2e-3)
+    osp_dir, ssp_dir = tmp_path / "osp", tmp_path / "ssp"
+    run_cosim(tmp_path, "libcosim", algorithm="ecco", run_dir=osp_dir, **args)
+    run_cosim(tmp_path, "ecos", run_dir=ssp_dir, **args)
+    osp_system_structure_schema().validate(str(osp_dir / "OspSystemStructure.xml"))
+    assert set(osp_connections(osp_dir / "OspSystemStructure.xml")) == expected_connections()
+    root = ET.parse(osp_dir / "OspSystemStructure.xml").getroot()
+    assert root.find(f"{OSP_NS}Algorithm").text == "ecco"
+    initial = {v.get("variable"): v[0] for v in root.iter(f"{OSP_NS}InitialValue")}
+    assert initial["irregularity.spectrum"].tag == f"{OSP_NS}Integer" and initial["irregularity.spectrum"].get("value") == "3"
+    assert float(initial["wheel[1].flat.depth"].get("value")) == 0.2e-3 and float(initial["wheel[2].flat.depth"].get("value")) == 0.0
+    ssp_schema().validate(str(ssp_dir / "SystemStructure.ssd"))
+    with zipfile.ZipFile(ssp_dir / "coach.ssp") as archive:
+        assert sorted(archive.namelist()) == ["SystemStructure.ssd", "resources/Vehicle.fmu", "resources/WheelRail4.fmu"]
+    # The host's copy differs from the FMU only in the spectrum's declared type.
+    original, copy = fmu_variables(TRACK_FMU)[1], fmu_variables(osp_dir / "WheelRail4.fmu")[1]
+    assert original.keys() == copy.keys()
+    assert original["irregularity.spectrum"].find("Enumeration") is not None
+    assert copy["irregularity.spectrum"].find("Integer") is not None
+    assert copy["irregularity.spectrum"].get("valueReference") == original["irregularity.spectrum"].get("valueReference")
+    with zipfile.ZipFile(TRACK_FMU) as a, zipfile.ZipFile(osp_dir / "WheelRail4.fmu") as b:
+        assert a.namelist() == b.namelist()
+        assert all(a.read(n) == b.read(n) for n in a.namelist() if n != "modelDescription.xml")
+
+
+# --- at rest -------------------------------------------------------------------------------
+
+REST_HOSTS = [("monolithic", "fixed"), ("fmpy", "fixed"), ("libcosim", "fixed"), ("libcosim", "ecco"), ("ecos", "fixed")]
+
+
+@needs_fmus
+@pytest.mark.parametrize("host,algorithm", REST_HOSTS, ids=[f"{h}-{a}" for h, a in REST_HOSTS])
+def test_the_coach_at_rest_stays_at_rest(tmp_path, host, algorithm):
+    """Standing on a perfect track with round wheels, 2 s at H = 0.1 ms: every contact force is Q
+    and the car body does not move."""
+    result, stderr = run_cosim(tmp_path, host, algorithm=algorithm, step=1e-4, stop_time=2.0, speed=0.0, spectrum="none", seed=1, flat_depth=0.0)
+    assert result["time"][-1] == pytest.approx(2.0, abs=1e-9)
+    worst = float(np.max(np.abs(forces(result) - Q)))
+    print(f"{host} ({algorithm}) at rest: {len(result)} steps, max |F - Q| = {worst:.3e} N, "
+          f"max |z_car| = {np.max(np.abs(result['carBody.displacement'])):.3e} m, "
+          f"max |a_car| = {np.max(np.abs(result['carBody.acceleration'])):.3e} m/s2; {stderr.strip().splitlines()[-1]}")
+    assert worst <= REST_TOLERANCE, f"max |F - Q| = {worst} N"
+    assert np.max(np.abs(result["carBody.displacement"])) <= 1e-9
+    assert np.max(np.abs(result["carBody.acceleration"])) <= 1e-6
+
+
+# --- against the monolithic run ------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory):
+    """Runs of CASE, once each: results[(host, algorithm, H)] = array."""
+    directory = tmp_path_factory.mktemp("cosim")
+    cache = {}
+
+    def get(host: str, step: float, algorithm: str = "fixed") -> np.ndarray:
+        key = (host, algorithm, step)
+        if key not in cache:
+            cache[key], stderr = run_cosim(directory, host, algorithm=algorithm, step=step, **CASE)
+            print(stderr.strip().splitlines()[-1])
+        return cache[key]
+
+    return get
+
+
+@needs_fmus
+@pytest.mark.parametrize("host", ["fmpy", "libcosim", "ecos"])
+def test_cosimulation_at_a_tenth_of_a_millisecond_equals_the_monolithic_run(results, host):
+    reference = results("monolithic", 1e-4)
+    assert len(reference) == round(CASE["stop_time"] / 1e-4)
+    assert np.max(forces(reference)) > 1.5 * Q, "the flat's impact is in the run"
+    result = results(host, 1e-4)
+    np.testing.assert_allclose(result["time"], reference["time"], rtol=0, atol=1e-9)
+    rms, worst = coupling_error(reference, result)
+    car = float(np.max(np.abs(result["carBody.displacement"] - reference["carBody.displacement"])))
+    print(f"{host} at H = 0.1 ms: contact force rms {rms:.2f} N ({100 * rms / Q:.4f} % of Q), max {worst:.2f} N; "
+          f"car body displacement max diff {car:.3e} m")
+    assert rms <= COSIM_RMS_TOLERANCE, f"rms {rms} N"
+    assert worst <= COSIM_MAX_TOLERANCE, f"max {worst} N"
+    assert car <= 1e-3 * max(float(np.max(np.abs(reference["carBody.displacement"]))), 1e-6)
+
+
+@needs_fmus
+@pytest.mark.parametrize("host", ["libcosim", "ecos"])
+def test_fixed_step_masters_equal_the_fmpy_master(results, host):
+    """libcosim's and ecos's fixed-step algorithms are Jacobi, like cosim.py's fmpy master: the
+    same calls with the same values, so the same results up to round-off."""
+    mine, theirs = results("fmpy", 1e-4), results(host, 1e-4)
+    difference = float(np.max(np.abs(forces(mine) - forces(theirs))))
+    print(f"{host} against the fmpy master: max contact force difference {difference:.3e} N")
+    assert difference <= SAME_SCHEME_TOLERANCE
+
+
+@needs_fmus
+def test_the_coupling_error_shrinks_with_the_step(results):
+    """Jacobi coupling with inputs held constant is first order: the error falls with H, about
+    in proportion (1 ms → 0.5 ms → 0.1 ms: ≈ 2× and ≈ 5×; asked here: at least 1.5× and 3×)."""
+    reference = results("monolithic", 1e-4)
+    errors = {step: coupling_error(reference, results("fmpy", step))[0] for step in (1e-3, 5e-4, 1e-4)}
+    print("fmpy master, contact force rms error: " + ", ".join(f"H = {h * 1e3:g} ms: {e:.2f} N ({100 * e / Q:.4f} % Q)" for h, e in errors.items()))
+    assert errors[5e-4] * 1.5 <= errors[1e-3]
+    assert errors[1e-4] * 3.0 <= errors[5e-4]
+
+
+@needs_fmus
+def test_ecco_runs_the_case_near_the_monolithic_run(results):
+    """libcosim's ECCO on the same case, from H = 0.1 ms: it completes, adapts its step between its
+    bounds and stays as close to the monolithic run as the fixed-step masters' bound allows at
+    its largest step (first order: COSIM_RMS_TOLERANCE × H_max / 0.1 ms)."""
+    reference = results("monolithic", 1e-4)
+    result = results("libcosim", 1e-4, "ecco")
+    steps = np.diff(np.concatenate([[0.0], result["time"]]))
+    assert result["time"][-1] >= CASE["stop_time"] - 1e-9
+    assert steps.min() >= 1e-4 - 1e-9 and steps.max() <= 2e-3 + 1e-9
+    rms, worst = coupling_error(reference, result)
+    print(f"libcosim ECCO: {len(result)} steps of {steps.min() * 1e3:.3f}…{steps.max() * 1e3:.3f} ms; "
+          f"contact force rms error {rms:.2f} N ({100 * rms / Q:.4f} % of Q), max {worst:.2f} N")
+    assert rms <= COSIM_RMS_TOLERANCE * steps.max() / 1e-4
