@@ -18,7 +18,10 @@ them. Hosts:
 - `libcosim`: Open Simulation Platform's libcosim (libcosimpy) from examples/cosim/OspSystemStructure.xml,
   with its fixed-step algorithm (`--algorithm fixed`, Jacobi as well) or ECCO
   (`--algorithm ecco`: the communication step follows the energy residual of the four
-  force × velocity power bonds, suspension force × bogie velocity, starting from H).
+  force × velocity power bonds, suspension force × bogie velocity, starting from H). libcosim
+  0.11.2 cannot load a file with more than one power bond (see the file's comment): the fixed
+  step runs from a copy without them, ECCO is built through libcosimpy's API from the file's
+  simulators, connections, bonds and EccoConfiguration.
 - `ecos`: Vico's ecos (ecospy) from examples/cosim/SystemStructure.ssd, zipped with the FMUs into
   an .ssp; its fixed-step algorithm is Jacobi too.
 
@@ -344,9 +347,12 @@ def model_name(fmu: Path) -> str:
     return root.get("modelName")
 
 
-def osp_run_directory(args, fmus: dict[str, Path], run_dir: Path) -> Path:
+def osp_run_directory(args, fmus: dict[str, Path], run_dir: Path, bonds: bool) -> Path:
     """The run's copy of OspSystemStructure.xml in `run_dir`, with the FMUs (WheelRail4's as the
-    host's copy) and the OSP model descriptions (named by each FMU's modelName) beside it."""
+    host's copy) and the OSP model descriptions (named by each FMU's modelName) beside it.
+    `bonds` = False drops the powerBond attributes: libcosim 0.11 refuses a configuration with
+    more than one bond (its check that bond names are unique runs inside the loop that adds the
+    bonds, after the first one), whatever the algorithm."""
     values = settings(args, False)
     track_variables = check_names(fmus[TRACK], values)
     check_names(fmus[VEHICLE], [c.source for c in connections() if c.source_element == VEHICLE] + CAR_BODY)
@@ -359,25 +365,11 @@ def osp_run_directory(args, fmus: dict[str, Path], run_dir: Path) -> Path:
     ET.register_namespace("", OSP_NS)
     tree = ET.parse(OSP_FILE)
     root = tree.getroot()
-
-    def child(parent, tag):
-        found = parent.find(f"{{{OSP_NS}}}{tag}")
-        if found is None:
-            raise CosimError(f"{OSP_FILE}: no <{tag}>")
-        return found
-
     child(root, "BaseStepSize").text = repr(args.step)
     child(root, "Algorithm").text = "ecco" if args.algorithm == "ecco" else "fixedStep"
     ecco = child(root, "EccoConfiguration")
-    minimum = args.ecco_min_step if args.ecco_min_step is not None else float(child(ecco, "MinimumStepSize").text)
-    maximum = args.ecco_max_step if args.ecco_max_step is not None else float(child(ecco, "MaximumStepSize").text)
-    child(ecco, "StepSize").text = repr(args.step)
-    child(ecco, "MinimumStepSize").text = repr(min(minimum, args.step))
-    child(ecco, "MaximumStepSize").text = repr(max(maximum, args.step))
-    if args.ecco_rtol is not None:
-        child(ecco, "RelativeTolerance").text = repr(args.ecco_rtol)
-    if args.ecco_atol is not None:
-        child(ecco, "AbsoluteTolerance").text = repr(args.ecco_atol)
+    for tag, value in ecco_parameters(args).items():
+        child(ecco, tag).text = repr(value)
     for simulator in child(root, "Simulators"):
         simulator.set("source", f"{simulator.get('name')}.fmu")
         if simulator.get("name") != TRACK:
@@ -387,36 +379,135 @@ def osp_run_directory(args, fmus: dict[str, Path], run_dir: Path) -> Path:
             kind = "Real" if track_variables[name].kind == "Real" else "Integer"
             entry = ET.SubElement(initial, f"{{{OSP_NS}}}InitialValue", {"variable": name})
             ET.SubElement(entry, f"{{{OSP_NS}}}{kind}", {"value": repr(value)})
+    if not bonds:
+        for connection in root.iter(f"{{{OSP_NS}}}VariableConnection"):
+            connection.attrib.pop("powerBond", None)
     path = run_dir / "OspSystemStructure.xml"
     tree.write(path, encoding="utf-8", xml_declaration=True)
     return path
 
 
+def child(parent: ET.Element, tag: str) -> ET.Element:
+    found = parent.find(f"{{{OSP_NS}}}{tag}")
+    if found is None:
+        raise CosimError(f"{OSP_FILE}: no <{tag}> in <{parent.tag.split('}')[-1]}>")
+    return found
+
+
+def ecco_parameters(args) -> dict[str, float]:
+    """OspSystemStructure.xml's EccoConfiguration with the run's options: StepSize = H (the first
+    step), the bounds widened to include H."""
+    ecco = child(ET.parse(OSP_FILE).getroot(), "EccoConfiguration")
+    values = {e.tag.split("}")[-1]: float(e.text) for e in ecco}
+    overrides = {"MinimumStepSize": args.ecco_min_step, "MaximumStepSize": args.ecco_max_step,
+                 "RelativeTolerance": args.ecco_rtol, "AbsoluteTolerance": args.ecco_atol}
+    values.update({k: v for k, v in overrides.items() if v is not None})
+    values["StepSize"] = args.step
+    values["MinimumStepSize"] = min(values["MinimumStepSize"], args.step)
+    values["MaximumStepSize"] = max(values["MaximumStepSize"], args.step)
+    return values
+
+
+def osp_couplings(path: Path) -> list[tuple[Connection, str | None]]:
+    """The VariableConnections of an OSP file: (connection, power bond name or None)."""
+    found = []
+    for c in ET.parse(path).getroot().iter(f"{{{OSP_NS}}}VariableConnection"):
+        ends = {v.get("causality"): v for v in c.iter(f"{{{OSP_NS}}}Variable")}
+        if set(ends) != {"input", "output"}:
+            raise CosimError(f"{path}: every VariableConnection needs an output and an input end")
+        out, inp = ends["output"], ends["input"]
+        found.append((Connection(out.get("simulator"), out.get("name"), inp.get("simulator"), inp.get("name")), c.get("powerBond")))
+    return found
+
+
+def ecco_execution(args, run_dir: Path, values: dict[str, float | int], kinds: dict[str, str]):
+    """libcosim's ECCO execution built through libcosimpy from the run's OSP file: its
+    simulators, connections, initial values, EccoConfiguration and its four power bonds (which
+    libcosim 0.11 cannot load from the file itself, see osp_run_directory)."""
+    from libcosimpy._internal import get_last_error_message
+    from libcosimpy.CosimAlgorithm import CosimAlgorithm, EccoParams
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    config = run_dir / "OspSystemStructure.xml"
+    p = ecco_parameters(args)
+    algorithm = CosimAlgorithm.create_ecco_algorithm(EccoParams(
+        safety_factor=p["SafetyFactor"], step_size=p["StepSize"], min_step_size=p["MinimumStepSize"],
+        max_step_size=p["MaximumStepSize"], min_change_rate=p["MinimumChangeRate"], max_change_rate=p["MaximumChangeRate"],
+        abs_tolerance=p["AbsoluteTolerance"], rel_tolerance=p["RelativeTolerance"], p_gain=p["ProportionalGain"], i_gain=p["IntegralGain"],
+    ))
+    execution = CosimExecution.from_algorithm(algorithm)
+    index, references = {}, {}
+    for simulator in child(ET.parse(config).getroot(), "Simulators"):
+        name = simulator.get("name")
+        index[name] = execution.add_local_slave(CosimLocalSlave(fmu_path=str(run_dir / simulator.get("source")), instance_name=name))
+        if index[name] < 0:
+            raise CosimError(f"libcosim refused {name}: {get_last_error_message()}")
+        references[name] = {v.name.decode(): v.reference for v in execution.slave_variables(index[name])}
+    couplings = osp_couplings(OSP_FILE)
+    for c, _ in couplings:
+        if execution.connect_real_variables(index[c.source_element], references[c.source_element][c.source],
+                                            index[c.target_element], references[c.target_element][c.target]) is False:
+            raise CosimError(f"libcosim: cannot connect {c}: {get_last_error_message()}")
+    for name, value in values.items():
+        reference = references[TRACK][name]
+        ok = (execution.real_initial_value(index[TRACK], reference, float(value)) if kinds[name] == "Real"
+              else execution.integer_initial_value(index[TRACK], reference, int(value)))
+        if not ok:
+            raise CosimError(f"libcosim: cannot set {name} = {value}: {get_last_error_message()}")
+    bonds: dict[str, list[Connection]] = {}
+    for c, bond in couplings:
+        if bond:
+            bonds.setdefault(bond, []).append(c)
+    if not bonds:
+        raise CosimError(f"{OSP_FILE} declares no power bond: ECCO needs them")
+    for bond, pair in bonds.items():
+        # Each simulator of the bond: the output and the input it has in the bond's two
+        # connections; ECCO compares output × input of the one with output × input of the other.
+        ends = {}
+        for c in pair:
+            ends.setdefault(c.source_element, {})["output"] = references[c.source_element][c.source]
+            ends.setdefault(c.target_element, {})["input"] = references[c.target_element][c.target]
+        if len(pair) != 2 or len(ends) != 2 or any(len(e) != 2 for e in ends.values()):
+            raise CosimError(f"{OSP_FILE}: power bond {bond} is not two opposite connections between two simulators")
+        (a, ea), (b, eb) = ends.items()
+        if algorithm.add_power_bond(index[a], ea["output"], ea["input"], index[b], eb["output"], eb["input"]) < 0:
+            raise CosimError(f"libcosim: power bond {bond}: {get_last_error_message()}")
+    return execution, algorithm, index, references
+
+
 def run_libcosim(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
+    """libcosim's fixed-step algorithm from the run's copy of OspSystemStructure.xml (its power
+    bonds dropped), or ECCO built from the same file through libcosimpy (ecco_execution)."""
     from libcosimpy._internal import get_last_error_message
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
-    config = osp_run_directory(args, fmus, run_dir)
-    execution = CosimExecution.from_osp_config_file(str(config))
+    ecco = args.algorithm == "ecco"
+    if not ecco:
+        step_count(args.step, args.stop_time)
+    config = osp_run_directory(args, fmus, run_dir, bonds=False)
+    algorithm = None  # ECCO's: kept alive while its execution runs
+    if ecco:
+        values = settings(args, False)
+        kinds = {n: v.kind for n, v in check_names(fmus[TRACK], values).items() if n in values}
+        execution, algorithm, index, references = ecco_execution(args, run_dir, values, kinds)
+    else:
+        execution = CosimExecution.from_osp_config_file(str(config))
+        index = {name: execution.slave_index_from_instance_name(name) for name in (TRACK, VEHICLE)}
+        if None in index.values():
+            raise CosimError(f"libcosim has simulators {[s.name.decode() for s in execution.slave_infos()]}, not {TRACK} and {VEHICLE}")
+        references = {name: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for name, i in index.items()}
     observer = CosimObserver.create_last_value()
     if not execution.add_observer(observer=observer):
         raise CosimError(f"libcosim: add_observer failed: {get_last_error_message()}")
-    index = {name: execution.slave_index_from_instance_name(name) for name in (TRACK, VEHICLE)}
-    references = {}
-    for name, slave in index.items():
-        if slave is None:
-            raise CosimError(f"libcosim has no simulator {name}")
-        references[name] = {v.name.decode(): v.reference for v in execution.slave_variables(slave)}
     forces = [references[TRACK][n] for n in CONTACT_FORCES]
     car_body = [references[VEHICLE][n] for n in CAR_BODY]
 
     recorder = Recorder()
     stop_ns = round(args.stop_time * 1e9)
-    if args.algorithm == "fixed":
-        step_count(args.step, args.stop_time)
     now = 0
     while now < stop_ns:
         if not execution.step():
@@ -424,6 +515,7 @@ def run_libcosim(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
         now = execution.status().current_time
         recorder.add(now * 1e-9, observer.last_real_values(index[TRACK], forces), observer.last_real_values(index[VEHICLE], car_body))
     execution.stop()
+    del algorithm
     return recorder
 
 

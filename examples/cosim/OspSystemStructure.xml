@@ -10,23 +10,30 @@
     Vehicle.wheel[i].staticLoad           → WheelRail4.wheel[i].staticLoad       [N]
 
   Each wheel's suspension force and bogie velocity form a force × velocity power bond (the
-  primary suspension is the port between the two FMUs), which libcosim's ECCO algorithm uses to
-  choose its step. libcosim 0.11 reads a bond from the `powerBond` attribute of the two
-  VariableConnections that form it, each Variable with its causality: the velocity connection
-  first, then the force connection, so that ECCO compares
-  WheelRail4.bogieVelocity × WheelRail4.suspensionForce with
+  primary suspension is the port between the two FMUs), for libcosim's ECCO algorithm to choose
+  its step by. A bond is the `powerBond` attribute on the two VariableConnections that form it,
+  each Variable with its causality: the velocity connection first, then the force connection,
+  so that ECCO compares WheelRail4.bogieVelocity × WheelRail4.suspensionForce with
   Vehicle.suspensionForce × Vehicle.bogieVelocity. The same ports are declared as
   LinearMechanicalPort variable groups (Force + LinearVelocity) in WheelRail4_OspModelDescription.xml
-  and Vehicle_OspModelDescription.xml beside this file.
+  and Vehicle_OspModelDescription.xml beside this file. (A powerBond on a VariableGroupConnection
+  loses the causalities in libcosim 0.11 and fails with "bad optional access".)
+
+  libcosim 0.11.2 (libcosimpy 0.0.6) loads a configuration with at most one power bond: its
+  check that bond names are unique runs inside the loop that adds the bonds, so the second bond
+  always fails ("The number of powerbonds (1) is not equal to the number of unique power bond
+  names (4)"), whatever the algorithm. examples/cosim.py therefore runs the fixed-step algorithm
+  from a copy of this file without the powerBond attributes, and builds ECCO through
+  libcosimpy's API from this file's simulators, connections, bonds and EccoConfiguration.
 
   The sources are relative to this file: the FMUs where the README's build command (cargo run
-  of the package fmu-build, release profile) leaves them, target/fmu/, so that libcosim's
-  command line runs this directory in place (it finds the <modelName>_OspModelDescription.xml
-  files next to this file). examples/cosim.py does not run this file in place: for each run it
-  writes a copy into a temporary directory, with the sources pointing at the FMUs it found
-  (target/fmu/, $CARGO_TARGET_DIR/fmu/ or its fmu-dir option), BaseStepSize, Algorithm and
-  EccoConfiguration from its options, the run's parameters as InitialValues, and the two
-  OspModelDescription files beside it.
+  of the package fmu-build, release profile) leaves them, target/fmu/. examples/cosim.py does
+  not run this file in place: for each run it writes a copy into a temporary directory (or its
+  run-dir option), with the FMUs copied beside it (WheelRail4.fmu as the host's copy that
+  declares the Enumeration parameters it sets as Integer: libcosim 0.11 drops Enumerations),
+  BaseStepSize, Algorithm and EccoConfiguration from its options, the run's parameters as
+  InitialValues, and the two OspModelDescription files named after each FMU's modelName, where
+  libcosim looks for them.
 
   Times in seconds. The default here is the fixed-step (Jacobi) master at 0.1 ms, the FMUs' own
   solver.timeStep; no InitialValues: every parameter and unconnected input at its FMU default.
@@ -111,10 +118,13 @@
     </Connections>
     <!--
       ECCO (Algorithm ecco): StepSize is the first communication step; the step then follows the
-      energy residual of the four bonds between MinimumStepSize (the FMUs' 0.1 ms solver step:
-      a shorter one only makes the FMUs take shorter internal steps) and MaximumStepSize.
-      Tolerances are on the energy residual per step [J]: a bond carries about
-      Q·|v| ≈ 61 kN × 1 mm/s ≈ 60 W on a rough track, 6 mJ per 0.1 ms.
+      energy residual of the four bonds, |P_A v_A - P_B v_B| × step [J], between MinimumStepSize
+      (the FMUs' 0.1 ms solver step: shorter steps only make the FMUs take shorter internal
+      steps) and MaximumStepSize. P carries the static wheel load Q = 61 kN, so the residual is
+      mostly Q times the velocity change over a step, ≈ Q |a_bogie| H² ≈ 6e-4 J for 1 m/s² at
+      H = 0.1 ms and 6e-2 J at 1 ms; AbsoluteTolerance 1e-2 J lets the step grow to about 1 ms
+      where the bogies move smoothly and holds it short at the flat's impacts. Not calibrated
+      against the FMUs yet.
     -->
     <EccoConfiguration>
         <SafetyFactor>0.8</SafetyFactor>
@@ -126,6 +136,6 @@
         <ProportionalGain>0.2</ProportionalGain>
         <IntegralGain>0.15</IntegralGain>
         <RelativeTolerance>1e-3</RelativeTolerance>
-        <AbsoluteTolerance>1e-4</AbsoluteTolerance>
+        <AbsoluteTolerance>1e-2</AbsoluteTolerance>
     </EccoConfiguration>
 </OspSystemStructure>

@@ -13,7 +13,8 @@ only.
   the copies cosim.py writes for a run as well. The OSP file, the SSD and the power bonds
   declare the same couplings, and every name exists in the FMUs with the right causality.
 - At rest (no flat, spectrum none, standing): every contact force stays the static wheel load
-  Q = 61 128.6 N to 1e-6 Q over 2 s and the car body does not move, in every host.
+  Q = 61 128.6 N (to its rounding, 0.05 N, and without drifting) over 2 s and the car body does
+  not move, in every host.
 - At H = 0.1 ms every co-simulation equals the monolithic run within COSIM_TOLERANCE (see there
   for why); libcosim's and ecos's fixed-step masters equal the fmpy master (the same Jacobi
   scheme) to round-off; and the coupling error shrinks as H does (1 ms, 0.5 ms, 0.1 ms).
@@ -84,8 +85,11 @@ COSIM_MAX_TOLERANCE = 5e-3 * Q
 # Hosts running the same Jacobi scheme on the same FMUs make the same FMI calls with the same
 # values (up to the few ulps by which their communication points differ): round-off.
 SAME_SCHEME_TOLERANCE = 1e-6 * Q
-# At rest every output is its static value up to the round-off of the static solve.
-REST_TOLERANCE = 1e-6 * Q
+# At rest every contact force is the static wheel load. The coach's statics give
+# g (m_w + m_bogie/2 + m_car/4) = 9.81 × 6231.25 = 61 128.5625 N, the paper's Q = 61 128.6 N to its
+# 0.1 N: |F - Q| ≤ 0.05 N; and the forces do not drift, to round-off.
+REST_TOLERANCE = 0.05
+REST_DRIFT = 1e-9 * Q
 
 
 # --- running examples/cosim.py -----------------------------------------------------------
@@ -305,10 +309,12 @@ def test_the_coach_at_rest_stays_at_rest(tmp_path, host, algorithm):
     result, stderr = run_cosim(tmp_path, host, algorithm=algorithm, step=1e-4, stop_time=2.0, speed=0.0, spectrum="none", seed=1, flat_depth=0.0)
     assert result["time"][-1] == pytest.approx(2.0, abs=1e-9)
     worst = float(np.max(np.abs(forces(result) - Q)))
-    print(f"{host} ({algorithm}) at rest: {len(result)} steps, max |F - Q| = {worst:.3e} N, "
+    drift = float(np.max(np.abs(forces(result) - forces(result)[0])))
+    print(f"{host} ({algorithm}) at rest: {len(result)} steps, max |F - Q| = {worst:.3e} N, drift {drift:.3e} N, "
           f"max |z_car| = {np.max(np.abs(result['carBody.displacement'])):.3e} m, "
           f"max |a_car| = {np.max(np.abs(result['carBody.acceleration'])):.3e} m/s2; {stderr.strip().splitlines()[-1]}")
     assert worst <= REST_TOLERANCE, f"max |F - Q| = {worst} N"
+    assert drift <= REST_DRIFT, f"the contact forces drift by {drift} N"
     assert np.max(np.abs(result["carBody.displacement"])) <= 1e-9
     assert np.max(np.abs(result["carBody.acceleration"])) <= 1e-6
 
