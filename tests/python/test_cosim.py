@@ -26,6 +26,7 @@ before pytest); the tests that run them skip, saying so, only when they are not 
 from __future__ import annotations
 
 import csv
+import json
 import os
 import re
 import subprocess
@@ -391,3 +392,64 @@ def test_ecco_runs_the_case_near_the_monolithic_run(results):
     print(f"libcosim ECCO: {len(result)} steps of {steps.min() * 1e3:.3f}…{steps.max() * 1e3:.3f} ms; "
           f"contact force rms error {rms:.2f} N ({100 * rms / Q:.4f} % of Q), max {worst:.2f} N")
     assert rms <= COSIM_RMS_TOLERANCE * steps.max() / 1e-4
+
+
+# --- the host's copy of an FMU, on WheelRail.fmu ---------------------------------------------
+
+HOST_COPY_SCENARIO = r'''
+import json, sys
+from pathlib import Path
+sys.path.insert(0, sys.argv[1])
+import cosim
+fmu, work, host = Path(sys.argv[2]), Path(sys.argv[3]), sys.argv[4]
+copy = cosim.host_copy(fmu, {"flat.shape"}, work / "WheelRail.fmu")
+forces = []
+if host == "libcosim":
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    log_output_level(CosimLogLevel.WARNING)
+    (work / "OspSystemStructure.xml").write_text(
+        '<OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">'
+        '<BaseStepSize>0.0001</BaseStepSize><Algorithm>fixedStep</Algorithm><Simulators>'
+        '<Simulator name="wheelrail" source="WheelRail.fmu"><InitialValues><InitialValue variable="flat.shape">'
+        '<Integer value="2"/></InitialValue></InitialValues></Simulator></Simulators></OspSystemStructure>')
+    execution = CosimExecution.from_osp_config_file(str(work / "OspSystemStructure.xml"))
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    reference = {v.name.decode(): v.reference for v in execution.slave_variables(0)}["contactForce"]
+    for _ in range(300):
+        assert execution.step()
+        forces.append(observer.last_real_values(0, [reference])[0])
+else:
+    from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
+    EcosLib.set_log_level("warn")
+    with EcosSimulationStructure() as structure:
+        structure.add_model("wheelrail", str(copy))
+        structure.add_parameter_set("run", {"wheelrail::flat.shape": 2})
+        with EcosSimulation(structure=structure, step_size=1e-4) as sim:
+            sim.init(parameter_set="run")
+            for _ in range(300):
+                sim.step()
+                forces.append(sim.get_real("wheelrail::contactForce"))
+            sim.terminate()
+print(json.dumps(forces))
+'''
+
+
+@pytest.mark.parametrize("host", ["libcosim", "ecos"])
+def test_the_hosts_copy_sets_an_enumeration_as_fmpy_does(fmu_path, tmp_path, host):
+    """libcosim and ecos drop Enumeration variables; the copy of the FMU that cosim.py hands them
+    declares them Integer, and the host's fmi2SetInteger then gives exactly fmpy's run. Shown on
+    WheelRail.fmu's `flat.shape` = 2 (new flat: a different peak from the default rounded one)."""
+    from fmpy import simulate_fmu
+
+    done = subprocess.run([sys.executable, "-c", HOST_COPY_SCENARIO, str(COSIM.parent), fmu_path, str(tmp_path), host],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    theirs = np.array(json.loads(done.stdout.strip().splitlines()[-1]))
+    runs = {shape: simulate_fmu(fmu_path, stop_time=0.03, step_size=1e-4, output_interval=1e-4,
+                                start_values={"flat.shape": shape}, output=["contactForce"])["contactForce"][1:301]
+            for shape in (1, 2)}
+    assert np.max(np.abs(runs[1] - runs[2])) > 1e3, "the two flat shapes differ"
+    np.testing.assert_allclose(theirs, runs[2], rtol=1e-9, atol=0)
