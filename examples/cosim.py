@@ -21,7 +21,10 @@ them. Hosts:
   force × velocity power bonds, suspension force × bogie velocity, starting from H). libcosim
   0.11.2 cannot load a file with more than one power bond (see the file's comment): the fixed
   step runs from a copy without them, ECCO is built through libcosimpy's API from the file's
-  simulators, connections, bonds and EccoConfiguration.
+  simulators, connections, bonds and EccoConfiguration. ECCO's steps are not multiples of the
+  FMUs' solver.timeStep (0.1 ms): the FMUs then take shorter internal steps (the interval over
+  the next whole number of steps), which changes the track model's own time-step error, and
+  every change of step refactorizes its matrices.
 - `ecos`: Vico's ecos (ecospy) from examples/cosim/SystemStructure.ssd, zipped with the FMUs into
   an .ssp; its fixed-step algorithm is Jacobi too.
 
