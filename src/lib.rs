@@ -6,7 +6,8 @@
 //! contact that can lose contact and a rounded wheel flat, integrated with Newmark's method.
 //!
 //! The physics ([`model::Simulation`] and the modules it uses) knows nothing of FMI; the FMI
-//! 2.0 Co-Simulation layer lives in [`fmi`] and translates.
+//! 2.0 Co-Simulation layer lives in [`fmi`] and translates, for every FMU of [`fmus`] (one
+//! model adapter each).
 
 pub mod contact;
 pub mod continuous;
@@ -15,7 +16,9 @@ pub mod error;
 pub mod flat;
 pub mod integrator;
 pub mod fmi;
+pub mod fmus;
 pub mod io;
+pub mod irregularity;
 pub mod modal;
 pub mod model;
 pub mod newmark;
@@ -23,6 +26,7 @@ pub mod params;
 pub mod receptance;
 pub mod track;
 pub mod variables;
+pub mod vehicle;
 pub mod wheel;
 
 pub use error::{InputError, ModelError, ParameterError};

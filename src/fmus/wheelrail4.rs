@@ -1,0 +1,329 @@
+//! `WheelRail4.fmu` and its N-wheel variants: N wheels on one rail ([`crate::model::Simulation`]
+//! with `wheels.count` = N, SPEC §7.1) behind the same FMI layer and the same table design as
+//! `WheelRail.fmu`.
+//!
+//! The table: every parameter of `WheelRail.fmu` except `flat.depth` (shared by every wheel,
+//! same names and value references), then per wheel i = 1 … N the rows written once as
+//! templates below — parameters `wheel[i].offset`, `wheel[i].flat.depth`; inputs
+//! `wheel[i].staticLoad`, `wheel[i].bogieDisplacement`, `wheel[i].bogieVelocity`,
+//! `wheel[i].railIrregularity`; outputs `wheel[i].contactForce` … `wheel[i].contactLost` — and
+//! the shared input `speed` and output `distance`. A per-wheel row's value reference is
+//! `1000·i + k`, k the value reference of the same quantity in `WheelRail.fmu` (so
+//! `wheel[2].contactForce` is 2200; `wheel[i].offset`, which has no single-wheel counterpart,
+//! has k = 50).
+
+use crate::fmi::adapter::{DefaultExperiment, FmuModel, Identity, StepError};
+use crate::fmi::fmu::Fmu;
+use crate::fmi::table::{indexed_name, leak, Access, Causality, Row, Value, VarType, Variability, Variable, Variables};
+use crate::fmus::wheelrail::{WheelRail, WHEELRAIL};
+use crate::io::{Inputs, Outputs};
+use crate::model::{Simulation, SimulationState};
+use crate::params::{default_support_count, Parameters, DEFAULT_OFFSETS};
+use crate::variables::{ENUM_TYPES, UNITS, VARIABLES};
+
+/// N wheels on one rail as an FMU.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct WheelRailN {
+    /// Number of wheels N (2 … 8).
+    pub wheels: usize,
+}
+
+/// `WheelRail4.fmu`: the four-wheel coach side of SPEC §7.1.
+pub static WHEELRAIL4: Fmu<WheelRailN> = Fmu::new(WheelRailN { wheels: 4 });
+/// The other wheel counts, built on request (`fmu-build --wheels N`).
+pub static WHEELRAIL2: Fmu<WheelRailN> = Fmu::new(WheelRailN { wheels: 2 });
+pub static WHEELRAIL3: Fmu<WheelRailN> = Fmu::new(WheelRailN { wheels: 3 });
+pub static WHEELRAIL5: Fmu<WheelRailN> = Fmu::new(WheelRailN { wheels: 5 });
+pub static WHEELRAIL6: Fmu<WheelRailN> = Fmu::new(WheelRailN { wheels: 6 });
+pub static WHEELRAIL7: Fmu<WheelRailN> = Fmu::new(WheelRailN { wheels: 7 });
+pub static WHEELRAIL8: Fmu<WheelRailN> = Fmu::new(WheelRailN { wheels: 8 });
+
+/// Value reference of wheel `w`'s (0-based) row for the single-wheel quantity `k`.
+const fn wheel_vr(w: usize, k: u32) -> u32 {
+    1000 * (w as u32 + 1) + k
+}
+
+/// A shared row of `WheelRail.fmu`'s table, for this FMU (the same access functions: both
+/// models run the same parameter, input and output structs).
+fn shared(row: &Row<WheelRail>) -> Row<WheelRailN> {
+    let access = match row.access {
+        Access::Parameter { get, set } => Access::Parameter { get, set },
+        Access::Input { get, set } => Access::Input { get, set },
+        Access::Output { get } => Access::Output { get },
+    };
+    with_access(row.info(), access)
+}
+
+/// The row `v` with access functions `access`.
+fn with_access<A, B>(v: Variable<A>, access: B) -> Variable<B> {
+    Variable {
+        name: v.name,
+        value_reference: v.value_reference,
+        index: v.index,
+        ty: v.ty,
+        causality: v.causality,
+        variability: v.variability,
+        unit: v.unit,
+        start: v.start,
+        min: v.min,
+        max: v.max,
+        description: v.description,
+        access,
+    }
+}
+
+fn real_row(name: &'static str, vr: u32, w: usize, causality: Causality, unit: &'static str, description: String) -> Variable<()> {
+    Variable {
+        name,
+        value_reference: vr,
+        index: w,
+        ty: VarType::Real,
+        causality,
+        variability: if causality == Causality::Parameter { Variability::Fixed } else { Variability::Continuous },
+        unit: Some(unit),
+        start: None,
+        min: None,
+        max: None,
+        description: leak(description),
+        access: (),
+    }
+}
+
+impl WheelRailN {
+    /// The per-wheel rows of wheel `w` (0-based).
+    fn wheel_rows(&self, w: usize) -> Vec<Row<WheelRailN>> {
+        let n = w + 1;
+        let name = |member: &str| indexed_name("wheel", w, member);
+        let mut rows = Vec::new();
+        // Parameters.
+        let offset = DEFAULT_OFFSETS[w];
+        rows.push(with_access(
+            Variable {
+                start: Some(Value::Real(offset)),
+                min: Some(0.0),
+                ..real_row(
+                    name("offset"),
+                    wheel_vr(w, 50),
+                    w,
+                    Causality::Parameter,
+                    "m",
+                    format!("Distance of wheel {n} behind wheel 1 along the direction of travel [m] (wheel 1: 0; increasing)"),
+                )
+            },
+            Access::Parameter {
+                get: |p: &Parameters, w| Value::Real(p.wheels.sites[w].offset),
+                set: |p: &mut Parameters, w, v| {
+                    p.wheels.sites[w].offset = v.as_f64();
+                    // The offsets' rows make the set an N-wheel one.
+                    p.wheels.count = p.wheels.count.max(w as i32 + 1);
+                },
+            },
+        ));
+        let depth = if w == 0 { Parameters::default().flat.depth } else { 0.0 };
+        rows.push(with_access(
+            Variable {
+                start: Some(Value::Real(depth)),
+                min: Some(0.0),
+                ..real_row(
+                    name("flat.depth"),
+                    wheel_vr(w, 19),
+                    w,
+                    Causality::Parameter,
+                    "m",
+                    format!("Rounded flat depth d of wheel {n} [m] (0 = a round wheel); its flat reaches its contact at its own rolled distance flat.startDistance"),
+                )
+            },
+            Access::Parameter {
+                get: |p: &Parameters, w| Value::Real(p.wheel_values(w).flat.depth),
+                set: |p: &mut Parameters, w, v| p.wheels.sites[w].flat_depth = Some(v.as_f64()),
+            },
+        ));
+        // Inputs.
+        type InputGet = fn(&Inputs, usize) -> f64;
+        type InputSet = fn(&mut Inputs, usize, f64);
+        let inputs: [(&str, u32, &str, f64, f64, f64, String, InputGet, InputSet); 4] = [
+            ("staticLoad", 101, "N", 61128.6, 0.0, 1.0e7, format!("Static load Q of wheel {n} on the rail, wheel weight included [N]"),
+                |i, w| i.wheels[w].static_load, |i, w, v| i.wheels[w].static_load = v),
+            ("bogieDisplacement", 102, "m", 0.0, -1.0, 1.0, format!("Vertical displacement z_b of the bogie point above wheel {n}, downward positive [m]"),
+                |i, w| i.wheels[w].bogie_displacement, |i, w, v| i.wheels[w].bogie_displacement = v),
+            ("bogieVelocity", 103, "m/s", 0.0, -100.0, 100.0, format!("Vertical velocity of the bogie point above wheel {n}, downward positive [m/s]"),
+                |i, w| i.wheels[w].bogie_velocity, |i, w, v| i.wheels[w].bogie_velocity = v),
+            ("railIrregularity", 104, "m", 0.0, -1.0, 1.0, format!("External irregularity r at wheel {n}'s contact, positive = dip [m]"),
+                |i, w| i.wheels[w].rail_irregularity, |i, w, v| i.wheels[w].rail_irregularity = v),
+        ];
+        for (member, k, unit, start, min, max, description, get, set) in inputs {
+            let row = real_row(name(member), wheel_vr(w, k), w, Causality::Input, unit, description);
+            rows.push(with_access(Variable { start: Some(Value::Real(start)), min: Some(min), max: Some(max), ..row }, Access::Input { get, set }));
+        }
+        // Outputs.
+        type OutputGet = fn(&Outputs, usize) -> Value;
+        let outputs: [(&str, u32, &str, String, OutputGet); 7] = [
+            ("contactForce", 200, "N", format!("Vertical contact force F_c of wheel {n}, compression positive [N]"),
+                |o, w| Value::Real(o.wheels[w].contact_force)),
+            ("wheelDisplacement", 201, "m", format!("Displacement z_w of wheel {n}, downward positive from the unloaded touching position [m]"),
+                |o, w| Value::Real(o.wheels[w].wheel_displacement)),
+            ("railDisplacement", 202, "m", format!("Rail displacement under wheel {n}, downward positive [m]"),
+                |o, w| Value::Real(o.wheels[w].rail_displacement)),
+            ("contactDeflection", 203, "m", format!("Hertz deflection delta of wheel {n}, negative while separated [m]"),
+                |o, w| Value::Real(o.wheels[w].contact_deflection)),
+            ("wheelVelocity", 204, "m/s", format!("Vertical velocity of wheel {n}, downward positive [m/s]"),
+                |o, w| Value::Real(o.wheels[w].wheel_velocity)),
+            ("suspensionForce", 205, "N", format!("Force P of static load and primary suspension on wheel {n}, downward positive [N]"),
+                |o, w| Value::Real(o.wheels[w].suspension_force)),
+            ("irregularity", 208, "m", format!("Irregularity seen at wheel {n}'s contact now: its flat plus its railIrregularity [m]"),
+                |o, w| Value::Real(o.wheels[w].irregularity)),
+        ];
+        for (member, k, unit, description, get) in outputs {
+            rows.push(with_access(real_row(name(member), wheel_vr(w, k), w, Causality::Output, unit, description), Access::Output { get }));
+        }
+        rows.push(Variable {
+            name: name("contactLost"),
+            value_reference: wheel_vr(w, 210),
+            index: w,
+            ty: VarType::Boolean,
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            unit: None,
+            start: None,
+            min: None,
+            max: None,
+            description: leak(format!("True while wheel {n} is in the air (contact force zero)")),
+            access: Access::Output { get: |o: &Outputs, w| Value::Boolean(o.wheels[w].contact_lost) },
+        });
+        rows
+    }
+}
+
+impl FmuModel for WheelRailN {
+    type Parameters = Parameters;
+    type Inputs = Inputs;
+    type Outputs = Outputs;
+    type Simulation = Simulation;
+    type State = SimulationState;
+    /// Whether each wheel is in the air (bit i: wheel i + 1).
+    type Watched = u8;
+
+    fn identity(&self) -> Identity {
+        let n = self.wheels;
+        Identity {
+            model_identifier: leak(format!("WheelRail{n}")),
+            model_name: leak(format!("WheelRail{n}")),
+            description: leak(format!(
+                "{n} wheels on one rail: each on its primary suspension with its own Hertz contact and flat, coupled through \
+                 the UIC 54 rail on discrete pad-block-ballast supports, the contacts solved together every Newmark step"
+            )),
+            table_source: "src/fmus/wheelrail4.rs",
+            documentation: leak(format!(
+                "the vertical wheel&ndash;rail contact forces of {n} wheels on one rail (wheel 1 leads; the others follow at \
+                 their offsets). Displacements are positive downward, units are SI."
+            )),
+            log_events: "State-machine transitions, loss and recovery of each wheel's contact",
+            default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.02, step_size: 1e-4 },
+        }
+    }
+
+    fn variables(&self) -> Variables<Self> {
+        let supports = default_support_count(DEFAULT_OFFSETS[self.wheels - 1], Parameters::default().track.support_spacing);
+        let mut rows: Vec<Row<WheelRailN>> = Vec::new();
+        for row in VARIABLES.iter() {
+            if row.name == "flat.depth" {
+                continue;
+            }
+            let mut row = shared(row);
+            if row.name == "track.supportCount" {
+                // A track proper long enough for the whole train of wheels.
+                row.start = Some(Value::Integer(supports));
+            }
+            if row.causality == Causality::Output && row.name != "distance" {
+                continue;
+            }
+            if row.causality == Causality::Input && row.name != "speed" {
+                continue;
+            }
+            rows.push(row);
+        }
+        for w in 0..self.wheels {
+            rows.extend(self.wheel_rows(w));
+        }
+        Variables::new(rows, UNITS, ENUM_TYPES)
+    }
+
+    fn validate_parameters(&self, parameters: &Parameters) -> Result<(), String> {
+        if parameters.wheel_count() != self.wheels {
+            return Err(format!("this FMU has {} wheels; the parameter set has {}", self.wheels, parameters.wheel_count()));
+        }
+        parameters.validate().map_err(|e| e.to_string())
+    }
+
+    fn validate_inputs(&self, inputs: &Inputs) -> Result<(), String> {
+        inputs.validate(self.wheels).map_err(|e| e.to_string())
+    }
+
+    fn build(&self, parameters: &Parameters, inputs: &Inputs) -> Result<Simulation, String> {
+        WheelRail.build(parameters, inputs)
+    }
+
+    fn rebuild(&self, parameters: &Parameters, state: &SimulationState) -> Result<Simulation, String> {
+        WheelRail.rebuild(parameters, state)
+    }
+
+    fn parameters_of<'s>(&self, simulation: &'s Simulation) -> &'s Parameters {
+        simulation.parameters()
+    }
+
+    fn advance(&self, simulation: &mut Simulation, step: f64, inputs: &Inputs) -> Result<(), StepError> {
+        WheelRail.advance(simulation, step, inputs)
+    }
+
+    fn time(&self, simulation: &Simulation) -> f64 {
+        simulation.time()
+    }
+
+    fn outputs(&self, simulation: &Simulation) -> Outputs {
+        simulation.outputs()
+    }
+
+    fn watched(&self, simulation: &Simulation) -> u8 {
+        simulation.contacts_lost()
+    }
+
+    fn event(&self, before: u8, now: u8, time: f64) -> Option<String> {
+        let changes: Vec<String> = (0..self.wheels)
+            .filter(|i| (before ^ now) & (1 << i) != 0)
+            .map(|i| if now & (1 << i) != 0 { format!("wheel {} lost contact", i + 1) } else { format!("wheel {} regained contact", i + 1) })
+            .collect();
+        (!changes.is_empty()).then(|| format!("{} at t = {time} s", changes.join(", ")))
+    }
+
+    fn save(&self, simulation: &Simulation) -> SimulationState {
+        simulation.save_state()
+    }
+
+    fn restore(&self, simulation: &mut Simulation, state: &SimulationState) -> Result<(), String> {
+        WHEELRAIL.model().restore(simulation, state)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_start_values_are_the_library_coach() {
+        for fmu in [&WHEELRAIL2, &WHEELRAIL4, &WHEELRAIL8] {
+            let n = fmu.model().wheels;
+            assert_eq!(fmu.variables().start_parameters(), Parameters::with_wheels(n), "{n} wheels");
+            assert_eq!(fmu.variables().start_inputs(), Inputs::default());
+        }
+    }
+
+    #[test]
+    fn per_wheel_value_references_follow_the_template() {
+        let v = WHEELRAIL4.variables();
+        assert_eq!(v.by_name("wheel[2].contactForce").unwrap().value_reference, 2200);
+        assert_eq!(v.by_name("wheel[4].staticLoad").unwrap().value_reference, 4101);
+        assert_eq!(v.by_name("wheel[1].offset").unwrap().value_reference, 1050);
+        assert_eq!(v.by_name("speed").unwrap().value_reference, 100);
+        assert!(v.by_name("flat.depth").is_none() && v.by_name("contactForce").is_none());
+    }
+}
