@@ -9,14 +9,15 @@
 //! 2.0 Co-Simulation layer lives in [`fmi`] and translates, for every FMU of [`fmus`] (one
 //! model adapter each).
 
+pub mod banded;
 pub mod contact;
 pub mod continuous;
 pub mod docs;
 pub mod error;
 pub mod flat;
-pub mod integrator;
 pub mod fmi;
 pub mod fmus;
+pub mod integrator;
 pub mod io;
 pub mod irregularity;
 pub mod modal;
@@ -25,6 +26,7 @@ pub mod newmark;
 pub mod params;
 pub mod receptance;
 pub mod track;
+pub mod truncated;
 pub mod variables;
 pub mod vehicle;
 pub mod wheel;
