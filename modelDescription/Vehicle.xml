@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Vehicle"
-  guid="{b66ff01e-8132-83a7-31de-e1925a897d70}"
+  guid="{6f8aabef-9aeb-e151-1658-d95c35f6e1e3}"
   description="Half coach over one rail, vertical plane: car body and two bogie frames (bounce and pitch) on the secondary suspension, driven by the four wheels&apos; primary suspension forces (co-simulation partner of WheelRail4)"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -23,8 +23,6 @@
     <Unit name="rad"><BaseUnit/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal, with the reason (always logged)"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>

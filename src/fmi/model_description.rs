@@ -241,18 +241,21 @@ pub fn render<A>(identity: &Identity, rows: &[Variable<A>], units: &[Unit], enum
     }
     x.push_str("  </UnitDefinitions>\n");
 
-    x.push_str("  <TypeDefinitions>\n");
-    for ty in enum_types {
-        writeln!(x, "    <SimpleType name=\"{}\">", esc(ty.name)).unwrap();
-        x.push_str("      <Enumeration>\n");
-        for item in ty.items {
-            writeln!(x, "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>", esc(item.name), item.value, esc(item.description))
-                .unwrap();
+    // An empty <TypeDefinitions> is invalid (the schema asks for one SimpleType or more).
+    if !enum_types.is_empty() {
+        x.push_str("  <TypeDefinitions>\n");
+        for ty in enum_types {
+            writeln!(x, "    <SimpleType name=\"{}\">", esc(ty.name)).unwrap();
+            x.push_str("      <Enumeration>\n");
+            for item in ty.items {
+                writeln!(x, "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>", esc(item.name), item.value, esc(item.description))
+                    .unwrap();
+            }
+            x.push_str("      </Enumeration>\n");
+            x.push_str("    </SimpleType>\n");
         }
-        x.push_str("      </Enumeration>\n");
-        x.push_str("    </SimpleType>\n");
+        x.push_str("  </TypeDefinitions>\n");
     }
-    x.push_str("  </TypeDefinitions>\n");
 
     x.push_str("  <LogCategories>\n");
     for (name, description) in LOG_CATEGORIES {
