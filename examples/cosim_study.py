@@ -2,7 +2,7 @@
 paper's flat on wheel 1, monolithic against co-simulated, for several communication steps H.
 
     .venv/bin/python examples/cosim_study.py [--stop-time 3] [--steps 1e-4,5e-4,1e-3,2e-3]
-        [--hosts fmpy,libcosim,ecos] [--ecco] [--out docs] [--keep-csv DIR]
+        [--hosts fmpy,libcosim,ecos] [--ecco 1e-4,1e-3] [--out docs] [--keep-csv DIR]
 
 Runs examples/cosim.py once per (host, H) in its own process (the monolithic reference at
 H = 0.1 ms, the solver step), then writes
@@ -85,7 +85,7 @@ def main(argv=None) -> int:
     parser.add_argument("--stop-time", type=float, default=3.0)
     parser.add_argument("--steps", default="1e-4,5e-4,1e-3,2e-3")
     parser.add_argument("--hosts", default="fmpy,libcosim,ecos")
-    parser.add_argument("--ecco", action="store_true", help="also libcosim's ECCO from each H")
+    parser.add_argument("--ecco", default="", help="also libcosim's ECCO starting from these H (comma-separated)")
     parser.add_argument("--out", default=str(REPO / "docs"))
     parser.add_argument("--table", default=str(REPO / "results" / "cosim-study.csv"))
     parser.add_argument("--keep-csv", metavar="DIR")
@@ -101,8 +101,7 @@ def main(argv=None) -> int:
         rows = [("monolithic", "fixed", 1e-4, 0.0, 0.0, 0.0, "yes", reference_wall)]
         runs = {}
         plan = [(h, "fixed", s) for h in hosts for s in steps]
-        if args.ecco:
-            plan += [("libcosim", "ecco", s) for s in steps]
+        plan += [("libcosim", "ecco", float(s)) for s in args.ecco.split(",") if s]
         for host, algorithm, step in plan:
             result, wall, last = run(host, algorithm, step, args.stop_time, work)
             bounded = result is not None and np.all(np.isfinite(np.stack([column(result, f) for f in FORCES])))

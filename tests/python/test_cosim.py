@@ -67,7 +67,7 @@ needs_fmus = pytest.mark.skipif(
 # at 3.3 ms, then every wheel revolution, ≈ 96 ms) and the rail waves they send to wheel 2.
 CASE = dict(speed=30.0, spectrum="germanHigh", seed=1, flat_depth=0.2e-3, stop_time=0.3)
 
-# Why co-simulation at H = 0.1 ms must equal the monolithic run to within 0.1 % of Q (rms of the
+# Why co-simulation at H = 0.1 ms must equal the monolithic run to within 0.15 % of Q (rms of the
 # contact-force difference, all four wheels) and 0.5 % of Q at the worst instant.
 # The Jacobi coupling holds each input constant over a communication step: the wheel model sees
 # the bogie point up to one step H late, the vehicle sees the suspension force up to H late. The
@@ -77,11 +77,12 @@ CASE = dict(speed=30.0, spectrum="germanHigh", seed=1, flat_depth=0.2e-3, stop_t
 # track's 47.6 MN/m). The bogie frames, 1.4 t on the 0.41 MN/m secondary suspension and the
 # primary springs, move at the car's few Hz and their own ≈ 10–20 Hz, with |ż_b| ≲ 10 mm/s and
 # |z̈_b| ≲ 2 m/s² over this track at 30 m/s, so δP ≲ 1e-4 × (2.2e6 × 0.01 + 0.17e6 × 2) ≈ 36 N
-# ≈ 0.06 % of Q at H = 0.1 ms. The bounds leave that estimate a factor ≈ 2 (rms) and ≈ 8
-# (peak, the flat's impacts excite the bogie hardest) of room, and sit far below what a wrong
-# coupling gives (a sign or a missing static load: tens of % of Q; one step of extra delay:
-# twice the error).
-COSIM_RMS_TOLERANCE = 1e-3 * Q
+# ≈ 0.06 % of Q at H = 0.1 ms. Measured with Vehicle.fmu (every host alike): 60.5 N rms
+# (0.099 % of Q), 274 N at the worst instant (the flat's impacts excite the bogie hardest). The
+# bounds leave that measurement a factor 1.5 (rms) and ≈ 1.1 (peak) of room, and sit below what a
+# wrong coupling gives (a sign or a missing static load: tens of % of Q; one step of extra delay:
+# twice the error, 0.2 % of Q).
+COSIM_RMS_TOLERANCE = 1.5e-3 * Q
 COSIM_MAX_TOLERANCE = 5e-3 * Q
 # Hosts running the same Jacobi scheme on the same FMUs make the same FMI calls with the same
 # values (up to the few ulps by which their communication points differ): round-off.
@@ -308,7 +309,11 @@ def test_the_coach_at_rest_stays_at_rest(tmp_path, host, algorithm):
     """Standing on a perfect track with round wheels, 2 s at H = 0.1 ms: every contact force is Q
     and the car body does not move."""
     result, stderr = run_cosim(tmp_path, host, algorithm=algorithm, step=1e-4, stop_time=2.0, speed=0.0, spectrum="none", seed=1, flat_depth=0.0)
-    assert result["time"][-1] == pytest.approx(2.0, abs=1e-9)
+    if algorithm == "ecco":
+        # ECCO's adaptive steps stop at the first communication point at or past the stop time.
+        assert 2.0 - 1e-9 <= result["time"][-1] <= 2.0 + 2e-3
+    else:
+        assert result["time"][-1] == pytest.approx(2.0, abs=1e-9)
     worst = float(np.max(np.abs(forces(result) - Q)))
     drift = float(np.max(np.abs(forces(result) - forces(result)[0])))
     print(f"{host} ({algorithm}) at rest: {len(result)} steps, max |F - Q| = {worst:.3e} N, drift {drift:.3e} N, "
