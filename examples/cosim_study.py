@@ -14,8 +14,8 @@ H = 0.1 ms, the solver step), then writes
   against co-simulated (fmpy master) at each H, over a window around the flat's impacts;
   (c) the rms contact-force error against H for every host (log–log).
 
-A co-simulated run is compared at the monolithic run's instants (every 0.1 ms; the co-simulated
-values are held over each communication step, as a host sees them). A run that fails or whose
+A co-simulated run is compared at its own communication points, where it has values (the
+monolithic run has a row every 0.1 ms; ECCO's points are interpolated in it). A run that fails or whose
 forces exceed 20 Q is reported as unstable. Needs the FMUs (`cargo run --release -p fmu-build`),
 fmpy, libcosimpy, ecospy, numpy and matplotlib (the venv of scripts/venv.sh).
 """
@@ -67,16 +67,25 @@ def column(result: np.ndarray, name: str) -> np.ndarray:
 
 
 def held(reference: np.ndarray, result: np.ndarray, name: str) -> np.ndarray:
-    """`result`'s column at the reference's instants, each value held from its communication point."""
+    """`result`'s column at the reference's instants, each value held from its communication point
+    (what a host sees between its points; for the figure)."""
     t, values = result["time"], column(result, name)
     index = np.searchsorted(t, reference["time"] + 1e-12, side="right") - 1
     return values[np.clip(index, 0, len(values) - 1)]
 
 
+def at_points(reference: np.ndarray, result: np.ndarray, name: str) -> np.ndarray:
+    """The reference's column at `result`'s communication points: its own rows where they
+    coincide (fixed steps, multiples of 0.1 ms), linear interpolation otherwise (ECCO)."""
+    return np.interp(result["time"], reference["time"], column(reference, name))
+
+
 def errors(reference: np.ndarray, result: np.ndarray) -> tuple[float, float, float]:
-    """rms and largest contact-force error over the four wheels [N]; rms car-body acceleration error [m/s²]."""
-    difference = np.concatenate([held(reference, result, f) - column(reference, f) for f in FORCES])
-    acceleration = held(reference, result, "carBody.acceleration") - column(reference, "carBody.acceleration")
+    """At the co-simulation's communication points (where both have values: the coupling's
+    error, not the sampling's): rms and largest contact-force error over the four wheels [N];
+    rms car-body acceleration error [m/s²]."""
+    difference = np.concatenate([column(result, f) - at_points(reference, result, f) for f in FORCES])
+    acceleration = column(result, "carBody.acceleration") - at_points(reference, result, "carBody.acceleration")
     return float(np.sqrt(np.mean(difference ** 2))), float(np.max(np.abs(difference))), float(np.sqrt(np.mean(acceleration ** 2)))
 
 
@@ -139,7 +148,7 @@ def figure(reference, runs, rows, steps, out: Path, stop_time: float) -> None:
     fig = plt.figure(figsize=(11, 10), constrained_layout=True)
     grid = fig.add_gridspec(3, 2)
     forces_ax = fig.add_subplot(grid[0, :])
-    acc_ax = fig.add_subplot(grid[1, :], sharex=forces_ax)
+    acc_ax = fig.add_subplot(grid[1, :])
     error_ax = fig.add_subplot(grid[2, 0])
     wall_ax = fig.add_subplot(grid[2, 1])
     t = reference["time"]
@@ -154,6 +163,8 @@ def figure(reference, runs, rows, steps, out: Path, stop_time: float) -> None:
             if result is not None:
                 forces_ax.plot(t[window] * 1e3, held(reference, result, f)[window] * 1e-3, color=colour, lw=0.9, ls=style,
                                label=f"fmpy H = {step * 1e3:g} ms" if f == FORCES[0] else None)
+    forces_ax.set_xlim(90, 130)
+    forces_ax.set_xlabel("time [ms]")
     forces_ax.set_ylabel("contact force [kN]")
     forces_ax.set_title("(a) wheels 1 (solid) and 2 (dashed) at the flat's second impact: monolithic (black) "
                         "and co-simulated (fmpy Jacobi master)", loc="left", fontsize=10)
@@ -185,7 +196,7 @@ def figure(reference, runs, rows, steps, out: Path, stop_time: float) -> None:
     error_ax.set_title("(c) coupling error against H", loc="left", fontsize=10)
     error_ax.grid(True, which="both", lw=0.4, alpha=0.6)
     error_ax.legend(fontsize=8)
-    labels = [f"{h} {a}\n{s * 1e3:g} ms" for h, a, s, *_ in rows]
+    labels = [f"{h} {a} {s * 1e3:g} ms" + ("" if ok == "yes" else " (unstable)") for h, a, s, _, _, _, ok, _ in rows]
     walls = [w for *_, w in rows]
     wall_ax.barh(range(len(rows)), walls, color="tab:gray")
     wall_ax.set_yticks(range(len(rows)), labels, fontsize=6.5)

@@ -248,8 +248,14 @@ pub fn render<A>(identity: &Identity, rows: &[Variable<A>], units: &[Unit], enum
             writeln!(x, "    <SimpleType name=\"{}\">", esc(ty.name)).unwrap();
             x.push_str("      <Enumeration>\n");
             for item in ty.items {
-                writeln!(x, "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>", esc(item.name), item.value, esc(item.description))
-                    .unwrap();
+                writeln!(
+                    x,
+                    "        <Item name=\"{}\" value=\"{}\" description=\"{}\"/>",
+                    esc(item.name),
+                    item.value,
+                    esc(item.description)
+                )
+                .unwrap();
             }
             x.push_str("      </Enumeration>\n");
             x.push_str("    </SimpleType>\n");
