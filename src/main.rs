@@ -588,7 +588,7 @@ mod tests {
 
     #[test]
     fn every_parameter_and_input_can_be_set_from_its_start_value() {
-        for v in variables::VARIABLES.iter().filter(|v| v.causality != Causality::Output) {
+        for v in VARIABLES.iter().filter(|v| v.causality != Causality::Output) {
             let start = v.start.expect("parameters and inputs have a start value");
             let text = match start {
                 Value::Boolean(b) => b.to_string(),
