@@ -65,6 +65,9 @@ pub struct TruncatedState {
     pub re: Vec<f64>,
     pub im: Vec<f64>,
     pub forces: Vec<f64>,
+    /// The rail displacement under each contact as the last step left it [m] (kept, not
+    /// recomputed from the modes, so that a restored run reports the same bits).
+    pub rail: Vec<f64>,
 }
 
 /// Per-step-size coefficients.
@@ -149,8 +152,6 @@ pub struct TruncatedModal {
     /// Contact forces of the last step [N] and the rail displacement under each contact [m].
     forces: Vec<f64>,
     rail: Vec<f64>,
-    /// Whether `rail` needs recomputing (after a restored state).
-    rail_stale: bool,
     free: Vec<f64>,
     flexibility: Vec<f64>,
     /// Whether `flexibility` holds the current contacts' step flexibility.
@@ -406,7 +407,6 @@ impl TruncatedModal {
             p_current: false,
             forces: vec![0.0; count],
             rail: vec![0.0; count],
-            rail_stale: false,
             free: vec![0.0; count],
             flexibility: vec![0.0; count * count],
             flexibility_valid: false,
@@ -489,24 +489,6 @@ impl TruncatedModal {
         let (y_re, y_im) = (&self.y_re[..], &self.y_im[..]);
         let (displacement, velocity) = self.arch.dispatch(Simd(RowMotion { row, y: (y_re, y_im), mp }));
         (displacement + self.row_residual(row), velocity)
-    }
-
-    /// Rail displacement under contact i from the state (used after a restored state).
-    fn rail_from_state(&self, i: usize) -> f64 {
-        let mp = self.padded;
-        let mut projection = vec![0.0; 2 * mp];
-        self.project_into(std::slice::from_ref(&self.contacts[i]), &mut projection);
-        let modal = real_dot(&projection[..mp], &projection[mp..], &self.y_re, &self.y_im);
-        let width = self.window.len();
-        let mut residual = 0.0;
-        for &(a, wa) in &self.contacts[i].entries {
-            for (force, contact) in self.forces.iter().zip(&self.contacts) {
-                for &(b, wb) in &contact.entries {
-                    residual += wa * wb * force * self.residual[self.column_of[a] * width + self.column_of[b]];
-                }
-            }
-        }
-        modal + residual
     }
 
     fn build_step(&self, h: f64) -> Step {
@@ -1024,7 +1006,6 @@ impl TrackIntegrator for TruncatedModal {
             let coupled: f64 = (0..count).map(|j| self.flexibility[i * count + j] * forces[j]).sum();
             self.rail[i] = self.free[i] + coupled;
         }
-        self.rail_stale = false;
     }
 
     /// Static equilibrium: y_k = −(w_k/a_k) p_k/μ_k, and the residual field of the loads.
@@ -1051,7 +1032,6 @@ impl TrackIntegrator for TruncatedModal {
         for i in 0..count {
             self.rail[i] = (0..count).map(|j| f0[i * count + j] * loads[j]).sum();
         }
-        self.rail_stale = false;
     }
 
     fn static_flexibility(&self) -> Vec<f64> {
@@ -1059,11 +1039,7 @@ impl TrackIntegrator for TruncatedModal {
     }
 
     fn rail_displacement(&self, contact: usize) -> f64 {
-        if self.rail_stale {
-            self.rail_from_state(contact)
-        } else {
-            self.rail[contact]
-        }
+        self.rail[contact]
     }
 
     fn observed_motion(&self, i: usize) -> (f64, f64) {
@@ -1125,6 +1101,7 @@ impl TrackIntegrator for TruncatedModal {
             re: self.y_re[..self.modes].to_vec(),
             im: self.y_im[..self.modes].to_vec(),
             forces: self.forces.clone(),
+            rail: self.rail.clone(),
         })
     }
 
@@ -1132,7 +1109,11 @@ impl TrackIntegrator for TruncatedModal {
         let TrackState::Truncated(state) = state else {
             return Err(ModelError::State { reason: "the state is of another integrator".into() });
         };
-        if state.re.len() != self.modes || state.im.len() != self.modes || state.forces.len() != self.forces.len() {
+        if state.re.len() != self.modes
+            || state.im.len() != self.modes
+            || state.forces.len() != self.forces.len()
+            || state.rail.len() != self.rail.len()
+        {
             return Err(ModelError::State {
                 reason: format!("truncated modal state has the wrong size (expected {} modes, {} contacts)", self.modes, self.forces.len()),
             });
@@ -1140,7 +1121,7 @@ impl TrackIntegrator for TruncatedModal {
         self.y_re[..self.modes].copy_from_slice(&state.re);
         self.y_im[..self.modes].copy_from_slice(&state.im);
         self.forces.copy_from_slice(&state.forces);
-        self.rail_stale = true;
+        self.rail.copy_from_slice(&state.rail);
         self.p_current = false;
         Ok(())
     }

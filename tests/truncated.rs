@@ -178,10 +178,12 @@ fn a_saved_state_continues_bit_for_bit() {
     let mut sim = Simulation::new(&p, &inputs).unwrap();
     sim.advance(0.05, &inputs).unwrap(); // a window shift on the way
     let saved = sim.save_state();
+    let at_save = sim.outputs();
     assert!(matches!(saved.track, TrackState::Truncated(_)));
     sim.advance(0.05, &inputs).unwrap();
     let expected = sim.outputs();
     sim.restore_state(&saved).unwrap();
+    assert_eq!(sim.outputs(), at_save, "the outputs right after the restore are those of the saved point");
     sim.advance(0.05, &inputs).unwrap();
     assert_eq!(sim.outputs(), expected);
     // A state of another integrator is refused.

@@ -78,10 +78,13 @@ def run_libcosim(fmu: str, outputs):
     steps, time = [], []
     for n in range(1, STEPS + 1):
         assert execution.step(), f"libcosim step {n} failed: {execution.status()}"
-        for name, value in zip(reals, observer.last_real_values(slave, [references[n_] for n_ in reals])):
-            rows[name].append(float(value))
-        for name, value in zip(booleans, observer.last_boolean_values(slave, [references[n_] for n_ in booleans])):
-            rows[name].append(int(bool(value)))
+        # (libcosimpy refuses an empty list of references: Vehicle.fmu has no Boolean output.)
+        if reals:
+            for name, value in zip(reals, observer.last_real_values(slave, [references[n_] for n_ in reals])):
+                rows[name].append(float(value))
+        if booleans:
+            for name, value in zip(booleans, observer.last_boolean_values(slave, [references[n_] for n_ in booleans])):
+                rows[name].append(int(bool(value)))
         steps.append(n)
         time.append(execution.status().current_time * 1e-9)
     return {"host": "libcosim", "version": version("libcosimpy"), "steps": steps, "time": time, "outputs": rows}
