@@ -271,7 +271,7 @@ fn the_car_runs_from_the_command_line_with_its_outputs() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = stdout(&out);
     let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
-    for name in ["contactForce", "carBody.displacement", "carBody.acceleration", "bogie[2].pitch"] {
+    for name in ["wheel[1].contactForce", "wheel[4].contactForce", "carBody.displacement", "carBody.acceleration", "bogie[2].pitch"] {
         assert!(header.contains(&name), "{name} in {header:?}");
     }
     assert_eq!(text.lines().count(), 4);
@@ -283,7 +283,7 @@ fn the_car_runs_from_the_command_line_with_its_outputs() {
 fn help_and_bad_commands() {
     let out = wheelrail(&["--help"]);
     assert!(out.status.success());
-    assert!(stdout(&out).contains("wheelrail simulate [--set NAME=VALUE]"));
+    assert!(stdout(&out).contains("wheelrail simulate [--wheels N] [--set NAME=VALUE]"));
     let out = wheelrail(&["simulate", "--help"]);
     assert!(out.status.success());
     assert_refused(&wheelrail(&["simulat"]), "simulat");

@@ -169,6 +169,16 @@ const WHEELRAIL4: Profile = Profile {
         ("speed", &[0.0, 18.0, 30.0, 150.0, 5.5]),
         (".staticLoad", &[0.0, 61_128.6, 1e5, 1e7, 30_000.0]),
         ("solver.timeStep", &[1e-4, 5e-5, 2e-4]),
+        // The coach's geometry at its defaults: the offsets must keep their order and fit the
+        // 42-support track, and with vehicle.model = 2 they must be the car's 0, b, L, L + b
+        // (other values are refused, which the fuzzer then expects).
+        ("wheel[2].offset", &[2.5]),
+        ("wheel[3].offset", &[19.0]),
+        ("wheel[4].offset", &[21.5]),
+        ("vehicle.bogieSpacing", &[19.0]),
+        ("vehicle.wheelbase", &[2.5]),
+        // (a shorter bay would shorten the track proper below the coach's 21.5 m)
+        ("track.supportSpacing", &[0.6, 0.65, 0.75]),
     ],
     nominal_integers: &[("track.supportCount", &[42, 44, 50]), ("track.absorbingBays", &[0, 1, 2])],
     other_integers: &[2, 4],
