@@ -532,20 +532,6 @@ impl TruncatedModal {
     }
 }
 
-/// Σ_k Re((a_re + i a_im)(y_re + i y_im)) in LANES interleaved partial sums.
-#[inline(always)]
-fn real_dot(a_re: &[f64], a_im: &[f64], y_re: &[f64], y_im: &[f64]) -> f64 {
-    let mut sums = [0.0f64; LANES];
-    for (((ar, ai), yr), yi) in
-        a_re.chunks_exact(LANES).zip(a_im.chunks_exact(LANES)).zip(y_re.chunks_exact(LANES)).zip(y_im.chunks_exact(LANES))
-    {
-        for l in 0..LANES {
-            sums[l] += ar[l] * yr[l] - ai[l] * yi[l];
-        }
-    }
-    sums.iter().sum()
-}
-
 /// p = Σ_i F_i π_i.
 #[inline(always)]
 fn accumulate(p_re: &mut [f64], p_im: &mut [f64], forces: &[f64], projections: &[f64], mp: usize) {
