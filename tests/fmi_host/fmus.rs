@@ -149,7 +149,11 @@ const WHEELRAIL4: Profile = Profile {
     small: &[("track.supportCount", 42), ("track.elementsPerBay", 2), ("track.absorbingBays", 2)],
     tiny: &[("track.supportCount", 42), ("track.elementsPerBay", 2), ("track.absorbingBays", 1)],
     cheap: &[("solver.newmarkGamma", 0.6), ("solver.newmarkBeta", 0.3025)],
-    cheap_percent: 85,
+    // Every instance on the sparse integrator: the truncated one's set-up (≈ 50 ms on this
+    // track, an eigenproblem) made the C-API fuzz of 10⁵ sequences run for tens of minutes, and
+    // the C API's behaviour does not depend on the integrator. The truncated integrator behind
+    // this FMU is driven through the C API by the long-run, ABI, threads and Python tests.
+    cheap_percent: 100,
     time_step: "solver.timeStep",
     medium: &[("track.supportCount", 42), ("track.elementsPerBay", 2), ("track.absorbingBays", 2)],
     long_run: &[("track.supportCount", 42), ("track.elementsPerBay", 2), ("track.absorbingBays", 2)],
