@@ -34,10 +34,11 @@ from pathlib import Path
 
 import numpy as np
 
+from figures import save  # the README figures' writer (same folder, its DPI)
+
 REPO = Path(__file__).resolve().parents[1]
 DEFAULT_CLI = REPO / "target" / "release" / "wheelrail"
 DEFAULT_FMU = REPO / "target" / "fmu" / "WheelRail4.fmu"
-DPI = 120
 
 LENGTH = 3000.0  # realisation [m]
 DX = 0.25  # sample spacing [m]
@@ -66,16 +67,6 @@ SPECTRA = (
 
 def sets(pairs: list[str]) -> list[str]:
     return [a for p in pairs for a in ("--set", p)]
-
-
-def save(fig, path: Path) -> None:
-    import matplotlib.pyplot as plt
-
-    tmp = path.with_suffix(".tmp.png")
-    fig.savefig(tmp, dpi=DPI)
-    plt.close(fig)
-    tmp.replace(path)
-    print(f"wrote {path.relative_to(REPO) if path.is_relative_to(REPO) else path}")
 
 
 def welch(r: np.ndarray, dx: float, segment: int) -> tuple[np.ndarray, np.ndarray]:
