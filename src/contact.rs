@@ -49,27 +49,45 @@ pub fn solve_contact(hertz_constant: f64, free_deflection: f64, flexibility: f64
     (hertz_force(hertz_constant, delta), delta)
 }
 
-/// Largest number of Gauss–Seidel sweeps of [`solve_contacts`] (two or three suffice: the rail
-/// couples contacts a bogie wheelbase apart only weakly within one step).
+/// Largest number of Gauss–Seidel sweeps of [`solve_contacts`]: far more than it needs
+/// (two to five: the rail couples contacts a bogie wheelbase apart only weakly within one
+/// step), a bound that is never met.
 pub const MAX_CONTACT_SWEEPS: usize = 100;
+
+/// Largest number of Newton iterations [`solve_contacts`] tries before it falls back to
+/// Gauss–Seidel (from the previous step's deflections it converges in two to four).
+const MAX_NEWTON_ITERATIONS: usize = 8;
 
 /// Solves the step's N contacts together, exactly: with everything linear condensed to the
 /// contacts, δ = δ_free − S F and F_i = k_H max(δ_i, 0)^{3/2}, S (N × N, row-major) [m/N] the
 /// step's flexibility of wheels and rail together (symmetric positive definite). `forces`
 /// [N] and `deflections` [m] hold the previous step's values on entry (the starting guess) and
-/// the solution on return; returns the number of sweeps.
+/// the solution on return; returns the number of iterations (Newton's, or Gauss–Seidel's
+/// sweeps when it had to fall back).
 ///
 /// The solution minimises the strictly convex ½FᵀSF + Σ (3/5) k_H^{-2/3} F_i^{5/3} − δ_freeᵀF
-/// over F ≥ 0, so Gauss–Seidel over the contacts, each solved exactly by [`solve_contact`]
-/// with the others held, decreases it at every update and converges (exact coordinate descent
-/// on a strictly convex function with separable constraints): it cannot stall, whichever
-/// wheels are in the air. It stops when no force changes by more than 1e-13 of the largest.
-/// One contact is one call of [`solve_contact`], exactly as before several existed.
+/// over F ≥ 0, so it is unique. First Newton's method on the contacts that were closed at
+/// the previous step ([`newton_on_closed_contacts`]): quadratic, and the usual step's answer.
+/// Its result is taken only when it converged with every closed contact still compressed
+/// and every open one still open (the solution's conditions, checked); otherwise, e.g. in the
+/// step a wheel lands or lifts, Gauss–Seidel over the contacts, each solved exactly by
+/// [`solve_contact`] with the others held, decreases the function at every update and
+/// converges (exact coordinate descent on a strictly convex function with separable
+/// constraints): it cannot stall, whichever wheels are in the air. It stops when no force
+/// changes by more than 1e-13 of the largest. One contact is one call of [`solve_contact`],
+/// exactly as before several existed.
+///
+/// Measured (`cargo run --release --example timing`, four moving wheels): Gauss–Seidel alone
+/// took 10 % of the step, its sweeps chained through one square root after another; Newton
+/// takes the N square roots of an iteration side by side.
 pub fn solve_contacts(hertz_constant: f64, free: &[f64], flexibility: &[f64], forces: &mut [f64], deflections: &mut [f64]) -> usize {
     let n = free.len();
     if n == 1 {
         (forces[0], deflections[0]) = solve_contact(hertz_constant, free[0], flexibility[0], deflections[0]);
         return 1;
+    }
+    if let Some(iterations) = newton_on_closed_contacts(hertz_constant, free, flexibility, forces, deflections) {
+        return iterations;
     }
     for sweep in 1..=MAX_CONTACT_SWEEPS {
         let mut change: f64 = 0.0;
@@ -93,6 +111,111 @@ pub fn solve_contacts(hertz_constant: f64, free: &[f64], flexibility: &[f64], fo
         }
     }
     MAX_CONTACT_SWEEPS
+}
+
+/// Newton's method on g(δ) = δ + S k_H δ^{3/2} − δ_free = 0 over the contacts closed on entry
+/// (δ_i > 0; the open ones carry no force), from the entry deflections. Writes the solution
+/// and returns the iterations when it converged (every closed contact's last update below 1e-9
+/// of its deflection, after which the error left is round-off) to a solution of the whole problem: every closed contact compressed and every
+/// open one at δ_i = δ_free,i − Σ_j S_ij F_j ≤ 0. Otherwise returns `None` and leaves
+/// `forces` and `deflections` as they were.
+fn newton_on_closed_contacts(
+    hertz_constant: f64,
+    free: &[f64],
+    flexibility: &[f64],
+    forces: &mut [f64],
+    deflections: &mut [f64],
+) -> Option<usize> {
+    const N: usize = crate::params::MAX_WHEELS;
+    let n = free.len();
+    if n > N || !free.iter().chain(deflections.iter()).all(|x| x.is_finite()) {
+        return None;
+    }
+    let closed: [bool; N] = std::array::from_fn(|i| i < n && deflections[i] > 0.0);
+    if !closed.iter().any(|&c| c) {
+        return None;
+    }
+    let mut delta: [f64; N] = std::array::from_fn(|i| if closed[i] { deflections[i] } else { 0.0 });
+    let mut root = [0.0; N];
+    let mut force = [0.0; N];
+    for iteration in 1..=MAX_NEWTON_ITERATIONS {
+        for i in 0..n {
+            root[i] = delta[i].sqrt();
+            force[i] = if closed[i] { hertz_constant * delta[i] * root[i] } else { 0.0 };
+        }
+        // J Δ = −g, J = I + S k_H diag(1.5 √δ) on the closed contacts (the identity elsewhere).
+        let mut jacobian = [[0.0; N]; N];
+        let mut update = [0.0; N];
+        for i in 0..n {
+            jacobian[i][i] = 1.0;
+            if closed[i] {
+                let row = &flexibility[i * n..(i + 1) * n];
+                let coupled: f64 = (0..n).map(|j| row[j] * force[j]).sum();
+                update[i] = free[i] - delta[i] - coupled;
+                for j in (0..n).filter(|&j| closed[j]) {
+                    jacobian[i][j] += row[j] * hertz_constant * 1.5 * root[j];
+                }
+            }
+        }
+        solve_in_place(&mut jacobian, &mut update, n);
+        // The largest update relative to its contact's deflection.
+        let mut change: f64 = 0.0;
+        for i in (0..n).filter(|&i| closed[i]) {
+            delta[i] += update[i];
+            change = change.max(update[i].abs() / delta[i]);
+        }
+        if !(change.is_finite() && (0..n).all(|i| !closed[i] || delta[i] > 0.0)) {
+            return None;
+        }
+        // Quadratic convergence: after updates of 1e-9 of δ what is left is round-off.
+        if change <= 1e-9 {
+            // The solution's conditions: the open contacts stay open under the closed ones' forces.
+            let mut solved_forces = [0.0; N];
+            let mut solved_deflections = [0.0; N];
+            for i in 0..n {
+                solved_forces[i] = if closed[i] { hertz_force(hertz_constant, delta[i]) } else { 0.0 };
+            }
+            for i in 0..n {
+                if closed[i] {
+                    solved_deflections[i] = delta[i];
+                } else {
+                    let row = &flexibility[i * n..(i + 1) * n];
+                    solved_deflections[i] = free[i] - (0..n).map(|j| row[j] * solved_forces[j]).sum::<f64>();
+                    if solved_deflections[i] > 0.0 {
+                        return None;
+                    }
+                }
+            }
+            forces.copy_from_slice(&solved_forces[..n]);
+            deflections.copy_from_slice(&solved_deflections[..n]);
+            return Some(iteration);
+        }
+    }
+    None
+}
+
+/// Solves A x = b in place (b becomes x) for the leading n × n block, by Gaussian elimination
+/// without pivoting: A = I + S D with S symmetric positive definite and D ≥ 0 diagonal, whose
+/// leading blocks are all regular (each is similar to I + D^½ S D^½). Hand-written for N ≤ 8:
+/// nalgebra's fixed 8 × 8 LU made the four-wheel step 13 % slower than this (measured, four
+/// moving wheels, `examples/timing.rs`).
+fn solve_in_place<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N], n: usize) {
+    for k in 0..n {
+        for i in k + 1..n {
+            let factor = a[i][k] / a[k][k];
+            for j in k + 1..n {
+                a[i][j] -= factor * a[k][j];
+            }
+            b[i] -= factor * b[k];
+        }
+    }
+    for k in (0..n).rev() {
+        let mut x = b[k];
+        for j in k + 1..n {
+            x -= a[k][j] * b[j];
+        }
+        b[k] = x / a[k][k];
+    }
 }
 
 #[cfg(test)]
@@ -128,6 +251,57 @@ mod tests {
         assert!((hertz_force(9e10, d) - 61_128.6).abs() < 1e-6);
         // SPEC §4: 77.3 µm.
         assert!((d * 1e6 - 77.3).abs() < 0.05, "{d}");
+    }
+
+    /// Four wheels on one rail: the flexibility of a coach side (diagonal wheel + rail,
+    /// neighbours 2.5 m apart coupled, the bogies 16.5 m apart barely).
+    fn coach_flexibility() -> [f64; 16] {
+        let (own, near, far) = (1.0e-9, 1.5e-10, 1e-12);
+        [own, near, far, far, near, own * 1.1, far, far, far, far, own * 0.9, near, far, far, near, own]
+    }
+
+    #[test]
+    fn newton_and_gauss_seidel_find_the_same_solution() {
+        let k = 9.0e10;
+        let s = coach_flexibility();
+        // All closed; one open; a wheel landing (open on entry, closed at the solution) and
+        // one lifting (the reverse): the last two make Newton's check fail and fall back.
+        let cases: [([f64; 4], [f64; 4]); 4] = [
+            ([1.0e-4, 8.0e-5, 9.0e-5, 1.1e-4], [7.0e-5, 6.0e-5, 6.5e-5, 8.0e-5]),
+            ([1.0e-4, -2.0e-5, 9.0e-5, 1.1e-4], [7.0e-5, -1.0e-5, 6.5e-5, 8.0e-5]),
+            ([1.0e-4, 3.0e-5, 9.0e-5, 1.1e-4], [7.0e-5, -1.0e-6, 6.5e-5, 8.0e-5]),
+            ([1.0e-4, -3.0e-5, 9.0e-5, 1.1e-4], [7.0e-5, 1.0e-6, 6.5e-5, 8.0e-5]),
+        ];
+        for (free, guess) in cases {
+            // Warm (Newton first) against cold (every contact open on entry: Gauss–Seidel).
+            let (mut warm_f, mut warm_d) = ([0.0; 4], guess);
+            let (mut cold_f, mut cold_d) = ([0.0; 4], [0.0; 4]);
+            solve_contacts(k, &free, &s, &mut warm_f, &mut warm_d);
+            solve_contacts(k, &free, &s, &mut cold_f, &mut cold_d);
+            for i in 0..4 {
+                let delta = free[i] - (0..4).map(|j| s[4 * i + j] * warm_f[j]).sum::<f64>();
+                assert!((delta - warm_d[i]).abs() <= 1e-12 * free[i].abs(), "{free:?} {i}: {delta} vs {}", warm_d[i]);
+                assert!((warm_f[i] - hertz_force(k, delta)).abs() <= 1e-9 * warm_f[i].max(1.0));
+                assert!((warm_f[i] - cold_f[i]).abs() <= 1e-10 * cold_f[i].max(1.0), "{free:?} {i}: {} vs {}", warm_f[i], cold_f[i]);
+            }
+        }
+    }
+
+    #[test]
+    fn newton_is_used_when_the_contacts_stay_as_they_were_and_converges_quadratically() {
+        let k = 9.0e10;
+        let s = coach_flexibility();
+        let free = [1.0e-4, 8.0e-5, 9.0e-5, 1.1e-4];
+        let (mut forces, mut deflections) = ([0.0; 4], [7.0e-5, 6.0e-5, 6.5e-5, 8.0e-5]);
+        let iterations = newton_on_closed_contacts(k, &free, &s, &mut forces, &mut deflections);
+        assert!(matches!(iterations, Some(2..=5)), "{iterations:?}");
+        // From the solution itself: one iteration.
+        let mut again = forces;
+        assert_eq!(newton_on_closed_contacts(k, &free, &s, &mut again, &mut deflections), Some(1));
+        // A contact that would have to open is refused, and nothing is written.
+        let (mut f, mut d) = ([0.0; 4], [7.0e-5, 1.0e-6, 6.5e-5, 8.0e-5]);
+        assert_eq!(newton_on_closed_contacts(k, &[1.0e-4, -3.0e-5, 9.0e-5, 1.1e-4], &s, &mut f, &mut d), None);
+        assert_eq!((f, d), ([0.0; 4], [7.0e-5, 1.0e-6, 6.5e-5, 8.0e-5]));
     }
 
     #[test]

@@ -726,6 +726,17 @@ impl Simulation {
 
     /// Every output of SPEC §5 (per wheel, §7.1) for the current state.
     pub fn outputs(&self) -> Outputs {
+        self.outputs_with(true)
+    }
+
+    /// The outputs without each wheel's block displacement and ballast force (left at 0), for
+    /// a caller that does not report them (WheelRail4.fmu): they are the one output that takes
+    /// a pass over the track's modes, a tenth of a four-wheel moving step.
+    pub fn contact_outputs(&self) -> Outputs {
+        self.outputs_with(false)
+    }
+
+    fn outputs_with(&self, blocks: bool) -> Outputs {
         let s = &self.state;
         let mut outputs = Outputs { distance: s.distance, ..Outputs::default() };
         let inputs = self.effective_inputs(&s.inputs);
@@ -741,7 +752,7 @@ impl Simulation {
         }
         for (i, (run, out)) in s.wheels.iter().zip(outputs.wheels.iter_mut()).enumerate() {
             let suspension = self.suspension_input(i, &inputs);
-            let (block_displacement, block_velocity) = self.block_motion(i);
+            let (block_displacement, block_velocity) = if blocks { self.block_motion(i) } else { (0.0, 0.0) };
             out.contact_force = run.contact_force;
             out.wheel_displacement = run.wheel.displacement;
             out.rail_displacement = self.integrator.rail_displacement(i);

@@ -364,7 +364,8 @@ impl FmuModel for WheelRailN {
     }
 
     fn outputs(&self, simulation: &Simulation) -> Outputs {
-        simulation.outputs()
+        // (This FMU reports no block displacement or ballast force.)
+        simulation.contact_outputs()
     }
 
     fn watched(&self, simulation: &Simulation) -> u8 {
