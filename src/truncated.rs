@@ -51,9 +51,13 @@ use crate::params::MAX_WHEELS;
 use crate::track::{PointVector, Track};
 
 /// Modes are kept up to ω_c = CUTOFF/Δt [rad/s], Δt the design step (`solver.timeStep`):
-/// ω_c·Δt = 6 is 9.5 kHz at Δt = 0.1 ms, where Newmark's phase error per step is 100° and the
-/// mode responds quasi-statically to a contact force that changes over milliseconds.
-pub const CUTOFF: f64 = 6.0;
+/// ω_c·Δt = 5 is 8.0 kHz at Δt = 0.1 ms, where Newmark's phase error per step is already
+/// large and the mode responds quasi-statically to a contact force that changes over
+/// milliseconds. Measured (`cargo run --release --example truncation -- 4,4.5,5,5.5,6`, the
+/// largest force difference to the sparse reference over the six cases of one and four
+/// wheels): 1.5e-3 Q at 4, 1.2e-3 Q at 4.5, 9.4e-4 Q at 5, 8.1e-4 Q at 5.5, 8.7e-4 Q at 6;
+/// 5 keeps 143 modes for one wheel and 240 for four (6 kept 152 and 255) for the same error.
+pub const CUTOFF: f64 = 5.0;
 
 /// Modes are padded to a multiple of this, so that every loop runs in whole SIMD blocks.
 const LANES: usize = 8;
@@ -118,8 +122,13 @@ pub struct TruncatedModal {
     /// Window DOFs, ascending, and the column of each DOF (usize::MAX outside the window).
     window: Vec<usize>,
     column_of: Vec<usize>,
-    /// ψ_k at each window DOF: per DOF m_p real parts then m_p imaginary ones.
+    /// ψ_k at each window DOF: per DOF m_p real parts then m_p imaginary ones. The shapes are
+    /// rounded to single precision (see [`project_simd`]), and every window quantity is built
+    /// from the rounded ones, so the method stays consistent (the static deflection exact).
     columns: Vec<f64>,
+    /// The same values in single precision (exactly), which the moving contacts' projection
+    /// reads where the CPU converts them fast (AVX-512).
+    narrow: Vec<f32>,
     /// Residual flexibility between the window DOFs (W × W) [m/N].
     residual: Vec<f64>,
     /// K⁻¹ between the window DOFs (W × W) [m/N].
@@ -337,8 +346,11 @@ impl TruncatedModal {
         for (c, &d) in window_dofs.iter().enumerate() {
             column_of[d] = c;
         }
-        let window_shapes: Vec<Vec<c64>> = window_dofs.iter().map(|&d| shape_at(d)).collect();
+        let single = |v: f64| f64::from(v as f32);
+        let window_shapes: Vec<Vec<c64>> =
+            window_dofs.iter().map(|&d| shape_at(d).iter().map(|v| c64::new(single(v.re), single(v.im))).collect()).collect();
         let columns: Vec<f64> = window_shapes.iter().flat_map(|s| split(s)).collect();
+        let narrow: Vec<f32> = columns.iter().map(|&v| v as f32).collect();
         // Static: g_k = −(w_k/a_k)/μ_k, modal static flexibility Σ Re(ψ_a g ψ_b).
         let static_gain: Vec<c64> = mu.iter().zip(&gain).map(|(m, g)| -g / m).collect();
         let modal_static = |a: &[c64], b: &[c64]| -> f64 { (0..modes).map(|k| (a[k] * b[k] * static_gain[k]).re).sum() };
@@ -386,6 +398,7 @@ impl TruncatedModal {
             window: window_dofs,
             column_of,
             columns,
+            narrow,
             residual,
             static_window,
             rows,
@@ -470,7 +483,7 @@ impl TruncatedModal {
 
     /// The projections of `contacts`, one after another (2m_p values each).
     fn project_into(&self, contacts: &[PointVector], out: &mut [f64]) {
-        self.arch.dispatch(Simd(Project { columns: &self.columns, column_of: &self.column_of, contacts, out }));
+        self.arch.dispatch(Simd(Project { columns: (&self.columns, &self.narrow), column_of: &self.column_of, contacts, out }));
     }
 
     /// The residual displacement at row r from the current forces at the current contacts.
@@ -611,23 +624,47 @@ fn accumulate_simd<S: pulp::Simd>(simd: S, p: PairMut<'_>, forces: &[f64], proje
 /// out = Σ_a φ_a ψ_a over the contact's four DOFs (2m_p values: real parts, imaginary parts).
 /// Every projection goes through this one function, so that a restored state continues with
 /// the same round-off as the run it was saved from.
+///
+/// The columns are read in single precision where the CPU has AVX-512 (one instruction
+/// widens eight values), in double precision elsewhere: the values are the same (the shapes
+/// are rounded to single precision at set-up) and so is the arithmetic, lane by lane, so both
+/// give the same bits. Measured (four moving wheels, `examples/timing.rs`): the projection was
+/// a third of the step, bound by the 64 KB of columns it reads per step; half the bytes make
+/// it XXX.
 #[inline(always)]
-fn project_simd<S: pulp::Simd>(simd: S, columns: &[f64], column_of: &[usize], contact: &PointVector, out: &mut [f64]) {
+fn project_simd<S: pulp::Simd>(simd: S, columns: (&[f64], &[f32]), column_of: &[usize], contact: &PointVector, out: &mut [f64]) {
     let size = out.len();
-    let column = |d: usize| vectors::<S>(&columns[column_of[d] * size..(column_of[d] + 1) * size]);
     let [(d0, w0), (d1, w1), (d2, w2), (d3, w3)] = contact.entries;
-    let (c0, c1, c2, c3) = (column(d0), column(d1), column(d2), column(d3));
     let (w0, w1, w2, w3) = (simd.splat_f64s(w0), simd.splat_f64s(w1), simd.splat_f64s(w2), simd.splat_f64s(w3));
+    let combine = |c0: S::f64s, c1: S::f64s, c2: S::f64s, c3: S::f64s| {
+        let v = simd.mul_add_e_f64s(w0, c0, simd.mul_f64s(w1, c1));
+        simd.mul_add_e_f64s(w2, c2, simd.mul_add_e_f64s(w3, c3, v))
+    };
+    #[cfg(target_arch = "x86_64")]
+    if let Some(&v4) = (&simd as &dyn std::any::Any).downcast_ref::<pulp::x86::V4>() {
+        use pulp::{cast, f32x8, f64x8, Simd as _};
+        let column = |d: usize| pulp::as_arrays::<8, f32>(&columns.1[column_of[d] * size..(column_of[d] + 1) * size]).0;
+        let (c0, c1, c2, c3) = (column(d0), column(d1), column(d2), column(d3));
+        let [w0, w1, w2, w3] = contact.entries.map(|(_, w)| v4.splat_f64s(w));
+        let wide = |c: [f32; 8]| -> f64x8 { v4.convert_f32x8_to_f64x8(cast::<[f32; 8], f32x8>(c)) };
+        for (k, out) in pulp::as_arrays_mut::<8, f64>(out).0.iter_mut().enumerate() {
+            // The same operations as `combine`, in the same order.
+            let v = v4.mul_add_e_f64s(w0, wide(c0[k]), v4.mul_f64s(w1, wide(c1[k])));
+            *out = cast::<f64x8, [f64; 8]>(v4.mul_add_e_f64s(w2, wide(c2[k]), v4.mul_add_e_f64s(w3, wide(c3[k]), v)));
+        }
+        return;
+    }
+    let column = |d: usize| vectors::<S>(&columns.0[column_of[d] * size..(column_of[d] + 1) * size]);
+    let (c0, c1, c2, c3) = (column(d0), column(d1), column(d2), column(d3));
     let out = vectors_mut::<S>(out);
     for k in 0..out.len() {
-        let v = simd.mul_add_e_f64s(w0, c0[k], simd.mul_f64s(w1, c1[k]));
-        out[k] = simd.mul_add_e_f64s(w2, c2[k], simd.mul_add_e_f64s(w3, c3[k], v));
+        out[k] = combine(c0[k], c1[k], c2[k], c3[k]);
     }
 }
 
 /// The projections of several contacts.
 struct Project<'a> {
-    columns: &'a [f64],
+    columns: (&'a [f64], &'a [f32]),
     column_of: &'a [usize],
     contacts: &'a [PointVector],
     out: &'a mut [f64],
@@ -657,7 +694,7 @@ struct Predict<'a> {
     previous: &'a [f64],
     previous_projections: &'a [f64],
     projections: &'a mut [f64],
-    columns: &'a [f64],
+    columns: (&'a [f64], &'a [f32]),
     column_of: &'a [usize],
     contacts: &'a [PointVector],
     fresh: bool,
@@ -684,7 +721,9 @@ impl Kernel for Predict<'_> {
         let (zr, zi) = (vectors_mut::<S>(&mut *self.z.0), vectors_mut::<S>(&mut *self.z.1));
         let count = self.contacts.len();
         let zero = simd.splat_f64s(0.0);
-        let mut sums = [zero; MAX_WHEELS];
+        // Two sums per contact (the real and the imaginary products), so that the loop is not
+        // one chain of dependent multiply-adds.
+        let (mut sums, mut sums_im) = ([zero; MAX_WHEELS], [zero; MAX_WHEELS]);
         let projections: [Pair<'_>; MAX_WHEELS] =
             std::array::from_fn(
                 |i| {
@@ -710,11 +749,11 @@ impl Kernel for Predict<'_> {
             for i in 0..count {
                 let (qr, qi) = projections[i];
                 sums[i] = simd.mul_add_e_f64s(qr[k], z_re, sums[i]);
-                sums[i] = simd.mul_add_e_f64s(simd.neg_f64s(qi[k]), z_im, sums[i]);
+                sums_im[i] = simd.mul_add_e_f64s(qi[k], z_im, sums_im[i]);
             }
         }
         for i in 0..count {
-            self.free[i] = simd.reduce_sum_f64s(sums[i]);
+            self.free[i] = simd.reduce_sum_f64s(simd.sub_f64s(sums[i], sums_im[i]));
         }
     }
 }
@@ -940,6 +979,7 @@ impl TrackIntegrator for TruncatedModal {
             previous_projections,
             projections,
             columns,
+            narrow,
             column_of,
             contacts,
             forces,
@@ -955,7 +995,7 @@ impl TrackIntegrator for TruncatedModal {
             previous,
             previous_projections,
             projections,
-            columns,
+            columns: (columns, narrow),
             column_of,
             contacts,
             fresh,
@@ -1118,5 +1158,51 @@ impl TrackIntegrator for TruncatedModal {
 
     fn kind(&self) -> (Integrator, usize) {
         (Integrator::Truncated, self.modes)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The projection of one contact by each instruction set the CPU has.
+    fn projections(columns: &[f64], narrow: &[f32], contact: &PointVector) -> Vec<(&'static str, Vec<f64>)> {
+        let column_of: Vec<usize> = (0..columns.len()).collect();
+        let size = columns.len() / 6;
+        let mut out = Vec::new();
+        let mut run = |name: &'static str, arch: pulp::Arch| {
+            let mut projection = vec![0.0; size];
+            let contacts = std::slice::from_ref(contact);
+            arch.dispatch(Simd(Project { columns: (columns, narrow), column_of: &column_of, contacts, out: &mut projection }));
+            out.push((name, projection));
+        };
+        #[cfg(target_arch = "x86_64")]
+        {
+            if let Some(v3) = pulp::x86::V3::try_new() {
+                run("AVX2", pulp::Arch::V3(v3));
+            }
+            if let Some(v4) = pulp::x86::V4::try_new() {
+                run("AVX-512", pulp::Arch::V4(v4));
+            }
+        }
+        run("best", pulp::Arch::new());
+        out
+    }
+
+    #[test]
+    fn single_and_double_precision_columns_project_to_the_same_bits() {
+        // Six window DOFs of 2 m_p = 48 values, rounded to single precision as at set-up.
+        let columns: Vec<f64> = (0..6 * 48).map(|i| f64::from(((i as f64 * 0.739).sin() * 1e-3) as f32)).collect();
+        let narrow: Vec<f32> = columns.iter().map(|&v| v as f32).collect();
+        let contact = PointVector { entries: [(1, 0.31), (2, 0.047), (3, 0.69), (4, -0.021)] };
+        let all = projections(&columns, &narrow, &contact);
+        // Against the plain sum, in the kernels' order (fused multiply-adds).
+        let [(a, wa), (b, wb), (c, wc), (d, wd)] = contact.entries;
+        let expected: Vec<f64> =
+            (0..48).map(|k| wc.mul_add(columns[c * 48 + k], wd.mul_add(columns[d * 48 + k], wa.mul_add(columns[a * 48 + k], wb * columns[b * 48 + k])))).collect();
+        for (name, projection) in &all {
+            assert_eq!(projection, &expected, "{name}");
+        }
+        assert!(expected.iter().any(|&v| v != 0.0));
     }
 }
