@@ -3,7 +3,9 @@
 //! every Real output, through the exported C functions of the library that
 //! `target/fmu/*.fmu` packs. Cases: WheelRail.fmu stationary and moving (`contact.moving`),
 //! WheelRail4.fmu stationary and moving; set-up is fmi2Instantiate to the end of
-//! fmi2ExitInitializationMode. The cases run in turn, round after round, and the best round
+//! fmi2ExitInitializationMode. Each case is also run on the library alone, as the FMU's
+//! adapter drives it (`Simulation::advance` and the outputs the FMU reports), so what the FMI
+//! layer adds shows per case. The cases run in turn, round after round, and the best round
 //! of each is kept, so the ratios printed at the end are measured in one run.
 //!
 //! `cargo run --release --example fmu_timing [rounds]` (default 7; `scripts/bench.sh` runs it).
@@ -16,6 +18,7 @@ use wheelrail::fmi::exports::*;
 use wheelrail::fmi::raw::*;
 use wheelrail::fmi::table::{Causality, VarType};
 use wheelrail::fmus::by_model_identifier;
+use wheelrail::{Inputs, Parameters, Simulation};
 
 const H: f64 = 1e-4;
 const STEPS: usize = 10_000;
@@ -23,9 +26,29 @@ const STEPS: usize = 10_000;
 struct Case {
     name: &'static str,
     model: &'static str,
+    wheels: usize,
     moving: bool,
     setup: f64,
     run: f64,
+    library: f64,
+}
+
+/// The same run on the library: the FMU's defaults, its outputs (WheelRail4.fmu reports no
+/// block motion, see `Simulation::contact_outputs`).
+fn library_round(case: &mut Case) {
+    let mut parameters = Parameters::with_wheels(case.wheels);
+    parameters.contact.moving = case.moving;
+    let inputs = Inputs::default();
+    let mut simulation = Simulation::new(&parameters, &inputs).unwrap();
+    let mut peak: f64 = 0.0;
+    let t0 = Instant::now();
+    for _ in 0..STEPS {
+        simulation.advance(H, &inputs).unwrap();
+        let outputs = if case.wheels == 1 { simulation.outputs() } else { simulation.contact_outputs() };
+        peak = peak.max(std::hint::black_box(outputs).wheels[0].contact_force);
+    }
+    case.library = case.library.min(t0.elapsed().as_secs_f64());
+    assert!(peak.is_finite() && peak > 0.0);
 }
 
 /// One round: instantiate, initialize, then 1 s of steps with every Real output read.
@@ -70,23 +93,33 @@ fn round(case: &mut Case) {
 
 fn main() {
     let rounds: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(7);
-    let case = |name, model, moving| Case { name, model, moving, setup: f64::MAX, run: f64::MAX };
+    let case = |name, model, wheels, moving| Case { name, model, wheels, moving, setup: f64::MAX, run: f64::MAX, library: f64::MAX };
     let mut cases = [
-        case("WheelRail.fmu stationary", "WheelRail", false),
-        case("WheelRail.fmu moving", "WheelRail", true),
-        case("WheelRail4.fmu stationary", "WheelRail4", false),
-        case("WheelRail4.fmu moving", "WheelRail4", true),
+        case("WheelRail.fmu stationary", "WheelRail", 1, false),
+        case("WheelRail.fmu moving", "WheelRail", 1, true),
+        case("WheelRail4.fmu stationary", "WheelRail4", 4, false),
+        case("WheelRail4.fmu moving", "WheelRail4", 4, true),
     ];
     for _ in 0..rounds {
         for case in cases.iter_mut() {
             round(case);
+            library_round(case);
         }
     }
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!("# best of {rounds} rounds; load average {}", load.split_whitespace().take(3).collect::<Vec<_>>().join(" "));
-    println!("case,setup_ms,run_ms_per_simulated_s,us_per_step");
+    println!("case,setup_ms,run_ms_per_simulated_s,us_per_step,library_us_per_step,fmi_layer_us_per_step");
     for c in &cases {
-        println!("{},{:.1},{:.2},{:.3}", c.name, c.setup * 1e3, c.run * 1e3, c.run / STEPS as f64 * 1e6);
+        let per_step = |t: f64| t / STEPS as f64 * 1e6;
+        println!(
+            "{},{:.1},{:.2},{:.3},{:.3},{:.3}",
+            c.name,
+            c.setup * 1e3,
+            c.run * 1e3,
+            per_step(c.run),
+            per_step(c.library),
+            per_step(c.run - c.library)
+        );
     }
     let ms = |i: usize| cases[i].run * 1e3;
     println!("# issue 9's targets, through the FMU, in this run:");
