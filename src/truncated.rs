@@ -4,15 +4,16 @@
 //! Why this integrator: moving contacts and several wheels need a track integrator whose
 //! step costs about as little as the exact modal one's with a stationary wheel. Measured
 //! (`cargo run --release --example timing`, one run, see the README for the figures): the
-//! sparse Newmark step costs 13× this one for one moving wheel and 6× for four, and the exact
-//! modal integrator of four stationary wheels keeps every mode (≈ 650) and needs the whole
-//! track's dense eigenproblem at set-up (seconds). Keeping only the modes below 6/Δt and
-//! treating the rest as static (their residual flexibility) keeps 152 modes for one wheel and
-//! 255 for four, changes the contact force by at most 5.5e-4 Q on the paper case and 8.1e-4 Q
-//! with four moving wheels against the sparse reference (`cargo run --release --example
-//! truncation`; tests/truncated.rs), and converges to it as the cutoff rises (3.6 N at
-//! 20/Δt). The cutoff is where Newmark's own period error is already 100° per step: the modes
-//! above it are not resolved by the time step anyway.
+//! sparse Newmark step costs 10× this one for one moving wheel and 4–6× for four, and the
+//! exact modal integrator of four stationary wheels keeps every mode (≈ 650) and needs the
+//! whole track's dense eigenproblem at set-up (seconds). Keeping only the modes below
+//! [`CUTOFF`]/Δt = 5/Δt and treating the rest as static (their residual flexibility) keeps 143
+//! modes for one wheel and 240 for four, changes the contact force by at most 4.4e-4 Q on the
+//! paper case and 9.4e-4 Q in any of the six cases of `cargo run --release --example
+//! truncation` against the sparse reference (tests/truncated.rs), and converges to it as the
+//! cutoff rises (3.5 N on the paper case at 20/Δt). The cutoff is where Newmark's own period
+//! error per step is already large: the modes above it are not resolved by the time step
+//! anyway.
 //!
 //! # The method
 //!
@@ -628,9 +629,10 @@ fn accumulate_simd<S: pulp::Simd>(simd: S, p: PairMut<'_>, forces: &[f64], proje
 /// The columns are read in single precision where the CPU has AVX-512 (one instruction
 /// widens eight values), in double precision elsewhere: the values are the same (the shapes
 /// are rounded to single precision at set-up) and so is the arithmetic, lane by lane, so both
-/// give the same bits. Measured (four moving wheels, `examples/timing.rs`): the projection was
-/// a third of the step, bound by the 64 KB of columns it reads per step; half the bytes make
-/// it XXX.
+/// give the same bits. Measured (four moving wheels, the library's step with the outputs
+/// WheelRail4.fmu reports, best of 15 rounds of 1 s): the projection was 0.8 of 2.6 µs per
+/// step, bound by the 64 KB of columns it reads per step; reading half the bytes took the step
+/// from 2.63 to 2.31 µs.
 #[inline(always)]
 fn project_simd<S: pulp::Simd>(simd: S, columns: (&[f64], &[f32]), column_of: &[usize], contact: &PointVector, out: &mut [f64]) {
     let size = out.len();
@@ -1198,8 +1200,11 @@ mod tests {
         let all = projections(&columns, &narrow, &contact);
         // Against the plain sum, in the kernels' order (fused multiply-adds).
         let [(a, wa), (b, wb), (c, wc), (d, wd)] = contact.entries;
-        let expected: Vec<f64> =
-            (0..48).map(|k| wc.mul_add(columns[c * 48 + k], wd.mul_add(columns[d * 48 + k], wa.mul_add(columns[a * 48 + k], wb * columns[b * 48 + k])))).collect();
+        let expected: Vec<f64> = (0..48)
+            .map(|k| {
+                wc.mul_add(columns[c * 48 + k], wd.mul_add(columns[d * 48 + k], wa.mul_add(columns[a * 48 + k], wb * columns[b * 48 + k])))
+            })
+            .collect();
         for (name, projection) in &all {
             assert_eq!(projection, &expected, "{name}");
         }
