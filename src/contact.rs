@@ -202,12 +202,14 @@ fn newton_on_closed_contacts(
 /// 3.57 µs of Gauss–Seidel (measured as above), with this one 3.34 µs.
 fn solve_in_place<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N], n: usize) {
     for k in 0..n {
-        for i in k + 1..n {
-            let factor = a[i][k] / a[k][k];
-            for j in k + 1..n {
-                a[i][j] -= factor * a[k][j];
+        let (pivot_rows, rows) = a.split_at_mut(k + 1);
+        let pivot = &pivot_rows[k];
+        for (offset, row) in rows[..n - k - 1].iter_mut().enumerate() {
+            let factor = row[k] / pivot[k];
+            for (x, p) in row[k + 1..n].iter_mut().zip(&pivot[k + 1..n]) {
+                *x -= factor * p;
             }
-            b[i] -= factor * b[k];
+            b[k + 1 + offset] -= factor * b[k];
         }
     }
     for k in (0..n).rev() {

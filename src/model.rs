@@ -439,7 +439,7 @@ impl Simulation {
     /// Contact forces of the static equilibrium under `inputs` [N]: with the bogie points at
     /// z_b,i and irregularities ε_i + r_i under the wheels at the start, the forces balance
     /// the suspensions, F_i = Q_i − k_i (Σ_j f₀_ij (F_j − Q_j) + (F_i/k_H)^{2/3} − (Q_i/k_H)^{2/3}
-    /// + ε_i + r_i − z_b,i); with z_b = ε + r = 0 they are the loads exactly. The balance is the
+    /// \+ ε_i + r_i − z_b,i); with z_b = ε + r = 0 they are the loads exactly. The balance is the
     /// stationarity of a convex potential, so Gauss–Seidel over the wheels, each solved by
     /// bisection (its residual is increasing in F_i), converges; F_i = 0 when even that leaves
     /// wheel i clear of the rail.

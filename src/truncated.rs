@@ -582,6 +582,8 @@ impl<K: Kernel> pulp::WithSimd for Simd<K> {
 }
 
 type Pair<'a> = (&'a [f64], &'a [f64]);
+/// The SIMD vectors of a pair (real parts, imaginary parts).
+type VectorPair<'a, S> = (&'a [<S as pulp::Simd>::f64s], &'a [<S as pulp::Simd>::f64s]);
 type PairMut<'a> = (&'a mut [f64], &'a mut [f64]);
 
 /// The SIMD vectors of a slice (its length a multiple of [`LANES`]).
@@ -736,7 +738,7 @@ impl Kernel for Predict<'_> {
                     }
                 },
             );
-        let projections: [(&[S::f64s], &[S::f64s]); MAX_WHEELS] =
+        let projections: [VectorPair<'_, S>; MAX_WHEELS] =
             std::array::from_fn(|i| (vectors::<S>(projections[i].0), vectors::<S>(projections[i].1)));
         for k in 0..zr.len() {
             // z = λy + βp (complex).
@@ -781,7 +783,7 @@ impl Kernel for Correct<'_> {
         let (yr, yi) = (vectors_mut::<S>(self.y.0), vectors_mut::<S>(self.y.1));
         let zero = simd.splat_f64s(0.0);
         let forces: [S::f64s; MAX_WHEELS] = std::array::from_fn(|i| if i < count { simd.splat_f64s(self.forces[i]) } else { zero });
-        let projections: [(&[S::f64s], &[S::f64s]); MAX_WHEELS] = std::array::from_fn(|i| {
+        let projections: [VectorPair<'_, S>; MAX_WHEELS] = std::array::from_fn(|i| {
             if i < count {
                 let (qr, qi) = self.projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp);
                 (vectors::<S>(qr), vectors::<S>(qi))
