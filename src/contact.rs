@@ -116,7 +116,7 @@ pub fn solve_contacts(hertz_constant: f64, free: &[f64], flexibility: &[f64], fo
 
 /// Newton's method on g(δ) = δ + S k_H δ^{3/2} − δ_free = 0 over the contacts closed on entry
 /// (δ_i > 0; the open ones carry no force), from the entry deflections. Writes the solution
-/// and returns the iterations when it converged (every closed contact's last update below 1e-9
+/// and returns the iterations when it converged (every closed contact's last update below 1e-8
 /// of its deflection, after which the error left is round-off) to a solution of the whole problem: every closed contact compressed and every
 /// open one at δ_i = δ_free,i − Σ_j S_ij F_j ≤ 0. Otherwise returns `None` and leaves
 /// `forces` and `deflections` as they were.
@@ -137,39 +137,40 @@ fn newton_on_closed_contacts(
         return None;
     }
     let mut delta: [f64; N] = std::array::from_fn(|i| if closed[i] { deflections[i] } else { 0.0 });
-    let mut root = [0.0; N];
     let mut force = [0.0; N];
+    let mut slope = [0.0; N];
     for iteration in 1..=MAX_NEWTON_ITERATIONS {
         for i in 0..n {
-            root[i] = delta[i].sqrt();
-            force[i] = if closed[i] { hertz_constant * delta[i] * root[i] } else { 0.0 };
+            let root = delta[i].sqrt();
+            (force[i], slope[i]) = if closed[i] { (hertz_constant * delta[i] * root, 1.5 * hertz_constant * root) } else { (0.0, 0.0) };
         }
-        // J Δ = −g, J = I + S k_H diag(1.5 √δ) on the closed contacts (the identity elsewhere).
+        // J Δ = −g, J = I + S diag(dF/dδ) on the closed contacts (the identity elsewhere).
         let mut jacobian = [[0.0; N]; N];
         let mut update = [0.0; N];
         for i in 0..n {
-            jacobian[i][i] = 1.0;
             if closed[i] {
                 let row = &flexibility[i * n..(i + 1) * n];
                 let coupled: f64 = (0..n).map(|j| row[j] * force[j]).sum();
                 update[i] = free[i] - delta[i] - coupled;
-                for j in (0..n).filter(|&j| closed[j]) {
-                    jacobian[i][j] += row[j] * hertz_constant * 1.5 * root[j];
+                for j in 0..n {
+                    jacobian[i][j] = row[j] * slope[j];
                 }
             }
+            jacobian[i][i] += 1.0;
         }
         solve_in_place(&mut jacobian, &mut update, n);
-        // The largest update relative to its contact's deflection.
-        let mut change: f64 = 0.0;
+        // Every closed contact's update against 1e-8 of its deflection.
+        let mut converged = true;
         for i in (0..n).filter(|&i| closed[i]) {
             delta[i] += update[i];
-            change = change.max(update[i].abs() / delta[i]);
+            converged &= update[i].abs() <= 1e-8 * delta[i];
         }
-        if !(change.is_finite() && (0..n).all(|i| !closed[i] || delta[i] > 0.0)) {
+        if !(0..n).all(|i| !closed[i] || (delta[i] > 0.0 && delta[i].is_finite())) {
             return None;
         }
-        // Quadratic convergence: after updates of 1e-9 of δ what is left is round-off.
-        if change <= 1e-9 {
+        // Quadratic convergence: the relative error after an update ε is at most ε²/4 for the
+        // Hertz law (g''/2g' · δ ≤ 1/4), so after updates of 1e-8 what is left is round-off.
+        if converged {
             // The solution's conditions: the open contacts stay open under the closed ones' forces.
             let mut solved_forces = [0.0; N];
             let mut solved_deflections = [0.0; N];
@@ -201,11 +202,13 @@ fn newton_on_closed_contacts(
 /// with nalgebra's LU of a fixed 8 × 8 matrix the four-wheel step took 4.05 µs instead of the
 /// 3.57 µs of Gauss–Seidel (measured as above), with this one 3.34 µs.
 fn solve_in_place<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N], n: usize) {
+    let mut inverse = [0.0; N];
     for k in 0..n {
         let (pivot_rows, rows) = a.split_at_mut(k + 1);
         let pivot = &pivot_rows[k];
+        inverse[k] = 1.0 / pivot[k];
         for (offset, row) in rows[..n - k - 1].iter_mut().enumerate() {
-            let factor = row[k] / pivot[k];
+            let factor = row[k] * inverse[k];
             for (x, p) in row[k + 1..n].iter_mut().zip(&pivot[k + 1..n]) {
                 *x -= factor * p;
             }
@@ -217,7 +220,7 @@ fn solve_in_place<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N], n: us
         for j in k + 1..n {
             x -= a[k][j] * b[j];
         }
-        b[k] = x / a[k][k];
+        b[k] = x * inverse[k];
     }
 }
 

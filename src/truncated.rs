@@ -458,15 +458,19 @@ impl TruncatedModal {
     fn window_form_into(&self, matrix: &[f64], out: &mut [f64]) {
         let count = self.contacts.len();
         let width = self.window.len();
+        // Each contact's four window columns and weights, looked up once.
+        let columns: [[(usize, f64); 4]; MAX_WHEELS] = std::array::from_fn(|i| match self.contacts.get(i) {
+            Some(c) => c.entries.map(|(d, w)| (self.column_of[d], w)),
+            None => [(0, 0.0); 4],
+        });
         // (The window matrices are symmetric.)
-        for (i, ci) in self.contacts.iter().enumerate() {
-            for (j, cj) in self.contacts.iter().enumerate().skip(i) {
+        for i in 0..count {
+            for j in i..count {
                 let mut g = 0.0;
-                for &(a, wa) in &ci.entries {
-                    let row = &matrix[self.column_of[a] * width..][..width];
-                    for &(b, wb) in &cj.entries {
-                        g += wa * wb * row[self.column_of[b]];
-                    }
+                for &(a, wa) in &columns[i] {
+                    let row = &matrix[a * width..(a + 1) * width];
+                    let h: f64 = columns[j].iter().map(|&(b, wb)| wb * row[b]).sum();
+                    g += wa * h;
                 }
                 out[i * count + j] = g;
                 out[j * count + i] = g;
