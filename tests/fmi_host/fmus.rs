@@ -50,7 +50,10 @@ pub struct Profile {
     /// Fuzzed nominal values of some Real variables, by name or, written `.name`, by the end
     /// of the name (every wheel's): values the model must accept and run with.
     pub nominal_reals: &'static [(&'static str, &'static [f64])],
-    /// Fuzzed nominal values of some Integer parameters (by name or `.name`).
+    /// Fuzzed nominal values of some Integer parameters (by name or `.name`), and the nominal
+    /// items of some Enumeration parameters: an Enumeration listed here is still fuzzed with
+    /// every item, but only the listed ones count as nominal (the others the model may refuse
+    /// at fmi2ExitInitializationMode); one not listed is nominal at every item.
     pub nominal_integers: &'static [(&'static str, &'static [i32])],
     /// Nominal values of every other Integer parameter.
     pub other_integers: &'static [i32],
@@ -184,7 +187,8 @@ const WHEELRAIL4: Profile = Profile {
         // (a shorter bay would shorten the track proper below the coach's 21.5 m)
         ("track.supportSpacing", &[0.6, 0.65, 0.75]),
     ],
-    nominal_integers: &[("track.supportCount", &[42, 44, 50]), ("track.absorbingBays", &[0, 1, 2])],
+    // The continuous track (track.model = 2) carries one wheel: refused for four.
+    nominal_integers: &[("track.supportCount", &[42, 44, 50]), ("track.absorbingBays", &[0, 1, 2]), ("track.model", &[1])],
     other_integers: &[2, 4],
     long_run_signals: Some(LongRunSignals {
         force: "wheel[1].contactForce",

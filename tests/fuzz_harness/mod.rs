@@ -1497,10 +1497,14 @@ impl<S: Source> Fuzzer<S> {
                 }
                 match v.ty {
                     // Non-default items (continuous track, Timoshenko rail, new flat, trajectory
-                    // input) now and then: they are slower to build or step.
+                    // input) now and then: they are slower to build or step. Every item is
+                    // drawn; nominal are those the profile lists for the variable (every item
+                    // when it lists none).
                     VarType::Enumeration(e) => {
                         let item = if self.d().percent(80) { 0 } else { self.d().below(e.items.len()) };
-                        (Value::Integer(e.items[item].value), true)
+                        let value = e.items[item].value;
+                        let listed = nominal(table().case.profile.nominal_integers, v.name);
+                        (Value::Integer(value), listed.is_none_or(|values| values.contains(&value)))
                     }
                     _ => {
                         let profile = table().case.profile;
