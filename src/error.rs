@@ -39,6 +39,11 @@ pub enum ModelError {
     /// The factorisation of the track's effective matrix failed.
     #[error("the track's effective matrix is not positive definite (time step {time_step} s)")]
     Factorisation { time_step: f64 },
+    /// The static equilibrium a run starts from is not finite: a parameter set inside the
+    /// table's ranges that the arithmetic cannot carry (e.g. a rail bending stiffness E·I near
+    /// f64::MIN_POSITIVE, whose static flexibility overflows). Refused at construction.
+    #[error("the static equilibrium is not finite (wheel {wheel}: displacement {displacement} m, static flexibility {flexibility} m/N): the parameters are beyond what the model can compute")]
+    StaticNonFinite { wheel: usize, displacement: f64, flexibility: f64 },
     /// A saved state that does not fit this model.
     #[error("saved state refused: {reason}")]
     State { reason: String },

@@ -79,6 +79,23 @@ pub struct WheelRun {
     pub irregularity: f64,
 }
 
+impl WheelRun {
+    /// Whether every value is finite: what a run hands out (its static equilibrium, every
+    /// step) and what [`Simulation::restore_state`] takes back.
+    pub fn is_finite(&self) -> bool {
+        [
+            self.wheel.displacement,
+            self.wheel.velocity,
+            self.wheel.acceleration,
+            self.contact_force,
+            self.contact_deflection,
+            self.irregularity,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+    }
+}
+
 /// Everything that changes during a run: enough to continue it bit for bit.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimulationState {
@@ -320,7 +337,7 @@ impl Simulation {
             hertz_memo: std::cell::Cell::new([(f64::NAN, 0.0); MAX_WHEELS]),
             state: placeholder,
         };
-        simulation.set_static(inputs);
+        simulation.set_static(inputs)?;
         Ok(simulation)
     }
 
@@ -390,7 +407,13 @@ impl Simulation {
     /// whole system: every contact force is Q_i and nothing moves. An irregularity (flat, rail)
     /// under a wheel at t = 0 moves that wheel as for a fixed bogie and the bodies start from
     /// 0, so the coach then starts with a small transient (not its static equilibrium).
-    fn set_static(&mut self, inputs: &Inputs) {
+    ///
+    /// Refused ([`ModelError::StaticNonFinite`]) when the equilibrium is not finite: parameters
+    /// inside every range can still be beyond what the arithmetic carries (a rail bending
+    /// stiffness E·I near f64::MIN_POSITIVE leaves the rail between the supports without
+    /// stiffness, and its static flexibility overflows), and such a run could neither step nor
+    /// hand out a state that [`Simulation::restore_state`] takes back.
+    fn set_static(&mut self, inputs: &Inputs) -> Result<(), ModelError> {
         let n = self.count;
         let requested = *inputs;
         let inputs = &self.effective_inputs(inputs);
@@ -421,6 +444,19 @@ impl Simulation {
             .collect();
         let references: [f64; CAR_WHEELS] = std::array::from_fn(|i| self.suspension_input(i.min(n - 1), inputs).reference);
         let displacements: [f64; CAR_WHEELS] = std::array::from_fn(|i| self.state.wheels[i.min(n - 1)].wheel.displacement);
+        // Checked before the car takes the wheels' displacements and references.
+        let finite = |i: usize| {
+            self.state.wheels[i].is_finite()
+                && self.static_flexibility[i * n..(i + 1) * n].iter().all(|f| f.is_finite())
+                && (self.car.is_none() || references[i].is_finite())
+        };
+        if let Some(i) = (0..n).find(|&i| !finite(i)) {
+            return Err(ModelError::StaticNonFinite {
+                wheel: i + 1,
+                displacement: self.state.wheels[i].wheel.displacement,
+                flexibility: self.static_flexibility[i * n + i],
+            });
+        }
         if let Some(car) = self.car.as_mut() {
             car.set_static(references);
             let mut state = car.state();
@@ -434,6 +470,7 @@ impl Simulation {
         self.state.inputs = requested;
         self.state.shifts = 0;
         self.state.track = self.integrator.state();
+        Ok(())
     }
 
     /// Contact forces of the static equilibrium under `inputs` [N]: with the bogie points at
@@ -689,13 +726,11 @@ impl Simulation {
         self.state.inputs = *inputs;
         self.state.shifts = shifts;
         // A run that overflowed is reported, not carried on silently (the track's state has
-        // moved with it, so the caller cannot continue from here).
+        // moved with it, so the caller cannot continue from here). What is checked is what
+        // `restore_state` checks, so that every state a successful step leaves is taken back.
+        let car_finite = self.car.as_ref().is_none_or(|car| car.state().is_finite());
         for w in &wheels[..n] {
-            if !(w.contact_force.is_finite()
-                && w.contact_deflection.is_finite()
-                && w.wheel.displacement.is_finite()
-                && w.wheel.velocity.is_finite())
-            {
+            if !(w.is_finite() && car_finite) {
                 return Err(ModelError::NonFinite { time: self.time(), contact_force: w.contact_force });
             }
         }
@@ -775,12 +810,8 @@ impl Simulation {
     /// Continues from a saved state of a run with the same parameters and integrator.
     /// A state that does not fit is refused and nothing changes.
     pub fn restore_state(&mut self, state: &SimulationState) -> Result<(), ModelError> {
-        let wheels_finite = state.wheels.iter().all(|w| {
-            [w.wheel.displacement, w.wheel.velocity, w.wheel.acceleration, w.contact_force, w.contact_deflection, w.irregularity]
-                .iter()
-                .all(|x| x.is_finite())
-        });
-        let finite = wheels_finite && [state.clock.origin, state.clock.step, state.distance].iter().all(|x| x.is_finite());
+        let finite = state.wheels.iter().all(WheelRun::is_finite)
+            && [state.clock.origin, state.clock.step, state.distance].iter().all(|x| x.is_finite());
         if state.wheels.len() != self.count {
             return Err(ModelError::State { reason: format!("the state has {} wheels, the model {}", state.wheels.len(), self.count) });
         }
@@ -795,8 +826,7 @@ impl Simulation {
         match (&self.car, &state.car) {
             (None, None) => {}
             (Some(_), Some(car)) => {
-                let values = car.displacement.iter().chain(&car.velocity).chain(&car.acceleration).chain(&car.references);
-                if !values.into_iter().all(|x| x.is_finite()) {
+                if !car.is_finite() {
                     return Err(ModelError::State { reason: "the car's state is not finite".into() });
                 }
             }
@@ -820,11 +850,11 @@ impl Simulation {
         Ok(())
     }
 
-    /// Back to static equilibrium at t = 0 under `inputs`.
+    /// Back to static equilibrium at t = 0 under `inputs` (refused as at construction when
+    /// it is not finite, and the run then cannot go on).
     pub fn reset(&mut self, inputs: &Inputs) -> Result<(), ModelError> {
         inputs.validate(self.count)?;
-        self.set_static(inputs);
-        Ok(())
+        self.set_static(inputs)
     }
 }
 

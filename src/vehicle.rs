@@ -542,6 +542,14 @@ pub struct CarOnWheelsState {
     pub references: [f64; WHEELS],
 }
 
+impl CarOnWheelsState {
+    /// Whether every coordinate, rate and reference is finite (what
+    /// [`CarOnWheels::set_state`] takes).
+    pub fn is_finite(&self) -> bool {
+        all_finite(&self.displacement) && all_finite(&self.velocity) && all_finite(&self.acceleration) && all_finite(&self.references)
+    }
+}
+
 /// One step size's Newmark map of the car on its wheels (loads: the four wheel forces Q − F).
 #[derive(Debug, Clone)]
 struct CarStep {
@@ -821,11 +829,7 @@ impl CarOnWheels {
     /// Restores a saved state (dropping a pending prediction); a non-finite one is refused and
     /// the state left as it was.
     pub fn set_state(&mut self, state: &CarOnWheelsState) -> Result<(), ModelError> {
-        let finite = all_finite(&state.displacement)
-            && all_finite(&state.velocity)
-            && all_finite(&state.acceleration)
-            && all_finite(&state.references);
-        if !finite {
+        if !state.is_finite() {
             return Err(ModelError::State { reason: "car-on-wheels state is not finite".into() });
         }
         self.displacement = state.displacement.into();

@@ -355,17 +355,43 @@ fn bad_parameters_are_refused_by_name() {
 }
 
 /// A parameter set inside every range that the arithmetic still cannot carry (a block of
-/// 1e-300 kg: its accelerations overflow) is reported as such on the first step, not run on
+/// f64::MAX kg: its inertia overflows) is reported as such on the first step, not run on
 /// with NaN outputs.
 #[test]
 fn a_run_that_overflows_is_reported() {
     let mut p = paper();
-    p.block.mass = 1e-300;
+    p.block.mass = f64::MAX;
     let inputs = Inputs::default();
-    let mut sim = Simulation::new(&p, &inputs).unwrap();
+    let mut sim = Simulation::with_integrator(&p, &inputs, Integrator::Sparse).unwrap();
     let err = sim.advance(1e-4, &inputs).expect_err("overflow");
     assert!(matches!(err, wheelrail::ModelError::NonFinite { .. }), "{err}");
     assert!(err.to_string().contains("non-finite"), "{err}");
+}
+
+/// A parameter set inside every range whose static equilibrium the arithmetic cannot carry is
+/// refused when the run is built, not handed out as a start no step and no state restore can
+/// take: a rail of E = f64::MIN_POSITIVE (E·I subnormal: no bending stiffness between the
+/// supports, the static flexibility overflows) on the sparse integrator (the eigenproblem of
+/// the modal ones already fails) with one wheel, four, and the car on them (which took the
+/// NaN displacements and panicked); and a block of 1e-300 kg under the modal integrator (its
+/// static flexibility from the modes overflows).
+#[test]
+fn a_static_equilibrium_that_overflows_is_refused_at_construction() {
+    let inputs = Inputs::default();
+    let mut car = Parameters::with_wheels(4);
+    car.vehicle.model = wheelrail::params::VehicleModel::Car;
+    for (what, mut p) in [("one wheel", paper()), ("four wheels", Parameters::with_wheels(4)), ("the car", car)] {
+        assert!(Simulation::with_integrator(&p, &inputs, Integrator::Sparse).is_ok(), "{what}: the steel rail runs");
+        p.rail.youngs_modulus = f64::MIN_POSITIVE;
+        assert!(p.validate().is_ok(), "{what}: inside every range");
+        let err = Simulation::with_integrator(&p, &inputs, Integrator::Sparse).expect_err(what);
+        assert!(matches!(err, wheelrail::ModelError::StaticNonFinite { wheel: 1, .. }), "{what}: {err}");
+        assert!(err.to_string().contains("static equilibrium is not finite"), "{err}");
+    }
+    let mut p = paper();
+    p.block.mass = 1e-300;
+    let err = Simulation::with_integrator(&p, &inputs, Integrator::Modal).expect_err("modal");
+    assert!(matches!(err, wheelrail::ModelError::StaticNonFinite { .. }), "{err}");
 }
 
 #[test]
