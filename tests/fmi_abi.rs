@@ -617,6 +617,66 @@ fn fmu_states_restore_bit_for_bit_and_handles_are_checked() {
     }
 }
 
+/// Every state an instance hands out is one it takes back, whatever in-range parameters it
+/// was given: each Real parameter of the table at extremes the fuzzer sends, on the fuzzer's
+/// small track (each run on the
+/// default integrator and on the profile's cheaper one, or on the cheaper one only where the
+/// fuzzer uses no other), a state saved right after fmi2ExitInitializationMode (accepted, or
+/// refused: Error) and after every step, also one that became non-finite (Error), must be
+/// restored by fmi2SetFMUstate. Such parameters once gave an accepted initialization whose
+/// state was refused (WheelRail4, rail.youngsModulus = f64::MIN_POSITIVE), and a broken step
+/// a state in Error that was refused.
+#[test]
+fn every_state_an_instance_hands_out_is_taken_back_whatever_the_parameters() {
+    const EXTREMES: [f64; 8] = [0.0, 5e-324, f64::MIN_POSITIVE, 1e-300, 1e-30, 1e30, 1e300, f64::MAX];
+    let (mut refused_initializations, mut broken_steps) = (0, 0);
+    for case in cases() {
+        let integrators: &[bool] = if case.profile.cheap_percent >= 100 { &[true] } else { &[false, true] };
+        for parameter in case.of(Causality::Parameter).filter(|v| v.ty == VarType::Real) {
+            for (&value, &cheap) in EXTREMES.iter().flat_map(|x| integrators.iter().map(move |c| (x, c))) {
+                let mut h = Host::new(case, "extreme");
+                assert_eq!(h.set_int(case.profile.tiny), fmi2OK);
+                if cheap {
+                    assert_eq!(h.set_real(case.profile.cheap), fmi2OK);
+                }
+                if h.set_real(&[(parameter.name, value)]) != fmi2OK {
+                    continue; // outside the table's range
+                }
+                let what = format!("{case:?}, {} = {value:e}, cheap integrator {cheap}", parameter.name);
+                let taken_back = |h: &Host, when: &str| {
+                    let mut state = h.get_state();
+                    assert_eq!(unsafe { fmi2SetFMUstate(h.c, state) }, fmi2OK, "{what}, {when}: {}", h.last());
+                    assert_eq!(unsafe { fmi2FreeFMUstate(h.c, &mut state) }, fmi2OK);
+                };
+                let initialized = unsafe {
+                    assert_eq!(fmi2EnterInitializationMode(h.c), fmi2OK);
+                    fmi2ExitInitializationMode(h.c)
+                };
+                taken_back(&h, "after initialization");
+                if initialized != fmi2OK {
+                    refused_initializations += 1;
+                    continue;
+                }
+                for k in 0..20 {
+                    let status = h.step(1e-4);
+                    taken_back(&h, &format!("after step {k} ({status:?})"));
+                    if status != fmi2OK {
+                        if h.last().contains("non-finite") {
+                            // The broken run is dropped: no NaN outputs for the host.
+                            broken_steps += 1;
+                            let mut x = 0.0;
+                            assert_eq!(unsafe { fmi2GetReal(h.c, &case.first_output().value_reference, 1, &mut x) }, fmi2Error, "{what}");
+                        }
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    // The extremes reach what the test is about: refused initializations and broken steps.
+    assert!(refused_initializations > 0 && broken_steps > 0, "{refused_initializations} refused, {broken_steps} broken");
+}
+
 #[test]
 fn serialized_states_move_between_instances_and_bad_blobs_are_refused() {
     for case in cases() {

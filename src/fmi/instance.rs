@@ -351,9 +351,13 @@ impl<M: FmuModel> Instance<M> {
             return Ok(model.outputs(sim));
         }
         if self.machine != MachineState::InitializationMode {
-            return Err(
-                self.refuse(f, format!("outputs are not available in state {} (no simulation: initialization failed)", self.machine))
-            );
+            return Err(self.refuse(
+                f,
+                format!(
+                    "outputs are not available in state {} (no simulation: initialization failed or a step became non-finite)",
+                    self.machine
+                ),
+            ));
         }
         let fresh = matches!(&self.provisional, Some(p) if p.parameters == self.parameters && p.inputs == self.inputs);
         if !fresh {
@@ -532,8 +536,9 @@ impl<M: FmuModel> Instance<M> {
     /// that is not > 0, a mismatching time or an input the physics refuses returns fmi2Error
     /// and leaves the instance exactly as it was (still StepComplete: the host may correct the
     /// call, or restore a saved FMU state, and go on). A step whose run became non-finite
-    /// (parameters beyond what the arithmetic carries) returns fmi2Error and moves to Error. `noSetFMUStatePriorToCurrentPoint` is
-    /// ignored.
+    /// (parameters beyond what the arithmetic carries) returns fmi2Error and moves to Error,
+    /// dropping the run (no outputs are read from it; a state saved then has none).
+    /// `noSetFMUStatePriorToCurrentPoint` is ignored.
     pub fn do_step(&mut self, current_communication_point: f64, step: f64) -> fmi2Status {
         if let Err(s) = self.enter(Function::DoStep) {
             return s;
@@ -556,6 +561,10 @@ impl<M: FmuModel> Instance<M> {
             Err(StepError::Refused(reason)) => return self.fail_step(reason),
             Err(StepError::Broken(reason)) => {
                 // The step ran and overflowed: nothing to continue from (FMI 2.0: Error state).
+                // The run is dropped, as after a failed initialization: fmi2GetFMUstate is
+                // legal in Error, and a state holding a non-finite run is one fmi2SetFMUstate
+                // would refuse.
+                self.simulation = None;
                 self.transition(MachineState::Error);
                 return self.fail_step(reason);
             }

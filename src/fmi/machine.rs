@@ -16,8 +16,9 @@
 //!   included, so the host may fix the call and go on (or, as FMI 2.0 §2.1.3 has it, restore
 //!   a saved FMU state with fmi2SetFMUstate). The exceptions are a failed
 //!   fmi2ExitInitializationMode, which leaves no simulation to step, and an fmi2DoStep whose
-//!   run became non-finite (extreme parameters), which leaves none to continue: the instance
-//!   goes to `Error`, from which fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance go on.
+//!   run became non-finite (extreme parameters), which leaves none to continue (the run is
+//!   dropped): the instance goes to `Error`, from which fmi2Reset, fmi2SetFMUstate or
+//!   fmi2FreeInstance go on.
 
 use serde::{Deserialize, Serialize};
 

@@ -14,13 +14,16 @@
 //! here: the Co-Simulation state machine transcribed from the FMI 2.0.4 standard (§4.2.4,
 //! independently of `src/fmi/machine.rs`), plus what the FMU documents for refused calls
 //! (they return fmi2Error and leave the instance as it was; a failed
-//! fmi2ExitInitializationMode goes to Error). A call that is illegal in the model's state must
+//! fmi2ExitInitializationMode goes to Error, as does a step that became non-finite, dropping the
+//! run). A call that is illegal in the model's state must
 //! return fmi2Error; a legal one must return the status its arguments call for (fmi2OK, or
 //! fmi2Error for a bad argument), or either where only the physics can tell. Never fmi2Fatal
 //! (a caught panic), fmi2Warning, fmi2Discard or fmi2Pending. Besides the status it checks that
 //! every fmi2Error was logged through the host's logger with the instance's name, that a refused
 //! fmi2Get* wrote nothing, that fmi2Get* returns exactly what was set, that the FMU's time moves
-//! by exactly the accepted steps and not at all on a refused one, and that outputs stay finite.
+//! by exactly the accepted steps and not at all on a refused one, that outputs stay finite, and
+//! that a state fmi2GetFMUstate hands out right after fmi2ExitInitializationMode (accepted or
+//! refused) or after a step that became non-finite is taken back by fmi2SetFMUstate.
 //! Periodically, and at the end, a legal sequence (reset or instantiate → small track →
 //! setup → initialize → 50 steps) must reproduce, bit for bit, a reference run of the model
 //! through its adapter alone (`AnyFmu::run_direct`, for WheelRail `wheelrail::Simulation`'s
@@ -1295,6 +1298,11 @@ impl<S: Source> Fuzzer<S> {
             (F::Terminate, fmi2OK) => m.state = St::Terminated,
             _ => {}
         }
+        if f == F::ExitInitializationMode && status != fmi2Status::fmi2Fatal {
+            // Whatever the parameters the model accepted (or refused), the state right after
+            // initialization is one the instance takes back.
+            self.state_taken_back(j, &format!("after fmi2ExitInitializationMode -> {status:?}"));
+        }
     }
 
     /// The FMU's time must be the model's (bit for bit).
@@ -1830,8 +1838,12 @@ impl<S: Source> Fuzzer<S> {
                 self.count(F::GetRealStatus, s);
                 if s == fmi2Error {
                     self.note("fmi2DoStep with wild parameters became non-finite: state Error");
+                    // Documented: the run is dropped as after a failed initialization (so
+                    // outputs read in Error may be refused, which the standard allows there).
                     let model = &mut self.pool[j].model;
                     model.state = St::Error;
+                    model.simulated = false;
+                    self.state_taken_back(j, "after a step that became non-finite");
                     return;
                 }
             }
@@ -1860,6 +1872,24 @@ impl<S: Source> Fuzzer<S> {
     }
 
     // ---- FMU states ------------------------------------------------------------------------
+
+    /// A state the FMU hands out now must be taken back by the same instance (fmi2GetFMUstate,
+    /// fmi2SetFMUstate and fmi2FreeFMUstate are legal in every state but Fatal); the instance's
+    /// model is unchanged by the round trip.
+    fn state_taken_back(&mut self, j: usize, context: &str) {
+        let c = self.pool[j].c;
+        let mut h: fmi2FMUstate = ptr::null_mut();
+        let get = unsafe { fmi2GetFMUstate(c, &mut h) };
+        self.count(F::GetFMUstate, get);
+        let set = if get == fmi2OK { unsafe { fmi2SetFMUstate(c, h) } } else { fmi2Error };
+        self.count(F::SetFMUstate, set);
+        let free = unsafe { fmi2FreeFMUstate(c, &mut h) };
+        self.count(F::FreeFMUstate, free);
+        if (get, set, free) != (fmi2OK, fmi2OK, fmi2OK) {
+            let last = self.pool[j].sink.borrow().last.clone();
+            self.fail(format!("{context}: fmi2GetFMUstate {get:?}, fmi2SetFMUstate {set:?}, fmi2FreeFMUstate {free:?}; last log: {last}"));
+        }
+    }
 
     /// A handle value to pass: a slot's, a stale copy, another instance's, garbage or NULL.
     fn pick_handle(&mut self, i: usize) -> fmi2FMUstate {
