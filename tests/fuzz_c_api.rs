@@ -18,14 +18,6 @@ fn env_u64(name: &str, default: u64) -> u64 {
 #[test]
 fn random_call_sequences_keep_the_fmu_to_the_standard() {
     for case in fuzz_harness::fmus::cases() {
-        // WheelRail4 is left out until two faults this fuzzer found are fixed (issue 9, open):
-        // an Enumeration item it cannot take (track.model = 2 with four wheels) counts as
-        // nominal here, and with an extreme accepted parameter a state saved right after
-        // initialization is refused by fmi2SetFMUstate ("non-finite or out-of-range values").
-        // `seeds_are_reproducible` below still runs it.
-        if case.profile.model_identifier == "WheelRail4" {
-            continue;
-        }
         random_call_sequences_on(case);
     }
 }
