@@ -1,7 +1,7 @@
 //! The truncated modal integrator (src/truncated.rs) against the sparse Newmark reference on
 //! the same track window: stationary and moving contacts, one and four wheels.
 //!
-//! The truncated integrator is not exact: it keeps the modes below ω_c = 6/Δt (9.5 kHz at
+//! The truncated integrator is not exact: it keeps the modes below ω_c = 5/Δt (8.0 kHz at
 //! Δt = 0.1 ms) and treats the others as static. Every tolerance below is the difference
 //! measured with `cargo run --release --example truncation` (quoted at each test) with a
 //! margin of about 1.5–2 for round-off in the flat impact, which amplifies small differences
@@ -78,8 +78,8 @@ fn auto_picks_the_truncated_integrator_for_moving_contacts_and_several_wheels() 
 
 #[test]
 fn one_stationary_wheel_paper_case() {
-    // Measured: largest difference 33.5 N (5.5e-4 Q) at the impact, peaks 21.7 N apart
-    // (147.42 kN).
+    // Measured (cutoff 5/Δt): largest difference 26.7 N (4.4e-4 Q) at the impact, peaks 9.6 N
+    // apart (147.42 kN). At 6/Δt it was 33.5 N, peaks 21.7 N apart.
     let (worst, peaks) = against_sparse(&Parameters::default(), 300);
     assert!(worst < 1e-3 * Q, "largest difference {worst} N");
     assert!(peaks < 40.0, "peaks {peaks} N apart");
@@ -87,7 +87,7 @@ fn one_stationary_wheel_paper_case() {
 
 #[test]
 fn one_moving_wheel() {
-    // Measured over 0.2 s (6 window shifts): with the flat 48 N (7.9e-4 Q), peaks 38 N apart;
+    // Measured over 0.2 s (6 window shifts): with the flat 57 N (9.3e-4 Q), peaks 33 N apart;
     // round, 1.6 N (2.6e-5 Q), most of it from the window shifts (see
     // `the_modal_window_shift_is_as_good_as_the_sparse_one`).
     let (worst, peaks) = against_sparse(&moving(Parameters::default()), 2000);
@@ -99,7 +99,7 @@ fn one_moving_wheel() {
 
 #[test]
 fn four_stationary_wheels_with_the_flat_on_wheel_one() {
-    // Measured: largest difference 54 N (8.9e-4 Q) over the four wheels, peaks 24 N apart.
+    // Measured: largest difference 28 N (4.5e-4 Q) over the four wheels, peaks 11 N apart.
     let (worst, peaks) = against_sparse(&Parameters::with_wheels(4), 300);
     assert!(worst < 1.5e-3 * Q, "largest difference {worst} N");
     assert!(peaks < 50.0, "peaks {peaks} N apart");
@@ -107,8 +107,8 @@ fn four_stationary_wheels_with_the_flat_on_wheel_one() {
 
 #[test]
 fn four_moving_wheels() {
-    // Measured over 0.2 s, round wheels: 7.4 N (1.2e-4 Q), nearly all of it from the window
-    // shifts; with the flat on wheel 1: 49 N (8.1e-4 Q).
+    // Measured over 0.2 s, round wheels: 7.2 N (1.2e-4 Q), nearly all of it from the window
+    // shifts; with the flat on wheel 1: 54 N (8.8e-4 Q).
     let (worst, _) = against_sparse(&no_flats(moving(Parameters::with_wheels(4))), 2000);
     assert!(worst < 2.5e-4 * Q, "round: largest difference {worst} N");
     let (worst, _) = against_sparse(&moving(Parameters::with_wheels(4)), 600);
@@ -117,19 +117,19 @@ fn four_moving_wheels() {
 
 #[test]
 fn the_truncation_converges_to_newmark() {
-    // Measured at ω_c·Δt = 6 / 20: 33.5 / 3.6 N. The difference is the truncation, and it goes.
+    // Measured at ω_c·Δt = 5 / 20: 26.7 / 3.5 N. The difference is the truncation, and it goes.
     let p = Parameters::default();
     let sparse = forces(&p, options(Integrator::Sparse, 1), CUTOFF, 300);
     let coarse = largest_difference(&forces(&p, options(Integrator::Truncated, 1), CUTOFF, 300), &sparse);
     let fine = largest_difference(&forces(&p, options(Integrator::Truncated, 1), 20.0, 300), &sparse);
-    assert!(fine < 10.0 && fine < coarse / 3.0, "cutoff 6: {coarse} N, cutoff 20: {fine} N");
+    assert!(fine < 10.0 && fine < coarse / 3.0, "cutoff 5: {coarse} N, cutoff 20: {fine} N");
 }
 
 #[test]
 fn the_modal_window_shift_is_as_good_as_the_sparse_one() {
     // The window shift is an approximation in both integrators (the rear bay is dropped, the
     // entering one starts at rest). Against one long track that does not shift in the run
-    // (contact range of 100 bays), measured: sparse 3.9 N / 25.0 N, truncated 2.8 N / 22.0 N
+    // (contact range of 100 bays), measured: sparse 3.9 N / 25.0 N, truncated 3.2 N / 21.9 N
     // for one / four round wheels over 0.2 s.
     for wheels in [1, 4] {
         let p = no_flats(moving(Parameters::with_wheels(wheels)));
