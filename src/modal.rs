@@ -301,9 +301,9 @@ impl ModalNewmark {
         if contacts == 1 {
             step.flexibility[0] = step.rho_re.iter().sum();
         } else {
-            for i in 0..contacts {
+            for (i, o) in output.iter().enumerate().take(contacts) {
                 for j in 0..contacts {
-                    let (o, r) = (&output[i], j * modes);
+                    let r = j * modes;
                     step.flexibility[i * contacts + j] = lane_sum(modes, |k| o.re[k] * step.rho_re[r + k] - o.im[k] * step.rho_im[r + k]);
                 }
             }

@@ -645,9 +645,9 @@ impl Simulation {
         };
         let mut wheels: [WheelRun; MAX_WHEELS] = [WheelRun::default(); MAX_WHEELS];
         wheels[..n].copy_from_slice(&self.state.wheels);
-        for i in 0..n {
-            work.forces[i] = wheels[i].contact_force;
-            work.deflections[i] = wheels[i].contact_deflection;
+        for (i, wheel) in wheels[..n].iter().enumerate() {
+            work.forces[i] = wheel.contact_force;
+            work.deflections[i] = wheel.contact_deflection;
         }
         for k in 1..=steps {
             let distance = start_distance + inputs.speed * (h * k as f64);

@@ -406,8 +406,7 @@ impl TrackIntegrator for SparseNewmark {
             }
         }
         let s = &mut self.state;
-        for i in 0..n {
-            let u_new = predicted[i];
+        for (i, &u_new) in predicted.iter().enumerate().take(n) {
             let a_new = a0 * (u_new - s.displacement[i]) - a2 * s.velocity[i] - a3 * s.acceleration[i];
             s.velocity[i] += h * ((1.0 - gamma) * s.acceleration[i] + gamma * a_new);
             s.acceleration[i] = a_new;

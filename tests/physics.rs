@@ -7,6 +7,7 @@ use std::f64::consts::PI;
 use common::force_extremes;
 use wheelrail::contact::hertz_compression;
 use wheelrail::integrator::{TrackIntegrator, TrackState};
+use wheelrail::io::WheelInputs;
 use wheelrail::newmark::{Newmark, SparseNewmark};
 use wheelrail::params::hertz_constant;
 use wheelrail::track::element::{euler_bernoulli, timoshenko};
@@ -419,8 +420,7 @@ fn the_start_is_static_for_any_initial_bogie_position_and_irregularity() {
     p.flat.depth = 0.0;
     for (bogie, irregularity) in [(2e-3, 0.0), (0.0, 1e-4), (-1e-3, 3e-4), (0.0, 0.05)] {
         let mut inputs = Inputs::default();
-        inputs.bogie_displacement = bogie;
-        inputs.rail_irregularity = irregularity;
+        *inputs = WheelInputs { bogie_displacement: bogie, rail_irregularity: irregularity, ..*inputs };
         let mut sim = Simulation::new(&p, &inputs).unwrap();
         let start = sim.outputs();
         // Equilibrium: suspension force equals contact force, and the wheel does not move.

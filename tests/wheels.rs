@@ -47,11 +47,11 @@ fn static_deflection_under_each_wheel_is_the_superposition_of_the_loads_on_a_lon
             *s += alone.wheels[i].rail_displacement;
         }
     }
-    for i in 0..4 {
+    for (i, &expected) in superposed.iter().enumerate() {
         let w = coach.wheels[i].rail_displacement;
         // The default track's rail ends lie ≥ 14 bays (8.4 m) beyond the outer wheels: the
         // Winkler decay e^{-βx}(cos βx + sin βx) there is below 2e-4 of the peak.
-        assert!((w - superposed[i]).abs() < 5e-4 * superposed[i], "wheel {}: {w} against {}", i + 1, superposed[i]);
+        assert!((w - expected).abs() < 5e-4 * expected, "wheel {}: {w} against {expected}", i + 1);
         assert!((coach.wheels[i].contact_force - Q).abs() < 1e-9 * Q);
         // SPEC §7.1: ≈ 1.245 mm, the neighbour 2.5 m away lifting the rail by ≈ 3 %.
         assert!((w * 1e3 - 1.245).abs() < 0.005, "wheel {}: {} mm", i + 1, w * 1e3);

@@ -159,7 +159,9 @@ impl WheelRailN {
         // Inputs.
         type InputGet = fn(&Inputs, usize) -> f64;
         type InputSet = fn(&mut Inputs, usize, f64);
-        let inputs: [(&str, u32, &str, f64, f64, f64, String, InputGet, InputSet); 4] = [
+        /// Member, value-reference offset, unit, start, min, max, description, get, set.
+        type InputTemplate = (&'static str, u32, &'static str, f64, f64, f64, String, InputGet, InputSet);
+        let inputs: [InputTemplate; 4] = [
             (
                 "staticLoad",
                 101,
