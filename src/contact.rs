@@ -116,10 +116,11 @@ pub fn solve_contacts(hertz_constant: f64, free: &[f64], flexibility: &[f64], fo
 
 /// Newton's method on g(δ) = δ + S k_H δ^{3/2} − δ_free = 0 over the contacts closed on entry
 /// (δ_i > 0; the open ones carry no force), from the entry deflections. Writes the solution
-/// and returns the iterations when it converged (every closed contact's last update below 1e-8
-/// of its deflection, after which the error left is round-off) to a solution of the whole problem: every closed contact compressed and every
-/// open one at δ_i = δ_free,i − Σ_j S_ij F_j ≤ 0. Otherwise returns `None` and leaves
-/// `forces` and `deflections` as they were.
+/// and returns the iterations when it converged (every closed contact's last update below
+/// 1e-8 of its deflection, after which the error left is round-off) to a solution of the
+/// whole problem: every closed contact compressed and every open one at
+/// δ_i = δ_free,i − Σ_j S_ij F_j ≤ 0. Otherwise returns `None` and leaves `forces` and
+/// `deflections` as they were.
 fn newton_on_closed_contacts(
     hertz_constant: f64,
     free: &[f64],
@@ -197,8 +198,9 @@ fn newton_on_closed_contacts(
 }
 
 /// Solves A x = b in place (b becomes x) for the leading n × n block, by Gaussian elimination
-/// without pivoting: A = I + S D with S symmetric positive definite and D ≥ 0 diagonal, whose
-/// leading blocks are all regular (each is similar to I + D^½ S D^½). Hand-written for N ≤ 8:
+/// without pivoting: A = I + S D on the closed contacts and the identity elsewhere, S
+/// symmetric positive definite and D ≥ 0 diagonal, whose leading blocks are all regular (the
+/// determinant of I + S_k D_k is that of I + D_k^½ S_k D_k^½ > 0). Hand-written for N ≤ 8:
 /// with nalgebra's LU of a fixed 8 × 8 matrix the four-wheel step took 4.05 µs instead of the
 /// 3.57 µs of Gauss–Seidel (measured as above), with this one 3.34 µs.
 fn solve_in_place<const N: usize>(a: &mut [[f64; N]; N], b: &mut [f64; N], n: usize) {

@@ -766,7 +766,8 @@ impl Simulation {
 
     /// The outputs without each wheel's block displacement and ballast force (left at 0), for
     /// a caller that does not report them (WheelRail4.fmu): they are the one output that takes
-    /// a pass over the track's modes, a tenth of a four-wheel moving step.
+    /// a pass over the track's modes per wheel, 0.59 of the 3.54 µs of a four-wheel moving step
+    /// (measured, the library's step, best of 15 rounds of 1 s).
     pub fn contact_outputs(&self) -> Outputs {
         self.outputs_with(false)
     }
