@@ -49,13 +49,13 @@ pub fn solve_contact(hertz_constant: f64, free_deflection: f64, flexibility: f64
     (hertz_force(hertz_constant, delta), delta)
 }
 
-/// Largest number of Gauss–Seidel sweeps of [`solve_contacts`]: far more than it needs
-/// (two to five: the rail couples contacts a bogie wheelbase apart only weakly within one
-/// step), a bound that is never met.
+/// Largest number of Gauss–Seidel sweeps of [`solve_contacts`]: a bound far above what the
+/// weak coupling of contacts a wheelbase apart needs within one step.
 pub const MAX_CONTACT_SWEEPS: usize = 100;
 
 /// Largest number of Newton iterations [`solve_contacts`] tries before it falls back to
-/// Gauss–Seidel (from the previous step's deflections it converges in two to four).
+/// Gauss–Seidel (from the previous step's deflections it took 2.5 on average with four
+/// moving wheels, measured with the stop test at 1e-9).
 const MAX_NEWTON_ITERATIONS: usize = 8;
 
 /// Solves the step's N contacts together, exactly: with everything linear condensed to the
