@@ -87,7 +87,20 @@ pub fn solve_contacts(hertz_constant: f64, free: &[f64], flexibility: &[f64], fo
         (forces[0], deflections[0]) = solve_contact(hertz_constant, free[0], flexibility[0], deflections[0]);
         return 1;
     }
-    if let Some(iterations) = newton_on_closed_contacts(hertz_constant, free, flexibility, forces, deflections) {
+    // The number of contacts made a constant, so that Newton's small loops unroll. Measured
+    // (four moving wheels, the library's step, best of 5 rounds of 1 s, time stamp counter
+    // around the solve): 612 cycles a step with the number known at run time, 500 with it a
+    // constant.
+    let newton = match n {
+        2 => newton_on_closed_contacts::<2>,
+        3 => newton_on_closed_contacts::<3>,
+        4 => newton_on_closed_contacts::<4>,
+        5 => newton_on_closed_contacts::<5>,
+        6 => newton_on_closed_contacts::<6>,
+        7 => newton_on_closed_contacts::<7>,
+        _ => newton_on_closed_contacts::<8>,
+    };
+    if let Some(iterations) = newton(hertz_constant, free, flexibility, forces, deflections) {
         return iterations;
     }
     for sweep in 1..=MAX_CONTACT_SWEEPS {
@@ -114,23 +127,26 @@ pub fn solve_contacts(hertz_constant: f64, free: &[f64], flexibility: &[f64], fo
     MAX_CONTACT_SWEEPS
 }
 
-/// Newton's method on g(δ) = δ + S k_H δ^{3/2} − δ_free = 0 over the contacts closed on entry
+/// Newton's method on g(δ) = δ + S k_H δ^{3/2} − δ_free = 0 over the N contacts (N the slices'
+/// length, else `None`) closed on entry
 /// (δ_i > 0; the open ones carry no force), from the entry deflections. Writes the solution
 /// and returns the iterations when it converged (every closed contact's last update below
 /// 1e-8 of its deflection, after which the error left is round-off) to a solution of the
 /// whole problem: every closed contact compressed and every open one at
 /// δ_i = δ_free,i − Σ_j S_ij F_j ≤ 0. Otherwise returns `None` and leaves `forces` and
 /// `deflections` as they were.
-fn newton_on_closed_contacts(
+fn newton_on_closed_contacts<const N: usize>(
     hertz_constant: f64,
     free: &[f64],
     flexibility: &[f64],
     forces: &mut [f64],
     deflections: &mut [f64],
 ) -> Option<usize> {
-    const N: usize = crate::params::MAX_WHEELS;
-    let n = free.len();
-    if n > N || !free.iter().chain(deflections.iter()).all(|x| x.is_finite()) {
+    let n = N;
+    if free.len() != N || flexibility.len() != N * N || forces.len() != N || deflections.len() != N {
+        return None;
+    }
+    if !free.iter().chain(deflections.iter()).all(|x| x.is_finite()) {
         return None;
     }
     let closed: [bool; N] = std::array::from_fn(|i| i < n && deflections[i] > 0.0);
@@ -301,14 +317,14 @@ mod tests {
         let s = coach_flexibility();
         let free = [1.0e-4, 8.0e-5, 9.0e-5, 1.1e-4];
         let (mut forces, mut deflections) = ([0.0; 4], [7.0e-5, 6.0e-5, 6.5e-5, 8.0e-5]);
-        let iterations = newton_on_closed_contacts(k, &free, &s, &mut forces, &mut deflections);
+        let iterations = newton_on_closed_contacts::<4>(k, &free, &s, &mut forces, &mut deflections);
         assert!(matches!(iterations, Some(2..=5)), "{iterations:?}");
         // From the solution itself: one iteration.
         let mut again = forces;
-        assert_eq!(newton_on_closed_contacts(k, &free, &s, &mut again, &mut deflections), Some(1));
+        assert_eq!(newton_on_closed_contacts::<4>(k, &free, &s, &mut again, &mut deflections), Some(1));
         // A contact that would have to open is refused, and nothing is written.
         let (mut f, mut d) = ([0.0; 4], [7.0e-5, 1.0e-6, 6.5e-5, 8.0e-5]);
-        assert_eq!(newton_on_closed_contacts(k, &[1.0e-4, -3.0e-5, 9.0e-5, 1.1e-4], &s, &mut f, &mut d), None);
+        assert_eq!(newton_on_closed_contacts::<4>(k, &[1.0e-4, -3.0e-5, 9.0e-5, 1.1e-4], &s, &mut f, &mut d), None);
         assert_eq!((f, d), ([0.0; 4], [7.0e-5, 1.0e-6, 6.5e-5, 8.0e-5]));
     }
 
