@@ -83,6 +83,40 @@ pub struct Instance<M: FmuModel> {
     provisional: Option<Provisional<M>>,
     /// What logEvents watches, at the last communication point (e.g. contact lost).
     watched: M::Watched,
+    /// The value references of the last fmi2Get call, checked, and their rows.
+    resolved: Resolved,
+}
+
+/// The value references of the last fmi2Get call, once checked, with their rows' positions in
+/// the table: a host asks for the same list at every communication point, and the list is then
+/// compared, not looked up and checked again. Lists of up to [`RESOLVED`] references are kept,
+/// in place (an instance's size does not change with the calls it serves); longer ones are
+/// checked at every call. Measured (WheelRail4.fmu moving, fmi2DoStep and fmi2GetReal of its 33
+/// Real outputs through the exported functions, as `examples/fmu_timing.rs` does, best of 6
+/// runs of 8 rounds of 1 s each): 2.23 µs a step checking every call, 2.07 µs with the list
+/// kept.
+struct Resolved {
+    family: Option<Family>,
+    len: usize,
+    value_references: [u32; RESOLVED],
+    positions: [u32; RESOLVED],
+    /// Whether one of them is an output.
+    outputs: bool,
+}
+
+/// The longest list [`Resolved`] keeps: every output of the eight-wheel variant, twice over.
+const RESOLVED: usize = 128;
+
+impl Default for Resolved {
+    fn default() -> Self {
+        Resolved { family: None, len: 0, value_references: [0; RESOLVED], positions: [0; RESOLVED], outputs: false }
+    }
+}
+
+impl Resolved {
+    fn holds(&self, family: Family, value_references: &[u32]) -> bool {
+        self.family == Some(family) && self.value_references[..self.len] == *value_references
+    }
 }
 
 const LOG_ERROR: &str = "logStatusError";
@@ -106,6 +140,7 @@ impl<M: FmuModel> Instance<M> {
             simulation: None,
             provisional: None,
             watched: M::Watched::default(),
+            resolved: Resolved::default(),
         }
     }
 
@@ -377,11 +412,24 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         self.trace(|| format!("{}(vr={vrs:?})", f.name()));
-        let mut needs_outputs = false;
-        for &vr in vrs {
-            match self.lookup(f, vr, family) {
-                Ok(v) => needs_outputs |= matches!(v.access, Access::Output { .. }),
-                Err(s) => return s,
+        let table = self.fmu.variables();
+        let cached = self.resolved.holds(family, vrs);
+        let mut needs_outputs = cached && self.resolved.outputs;
+        if !cached {
+            self.resolved.family = None;
+            for &vr in vrs {
+                match self.lookup(f, vr, family) {
+                    Ok(v) => needs_outputs |= matches!(v.access, Access::Output { .. }),
+                    Err(s) => return s,
+                }
+            }
+            if vrs.len() <= RESOLVED {
+                let r = &mut self.resolved;
+                for (i, &vr) in vrs.iter().enumerate() {
+                    r.value_references[i] = vr;
+                    r.positions[i] = table.position(vr).expect("checked above") as u32 - 1;
+                }
+                (r.family, r.len, r.outputs) = (Some(family), vrs.len(), needs_outputs);
             }
         }
         let outputs = if needs_outputs {
@@ -392,14 +440,20 @@ impl<M: FmuModel> Instance<M> {
         } else {
             None
         };
-        let table = self.fmu.variables();
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            let v = table.by_value_reference(vr).expect("checked above");
-            *o = convert(match v.access {
-                Access::Parameter { get, .. } => get(&self.parameters, v.index),
-                Access::Input { get, .. } => Value::Real(get(&self.inputs, v.index)),
-                Access::Output { get } => get(outputs.as_ref().expect("computed above"), v.index),
-            });
+        let rows = table.rows();
+        let value = |v: &Row<M>| match v.access {
+            Access::Parameter { get, .. } => get(&self.parameters, v.index),
+            Access::Input { get, .. } => Value::Real(get(&self.inputs, v.index)),
+            Access::Output { get } => get(outputs.as_ref().expect("computed above"), v.index),
+        };
+        if self.resolved.holds(family, vrs) {
+            for (o, &position) in out.iter_mut().zip(&self.resolved.positions[..vrs.len()]) {
+                *o = convert(value(&rows[position as usize]));
+            }
+        } else {
+            for (o, &vr) in out.iter_mut().zip(vrs) {
+                *o = convert(value(table.by_value_reference(vr).expect("checked above")));
+            }
         }
         fmi2OK
     }
