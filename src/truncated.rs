@@ -102,8 +102,12 @@ struct Row {
 /// The precomputed window shift.
 #[derive(Debug, Clone)]
 struct Shift {
-    /// (2m_p × 2m_p, row-major) on (Re y, Im y).
+    /// (2m_p × 2m_p, row-major) on (Re y, Im y), its entries rounded to single precision
+    /// (see [`MatVec`]).
     matrix: Vec<f64>,
+    /// The same values in single precision, which the shift reads where the CPU converts
+    /// them fast (AVX-512).
+    narrow: Vec<f32>,
     scratch: Vec<f64>,
     projection: Vec<f64>,
 }
@@ -392,7 +396,7 @@ impl TruncatedModal {
             rows.push(Row { displacement: split(&shape), velocity: split(&velocity), residual });
         }
         let shift = match window {
-            Some(w) => Some(shift_map(track, w, &phi, &d, &omega, &mu, &gain, &shapes, padded)?),
+            Some(w) => Some(shift_map(track, w, &phi, &d, &omega, &mu, &gain, &shapes, padded, pulp::Arch::new())?),
             None => None,
         };
         let count = contacts.len();
@@ -889,9 +893,20 @@ impl Kernel for RowMotion<'_> {
     }
 }
 
-/// (Re y, Im y) ← matrix · x.
+/// (Re y, Im y) ← matrix · x, the matrix being the window shift's map, its entries rounded to
+/// single precision and read so where the CPU widens eight values in one instruction
+/// (AVX-512), in double precision elsewhere (the same values).
+///
+/// Measured (four moving wheels, the library's step, best of 6 rounds of 1 s, time stamp
+/// counter around the shift): 500–570 cycles a step in double precision, 300–370 in single,
+/// the 1.8 MB map no longer fitting the core's 2 MB L2 cache beside the rest. What the
+/// rounding costs: the four moving wheels' contact forces change by at most 0.025 N in 2 s
+/// (4e-7 Q; `wheelrail simulate --wheels 4 --set contact.moving=true --stop-time 2`, before
+/// and after), against the 8.8e-4 Q of the truncation itself, and the six cases of `cargo run
+/// --release --example truncation` print the same differences to the sparse reference.
 struct MatVec<'a> {
     matrix: &'a [f64],
+    narrow: &'a [f32],
     x: &'a [f64],
     y: PairMut<'a>,
     size: usize,
@@ -904,6 +919,32 @@ impl Kernel for MatVec<'_> {
     fn run<S: pulp::Simd>(self, simd: S) {
         let (size, mp) = (self.size, self.mp);
         let (y_re, y_im) = self.y;
+        let mut store = |i: usize, v: f64| {
+            if i < mp {
+                y_re[i] = v;
+            } else {
+                y_im[i - mp] = v;
+            }
+        };
+        #[cfg(target_arch = "x86_64")]
+        if let (Some(&v4), false) = ((&simd as &dyn std::any::Any).downcast_ref::<pulp::x86::V4>(), self.narrow.is_empty()) {
+            use pulp::{cast, f32x8, f64x8, Simd as _};
+            let x = pulp::as_arrays::<8, f64>(self.x).0;
+            let wide = |c: [f32; 8]| -> f64x8 { v4.convert_f32x8_to_f64x8(cast::<[f32; 8], f32x8>(c)) };
+            for i in 0..size {
+                let row = pulp::as_arrays::<8, f32>(&self.narrow[i * size..(i + 1) * size]).0;
+                let (mut s0, mut s1) = (v4.splat_f64s(0.0), v4.splat_f64s(0.0));
+                for k in 0..row.len() / 2 {
+                    s0 = v4.mul_add_e_f64s(wide(row[2 * k]), cast(x[2 * k]), s0);
+                    s1 = v4.mul_add_e_f64s(wide(row[2 * k + 1]), cast(x[2 * k + 1]), s1);
+                }
+                if row.len() % 2 == 1 {
+                    s0 = v4.mul_add_e_f64s(wide(row[row.len() - 1]), cast(x[row.len() - 1]), s0);
+                }
+                store(i, v4.reduce_sum_f64s(v4.add_f64s(s0, s1)));
+            }
+            return;
+        }
         let x = vectors::<S>(self.x);
         for i in 0..size {
             let row = vectors::<S>(&self.matrix[i * size..(i + 1) * size]);
@@ -915,12 +956,7 @@ impl Kernel for MatVec<'_> {
             if row.len() % 2 == 1 {
                 s0 = simd.mul_add_e_f64s(row[row.len() - 1], x[row.len() - 1], s0);
             }
-            let v = simd.reduce_sum_f64s(simd.add_f64s(s0, s1));
-            if i < mp {
-                y_re[i] = v;
-            } else {
-                y_im[i - mp] = v;
-            }
+            store(i, simd.reduce_sum_f64s(simd.add_f64s(s0, s1)));
         }
     }
 }
@@ -937,6 +973,7 @@ fn shift_map(
     gain: &[c64],
     shapes: &[Vec<c64>],
     padded: usize,
+    arch: pulp::Arch,
 ) -> Result<Shift, ModelError> {
     let (n, m) = (phi.nrows(), phi.ncols());
     let _ = omega;
@@ -1003,7 +1040,15 @@ fn shift_map(
     if matrix.iter().any(|v| !v.is_finite()) {
         return Err(ModelError::Factorisation { time_step: 0.0 });
     }
-    Ok(Shift { matrix, scratch: vec![0.0; size], projection: vec![0.0; size] })
+    // The map in single precision (see [`MatVec`]), kept in the one form the CPU reads.
+    let narrow: Vec<f32> = matrix.iter().map(|&v| v as f32).collect();
+    #[cfg(target_arch = "x86_64")]
+    if matches!(arch, pulp::Arch::V4(_)) {
+        return Ok(Shift { matrix: Vec::new(), narrow, scratch: vec![0.0; size], projection: vec![0.0; size] });
+    }
+    let _ = arch;
+    let matrix = narrow.iter().map(|&v| f64::from(v)).collect();
+    Ok(Shift { matrix, narrow: Vec::new(), scratch: vec![0.0; size], projection: vec![0.0; size] })
 }
 
 impl TrackIntegrator for TruncatedModal {
@@ -1151,9 +1196,9 @@ impl TrackIntegrator for TruncatedModal {
         let size = 2 * mp;
         shift.scratch[..mp].copy_from_slice(&self.y_re);
         shift.scratch[mp..].copy_from_slice(&self.y_im);
-        let (matrix, x) = (&shift.matrix, &shift.scratch);
+        let (matrix, narrow, x) = (&shift.matrix, &shift.narrow, &shift.scratch);
         let (y_re, y_im) = (&mut self.y_re, &mut self.y_im);
-        self.arch.dispatch(Simd(MatVec { matrix, x, y: (y_re, y_im), size, mp }));
+        self.arch.dispatch(Simd(MatVec { matrix, narrow, x, y: (y_re, y_im), size, mp }));
         add_static(self, back, 1.0, &mut projection);
         shift.projection = projection;
         self.contacts.copy_from_slice(back);
