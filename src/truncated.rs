@@ -63,6 +63,19 @@ pub const CUTOFF: f64 = 5.0;
 /// Modes are padded to a multiple of this, so that every loop runs in whole SIMD blocks.
 const LANES: usize = 8;
 
+/// The storage of every vector the kernels stream through: aligned to aligned-vec's cache line
+/// (128 bytes on x86-64), so that no 64-byte AVX-512 load straddles two lines (every vector's length is a multiple of
+/// [`LANES`], so every SIMD block of it is aligned too). Measured (four moving wheels, the
+/// library's step, best of 6 runs of 6 rounds of 1 s each): 2.07 µs a step with the heap's
+/// 16-byte alignment, 1.86 µs with 64-byte aligned allocations; the run-to-run spread, which
+/// followed where the allocator happened to place the vectors, narrowed too.
+type Buffer<T> = aligned_vec::AVec<T>;
+
+/// A zeroed [`Buffer`] of `n` values.
+fn zeros(n: usize) -> Buffer<f64> {
+    Buffer::from_iter(0, std::iter::repeat_n(0.0, n))
+}
+
 /// The saved state: the kept modes' coordinates and the contact forces at the end of the last
 /// step (whose quasi-static residual field belongs to the rail displacement).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -78,10 +91,10 @@ pub struct TruncatedState {
 /// Per-step-size coefficients.
 #[derive(Debug, Clone)]
 struct Step {
-    lambda_re: Vec<f64>,
-    lambda_im: Vec<f64>,
-    beta_re: Vec<f64>,
-    beta_im: Vec<f64>,
+    lambda_re: Buffer<f64>,
+    lambda_im: Buffer<f64>,
+    beta_re: Buffer<f64>,
+    beta_im: Buffer<f64>,
     /// One step's flexibility between the window DOFs, Σ_k Re(ψ_ka β_k ψ_kb) + R_ab (W × W)
     /// [m/N].
     coupling: Vec<f64>,
@@ -92,9 +105,9 @@ struct Step {
 #[derive(Debug, Clone)]
 struct Row {
     /// ψ_k at the DOF: m_p real parts, then m_p imaginary ones.
-    displacement: Vec<f64>,
+    displacement: Buffer<f64>,
     /// μ_k ψ_k at the DOF, the same way.
-    velocity: Vec<f64>,
+    velocity: Buffer<f64>,
     /// R between the DOF and each window DOF [m/N].
     residual: Vec<f64>,
 }
@@ -104,12 +117,12 @@ struct Row {
 struct Shift {
     /// (2m_p × 2m_p, row-major) on (Re y, Im y), its entries rounded to single precision
     /// (see [`MatVec`]).
-    matrix: Vec<f64>,
+    matrix: Buffer<f64>,
     /// The same values in single precision, which the shift reads where the CPU converts
     /// them fast (AVX-512).
-    narrow: Vec<f32>,
-    scratch: Vec<f64>,
-    projection: Vec<f64>,
+    narrow: Buffer<f32>,
+    scratch: Buffer<f64>,
+    projection: Buffer<f64>,
 }
 
 /// The truncated modal integrator (see the module docs).
@@ -133,10 +146,10 @@ pub struct TruncatedModal {
     /// ψ_k at each window DOF: per DOF m_p real parts then m_p imaginary ones. The shapes are
     /// rounded to single precision (see [`project_simd`]), and every window quantity is built
     /// from the rounded ones, so the method stays consistent (the static deflection exact).
-    columns: Vec<f64>,
+    columns: Buffer<f64>,
     /// The same values in single precision (exactly), which the moving contacts' projection
     /// reads where the CPU converts them fast (AVX-512).
-    narrow: Vec<f32>,
+    narrow: Buffer<f32>,
     /// Residual flexibility between the window DOFs (W × W) [m/N].
     residual: Vec<f64>,
     /// K⁻¹ between the window DOFs (W × W) [m/N].
@@ -154,17 +167,17 @@ pub struct TruncatedModal {
     /// with WheelRail4.fmu's outputs, best of 6 runs of 10 rounds of 1 s each), writing the
     /// new projections over the ones the last correction has just read, rather than into the
     /// buffer of two steps before, took the step from 2.36 to 2.29 µs.
-    projections: Vec<f64>,
+    projections: Buffer<f64>,
     /// Whether `projections` is out of date with `contacts`.
     stale: bool,
     steps: StepCache<Step>,
     current: usize,
-    y_re: Vec<f64>,
-    y_im: Vec<f64>,
-    z_re: Vec<f64>,
-    z_im: Vec<f64>,
-    p_re: Vec<f64>,
-    p_im: Vec<f64>,
+    y_re: Buffer<f64>,
+    y_im: Buffer<f64>,
+    z_re: Buffer<f64>,
+    z_im: Buffer<f64>,
+    p_re: Buffer<f64>,
+    p_im: Buffer<f64>,
     /// Whether p = Σ_i F_i π_i of the last step's forces where they act (the previous
     /// projections) is still in `p_re`/`p_im`, as [`TrackIntegrator::correct`] leaves it: the
     /// next predict then starts from it instead of summing it again (the same sum, so the same
@@ -361,8 +374,8 @@ impl TruncatedModal {
         let single = |v: f64| f64::from(v as f32);
         let window_shapes: Vec<Vec<c64>> =
             window_dofs.iter().map(|&d| shape_at(d).iter().map(|v| c64::new(single(v.re), single(v.im))).collect()).collect();
-        let columns: Vec<f64> = window_shapes.iter().flat_map(|s| split(s)).collect();
-        let narrow: Vec<f32> = columns.iter().map(|&v| v as f32).collect();
+        let columns: Buffer<f64> = Buffer::from_iter(0, window_shapes.iter().flat_map(|s| split(s)));
+        let narrow: Buffer<f32> = Buffer::from_iter(0, columns.iter().map(|&v| v as f32));
         // Static: g_k = −(w_k/a_k)/μ_k, modal static flexibility Σ Re(ψ_a g ψ_b).
         let static_gain: Vec<c64> = mu.iter().zip(&gain).map(|(m, g)| -g / m).collect();
         let modal_static = |a: &[c64], b: &[c64]| -> f64 { (0..modes).map(|k| (a[k] * b[k] * static_gain[k]).re).sum() };
@@ -393,7 +406,11 @@ impl TruncatedModal {
             if row_of[dof] == usize::MAX {
                 row_of[dof] = rows.len();
             }
-            rows.push(Row { displacement: split(&shape), velocity: split(&velocity), residual });
+            rows.push(Row {
+                displacement: Buffer::from_slice(0, &split(&shape)),
+                velocity: Buffer::from_slice(0, &split(&velocity)),
+                residual,
+            });
         }
         let shift = match window {
             Some(w) => Some(shift_map(track, w, &phi, &d, &omega, &mu, &gain, &shapes, padded, pulp::Arch::new())?),
@@ -419,16 +436,16 @@ impl TruncatedModal {
             moving: window.is_some(),
             shift,
             contacts: contacts.to_vec(),
-            projections: vec![0.0; count * 2 * padded],
+            projections: zeros(count * 2 * padded),
             stale: true,
             steps: StepCache::default(),
             current: usize::MAX,
-            y_re: vec![0.0; padded],
-            y_im: vec![0.0; padded],
-            z_re: vec![0.0; padded],
-            z_im: vec![0.0; padded],
-            p_re: vec![0.0; padded],
-            p_im: vec![0.0; padded],
+            y_re: zeros(padded),
+            y_im: zeros(padded),
+            z_re: zeros(padded),
+            z_im: zeros(padded),
+            p_re: zeros(padded),
+            p_im: zeros(padded),
             p_current: false,
             forces: vec![0.0; count],
             rail: vec![0.0; count],
@@ -506,7 +523,7 @@ impl TruncatedModal {
 
     /// π_i = Σ_a φ_ia ψ_a for the current contacts.
     fn refresh_projections(&mut self) {
-        let mut out = std::mem::take(&mut self.projections);
+        let mut out = std::mem::replace(&mut self.projections, Buffer::new(0));
         self.project_into(&self.contacts, &mut out);
         self.projections = out;
         self.stale = false;
@@ -537,13 +554,8 @@ impl TruncatedModal {
 
     fn build_step(&self, h: f64) -> Step {
         let mp = self.padded;
-        let mut step = Step {
-            lambda_re: vec![0.0; mp],
-            lambda_im: vec![0.0; mp],
-            beta_re: vec![0.0; mp],
-            beta_im: vec![0.0; mp],
-            coupling: self.residual.clone(),
-        };
+        let mut step =
+            Step { lambda_re: zeros(mp), lambda_im: zeros(mp), beta_re: zeros(mp), beta_im: zeros(mp), coupling: self.residual.clone() };
         let one = c64::new(1.0, 0.0);
         for k in 0..self.modes {
             let half = self.mu[k] * (0.5 * h);
@@ -1041,14 +1053,14 @@ fn shift_map(
         return Err(ModelError::Factorisation { time_step: 0.0 });
     }
     // The map in single precision (see [`MatVec`]), kept in the one form the CPU reads.
-    let narrow: Vec<f32> = matrix.iter().map(|&v| v as f32).collect();
+    let narrow: Buffer<f32> = Buffer::from_iter(0, matrix.iter().map(|&v| v as f32));
     #[cfg(target_arch = "x86_64")]
     if matches!(arch, pulp::Arch::V4(_)) {
-        return Ok(Shift { matrix: Vec::new(), narrow, scratch: vec![0.0; size], projection: vec![0.0; size] });
+        return Ok(Shift { matrix: Buffer::new(0), narrow, scratch: zeros(size), projection: zeros(size) });
     }
     let _ = arch;
-    let matrix = narrow.iter().map(|&v| f64::from(v)).collect();
-    Ok(Shift { matrix, narrow: Vec::new(), scratch: vec![0.0; size], projection: vec![0.0; size] })
+    let matrix = Buffer::from_iter(0, narrow.iter().map(|&v| f64::from(v)));
+    Ok(Shift { matrix, narrow: Buffer::new(0), scratch: zeros(size), projection: zeros(size) })
 }
 
 impl TrackIntegrator for TruncatedModal {
@@ -1180,7 +1192,7 @@ impl TrackIntegrator for TruncatedModal {
     fn shift_one_bay(&mut self, forces: &[f64], at: &[PointVector], back: &[PointVector]) {
         let Some(mut shift) = self.shift.take() else { return };
         let mp = self.padded;
-        let mut projection = std::mem::take(&mut shift.projection);
+        let mut projection = std::mem::replace(&mut shift.projection, Buffer::new(0));
         // The quasi-static state of the forces at `points`, added with sign `sign`.
         let add_static = |this: &mut Self, points: &[PointVector], sign: f64, projection: &mut [f64]| {
             for (force, point) in forces.iter().zip(points) {
