@@ -66,9 +66,10 @@ const LANES: usize = 8;
 /// The storage of every vector the kernels stream through: aligned to aligned-vec's cache line
 /// (128 bytes on x86-64), so that no 64-byte AVX-512 load straddles two lines (every vector's length is a multiple of
 /// [`LANES`], so every SIMD block of it is aligned too). Measured (four moving wheels, the
-/// library's step, best of 6 runs of 6 rounds of 1 s each): 2.07 µs a step with the heap's
-/// 16-byte alignment, 1.86 µs with 64-byte aligned allocations; the run-to-run spread, which
-/// followed where the allocator happened to place the vectors, narrowed too.
+/// library's step, best of 6 runs of 6 rounds of 1 s each, one run): 2.10 µs a step with the
+/// heap's 16-byte alignment, 1.96 µs with these buffers (and 1.86 µs with every allocation of
+/// the process 64-byte aligned, a test allocator); the run-to-run spread, which followed where
+/// the allocator happened to place the vectors, narrowed too.
 type Buffer<T> = aligned_vec::AVec<T>;
 
 /// A zeroed [`Buffer`] of `n` values.
