@@ -229,3 +229,37 @@ fn a_bogie_lift_is_shared_by_the_static_start() {
         assert!((later.outputs().wheels[i].contact_force - o.wheels[i].contact_force).abs() < 1e-6 * Q);
     }
 }
+
+/// A ninth step size evicts the oldest of the eight the integrator keeps, and the new entry
+/// takes the index of the one in use: the step must still be formed from its own size. The
+/// reference is the same step made by a fresh run restored from the same state (its cache
+/// builds the size anew), which gives the same bits when nothing stale is used.
+#[test]
+fn a_step_size_that_evicts_the_cache_uses_its_own_coefficients() {
+    for moving in [false, true] {
+        let mut p = Parameters::with_wheels(4);
+        p.contact.moving = moving;
+        let inputs = Inputs::default();
+        let mut sim = Simulation::with_integrator(&p, &inputs, Integrator::Truncated).unwrap();
+        // Eight sizes fill the cache (each interval below Δt is one step of that size).
+        for k in 1..=8 {
+            sim.advance(k as f64 * 1e-5, &inputs).unwrap();
+        }
+        let saved = sim.save_state();
+        let mut fresh = Simulation::with_integrator(&p, &inputs, Integrator::Truncated).unwrap();
+        fresh.restore_state(&saved).unwrap();
+        sim.advance(9e-5, &inputs).unwrap();
+        fresh.advance(9e-5, &inputs).unwrap();
+        let (a, b) = (sim.outputs(), fresh.outputs());
+        for i in 0..4 {
+            assert_eq!(
+                a.wheels[i].contact_force.to_bits(),
+                b.wheels[i].contact_force.to_bits(),
+                "moving {moving}, wheel {}: {} N against {} N",
+                i + 1,
+                a.wheels[i].contact_force,
+                b.wheels[i].contact_force
+            );
+        }
+    }
+}
