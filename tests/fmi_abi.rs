@@ -877,3 +877,56 @@ fn the_start_time_offsets_the_fmu_clock() {
         }
     }
 }
+
+/// The instance keeps the last fmi2Get list of value references once checked: the same list
+/// again reads the current values, a list differing in one reference is checked anew (an
+/// unknown one is refused and nothing is written), the same numbers through another fmi2Get
+/// family are checked for that family, and a list longer than the kept size is served too.
+#[test]
+fn a_kept_list_of_value_references_is_checked_again_when_it_changes() {
+    for case in cases() {
+        let mut h = Host::initialized(case, "kept list");
+        let vrs = case.real_outputs();
+        let read = |h: &Host, vrs: &[u32]| -> (fmi2Status, Vec<f64>) {
+            let mut xs = vec![-7.0; vrs.len()];
+            let s = unsafe { fmi2GetReal(h.c, vrs.as_ptr(), vrs.len(), xs.as_mut_ptr()) };
+            (s, xs)
+        };
+        assert_eq!(read(&h, &vrs).0, fmi2OK);
+        h.run(3, 1e-4);
+        let (s, again) = read(&h, &vrs);
+        assert_eq!(s, fmi2OK);
+        // The kept list reads the values now: each the same as read on its own.
+        for (vr, x) in vrs.iter().zip(&again) {
+            let (s, alone) = read(&h, std::slice::from_ref(vr));
+            assert_eq!((s, alone[0].to_bits()), (fmi2OK, x.to_bits()), "{case:?}: value reference {vr}");
+        }
+        let (s, reversed) = read(&h, &vrs.iter().rev().copied().collect::<Vec<_>>());
+        assert_eq!(s, fmi2OK);
+        assert!(reversed.iter().rev().zip(&again).all(|(a, b)| a.to_bits() == b.to_bits()));
+        // One reference changed to an unknown one: refused, nothing written.
+        let mut bad = vrs.clone();
+        *bad.last_mut().unwrap() = u32::MAX - 1;
+        let (s, xs) = read(&h, &bad);
+        assert_eq!(s, fmi2Error);
+        assert!(h.last().contains("unknown value reference"), "{}", h.last());
+        assert!(xs.iter().all(|&x| x == -7.0));
+        // The same numbers as Integers: refused (they are Real variables).
+        let mut ints = vec![-7; vrs.len()];
+        assert_eq!(unsafe { fmi2GetInteger(h.c, vrs.as_ptr(), vrs.len(), ints.as_mut_ptr()) }, fmi2Error);
+        assert!(ints.iter().all(|&x| x == -7));
+        // And the list is still served, then a list too long to keep (every output, 5 times).
+        let (s, xs) = read(&h, &vrs);
+        assert_eq!((s, &xs), (fmi2OK, &again));
+        let long: Vec<u32> = vrs.iter().cycle().take(5 * vrs.len().max(30)).copied().collect();
+        let (s, xs) = read(&h, &long);
+        assert_eq!(s, fmi2OK);
+        assert!(
+            long.len() > 128
+                && xs
+                    .iter()
+                    .zip(vrs.iter().cycle())
+                    .all(|(x, vr)| x.to_bits() == again[vrs.iter().position(|v| v == vr).unwrap()].to_bits())
+        );
+    }
+}
