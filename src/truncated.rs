@@ -138,8 +138,8 @@ pub struct TruncatedModal {
     mu: Vec<c64>,
     /// w_k / a_k.
     gain: Vec<c64>,
-    /// w_k / (a_k μ_k), the static response of mode k to a unit modal load (negated) [m/N]:
-    /// divided once here rather than at every window shift.
+    /// g_k = −(w_k/a_k)/μ_k, the static response of mode k to a unit modal load (y_k per
+    /// unit p_k), divided once at set-up rather than at every window shift.
     static_gain: Vec<c64>,
     /// Window DOFs, ascending, and the column of each DOF (usize::MAX outside the window).
     window: Vec<usize>,
@@ -191,8 +191,9 @@ pub struct TruncatedModal {
     flexibility: Vec<f64>,
     /// Whether `flexibility` holds the current contacts' step flexibility.
     flexibility_valid: bool,
-    /// The step's coupling between the window columns of every pair of contacts, 4 × 4 each
-    /// (N × N pairs), for the columns in `block_columns` and the step size `block_step`.
+    /// The step's coupling [m/N] between the window columns of every pair of contacts, 4 × 4
+    /// each (see [`gather_blocks`]), for the columns in `block_columns` and the step size
+    /// `block_step`.
     blocks: Vec<f64>,
     block_columns: Vec<[usize; 4]>,
     block_step: usize,
@@ -428,7 +429,7 @@ impl TruncatedModal {
             modes,
             padded,
             undamped: m,
-            static_gain: gain.iter().zip(&mu).map(|(g, m)| g / m).collect(),
+            static_gain,
             mu,
             gain,
             window: window_dofs,
@@ -486,58 +487,24 @@ impl TruncatedModal {
     /// N × N form φ_iᵀ A φ_j of a W × W window matrix A at the current contacts.
     fn window_form(&self, matrix: &[f64]) -> Vec<f64> {
         let count = self.contacts.len();
+        let columns: Vec<[usize; 4]> = self.contacts.iter().map(|c| c.entries.map(|(d, _)| self.column_of[d])).collect();
+        let weights: Vec<[f64; 4]> = self.contacts.iter().map(|c| c.entries.map(|(_, w)| w)).collect();
+        let mut blocks = vec![0.0; count * count * 16];
+        gather_blocks(matrix, self.window.len(), &columns, &mut blocks);
         let mut out = vec![0.0; count * count];
-        self.window_form_into(matrix, &mut out);
+        form_blocks(&weights, &blocks, &mut out);
         out
     }
 
-    fn window_form_into(&self, matrix: &[f64], out: &mut [f64]) {
-        // The number of contacts made a constant, so that the small loops unroll. Measured
-        // (four moving wheels, the library's step, best of 5 rounds of 1 s, time stamp
-        // counter around the form alone): 400 cycles a step with the number known at run
-        // time, 310 with it a constant.
-        match self.contacts.len() {
-            1 => self.window_form_of::<1>(matrix, out),
-            2 => self.window_form_of::<2>(matrix, out),
-            3 => self.window_form_of::<3>(matrix, out),
-            4 => self.window_form_of::<4>(matrix, out),
-            5 => self.window_form_of::<5>(matrix, out),
-            6 => self.window_form_of::<6>(matrix, out),
-            7 => self.window_form_of::<7>(matrix, out),
-            8 => self.window_form_of::<8>(matrix, out),
-            _ => {}
-        }
-    }
-
-    #[inline(always)]
-    fn window_form_of<const C: usize>(&self, matrix: &[f64], out: &mut [f64]) {
-        let width = self.window.len();
-        // Each contact's four window columns and weights, looked up once.
-        let columns: [[(usize, f64); 4]; C] = std::array::from_fn(|i| self.contacts[i].entries.map(|(d, w)| (self.column_of[d], w)));
-        let out = &mut out[..C * C];
-        // (The window matrices are symmetric.)
-        for i in 0..C {
-            for j in i..C {
-                let mut g = 0.0;
-                for &(a, wa) in &columns[i] {
-                    let row = &matrix[a * width..(a + 1) * width];
-                    let h: f64 = columns[j].iter().map(|&(b, wb)| wb * row[b]).sum();
-                    g += wa * h;
-                }
-                out[i * C + j] = g;
-                out[j * C + i] = g;
-            }
-        }
-    }
-
-    /// The step flexibility φ_iᵀ G φ_j at the current contacts into `flexibility`, G the
+    /// The step flexibility φ_iᵀ G φ_j [m/N] at the current contacts into `flexibility`, G the
     /// step's coupling of the window DOFs, from the 4 × 4 blocks of G between the contacts'
     /// elements: gathered from G when a contact enters another element or the step size
-    /// changes, read contiguously at the other steps. The sums are those of
-    /// [`Self::window_form_into`], in its order, so the bits are the same. Measured (four
-    /// moving wheels, the library's step, best of 8 rounds of 1 s, time stamp counter around
-    /// the form, three runs each): 263–273 cycles a step gathering from G at every step,
-    /// 220–233 with the blocks.
+    /// changes, read contiguously at the other steps (the same sums as [`Self::window_form`],
+    /// so the same bits). The number of contacts is made a constant, so that the small loops
+    /// unroll. Measured (four moving wheels, the library's step, time stamp counter around
+    /// the form): 400 cycles a step gathering from G with the number of contacts known at run
+    /// time, 310 with it a constant (best of 5 rounds of 1 s), and 263–273 against 220–233
+    /// without and with the blocks kept (best of 8 rounds, three runs each).
     fn step_flexibility(&mut self) {
         match self.contacts.len() {
             1 => self.step_flexibility_of::<1>(),
@@ -556,35 +523,12 @@ impl TruncatedModal {
     fn step_flexibility_of<const C: usize>(&mut self) {
         let columns: [[usize; 4]; C] = std::array::from_fn(|i| self.contacts[i].entries.map(|(d, _)| self.column_of[d]));
         if self.block_step != self.current || self.block_columns[..] != columns[..] {
-            let width = self.window.len();
-            let coupling = &self.steps.get(self.current).coupling;
-            for i in 0..C {
-                for j in i..C {
-                    let block = &mut self.blocks[(i * C + j) * 16..(i * C + j + 1) * 16];
-                    for (a, &ca) in columns[i].iter().enumerate() {
-                        for (b, &cb) in columns[j].iter().enumerate() {
-                            block[a * 4 + b] = coupling[ca * width + cb];
-                        }
-                    }
-                }
-            }
+            gather_blocks(&self.steps.get(self.current).coupling, self.window.len(), &columns, &mut self.blocks);
             self.block_columns.copy_from_slice(&columns);
             self.block_step = self.current;
         }
         let weights: [[f64; 4]; C] = std::array::from_fn(|i| self.contacts[i].entries.map(|(_, w)| w));
-        let out = &mut self.flexibility[..C * C];
-        for i in 0..C {
-            for j in i..C {
-                let block: &[f64; 16] = self.blocks[(i * C + j) * 16..(i * C + j + 1) * 16].try_into().expect("4 × 4");
-                let mut g = 0.0;
-                for (a, &wa) in weights[i].iter().enumerate() {
-                    let h: f64 = weights[j].iter().enumerate().map(|(b, &wb)| wb * block[a * 4 + b]).sum();
-                    g += wa * h;
-                }
-                out[i * C + j] = g;
-                out[j * C + i] = g;
-            }
-        }
+        form_blocks(&weights, &self.blocks, &mut self.flexibility[..C * C]);
     }
 
     /// π_i = Σ_a φ_ia ψ_a for the current contacts.
@@ -651,6 +595,42 @@ impl TruncatedModal {
             }
         }
         step
+    }
+}
+
+/// The 4 × 4 blocks A[columns_i, columns_j] (i ≤ j, block (i, j) at (i·N + j)·16) of a W × W
+/// window matrix A, `columns` each contact's four window columns.
+#[inline(always)]
+fn gather_blocks(matrix: &[f64], width: usize, columns: &[[usize; 4]], blocks: &mut [f64]) {
+    let count = columns.len();
+    for i in 0..count {
+        for j in i..count {
+            let block = &mut blocks[(i * count + j) * 16..(i * count + j + 1) * 16];
+            for (a, &ca) in columns[i].iter().enumerate() {
+                for (b, &cb) in columns[j].iter().enumerate() {
+                    block[a * 4 + b] = matrix[ca * width + cb];
+                }
+            }
+        }
+    }
+}
+
+/// The symmetric N × N form Σ_a w_ia Σ_b w_jb B_ij[a][b] of the blocks of [`gather_blocks`],
+/// `weights` each contact's four shape-function weights (the window matrices are symmetric).
+#[inline(always)]
+fn form_blocks(weights: &[[f64; 4]], blocks: &[f64], out: &mut [f64]) {
+    let count = weights.len();
+    for i in 0..count {
+        for j in i..count {
+            let block: &[f64; 16] = blocks[(i * count + j) * 16..(i * count + j + 1) * 16].try_into().expect("4 × 4");
+            let mut g = 0.0;
+            for (a, &wa) in weights[i].iter().enumerate() {
+                let h: f64 = weights[j].iter().enumerate().map(|(b, &wb)| wb * block[a * 4 + b]).sum();
+                g += wa * h;
+            }
+            out[i * count + j] = g;
+            out[j * count + i] = g;
+        }
     }
 }
 
@@ -1209,7 +1189,7 @@ impl TrackIntegrator for TruncatedModal {
         accumulate(&mut self.p_re, &mut self.p_im, loads, &self.projections, mp);
         for k in 0..mp {
             let y = if k < self.modes {
-                c64::new(0.0, 0.0) - self.static_gain[k] * c64::new(self.p_re[k], self.p_im[k])
+                c64::new(0.0, 0.0) + self.static_gain[k] * c64::new(self.p_re[k], self.p_im[k])
             } else {
                 c64::new(0.0, 0.0)
             };
@@ -1266,7 +1246,7 @@ impl TrackIntegrator for TruncatedModal {
             for (force, point) in forces.iter().zip(points) {
                 this.project_into(std::slice::from_ref(point), projection);
                 for k in 0..this.modes {
-                    let y = this.static_gain[k] * c64::new(projection[k], projection[mp + k]) * (-sign * force);
+                    let y = this.static_gain[k] * c64::new(projection[k], projection[mp + k]) * (sign * force);
                     this.y_re[k] += y.re;
                     this.y_im[k] += y.im;
                 }

@@ -4,7 +4,7 @@
 //! The truncated integrator is not exact: it keeps the modes below ω_c = 5/Δt (8.0 kHz at
 //! Δt = 0.1 ms) and treats the others as static. Every tolerance below is the difference
 //! measured with `cargo run --release --example truncation` (quoted at each test) with a
-//! margin of about 1.5–2 for round-off in the flat impact, which amplifies small differences
+//! margin of 1.5–2.3 for round-off in the flat impact, which amplifies small differences
 //! (the Hertz contact nearly opens after the impact: 2.3 kN of 61 kN). Q is the static load.
 
 use wheelrail::model::TrackState;
@@ -82,7 +82,7 @@ fn one_stationary_wheel_paper_case() {
     // apart (147.42 kN). At 6/Δt it was 33.5 N, peaks 21.7 N apart.
     let (worst, peaks) = against_sparse(&Parameters::default(), 300);
     assert!(worst < 1e-3 * Q, "largest difference {worst} N");
-    assert!(peaks < 40.0, "peaks {peaks} N apart");
+    assert!(peaks < 20.0, "peaks {peaks} N apart");
 }
 
 #[test]
@@ -101,8 +101,8 @@ fn one_moving_wheel() {
 fn four_stationary_wheels_with_the_flat_on_wheel_one() {
     // Measured: largest difference 28 N (4.5e-4 Q) over the four wheels, peaks 11 N apart.
     let (worst, peaks) = against_sparse(&Parameters::with_wheels(4), 300);
-    assert!(worst < 1.5e-3 * Q, "largest difference {worst} N");
-    assert!(peaks < 50.0, "peaks {peaks} N apart");
+    assert!(worst < 1e-3 * Q, "largest difference {worst} N");
+    assert!(peaks < 25.0, "peaks {peaks} N apart");
 }
 
 #[test]

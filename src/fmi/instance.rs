@@ -413,9 +413,10 @@ impl<M: FmuModel> Instance<M> {
         }
         self.trace(|| format!("{}(vr={vrs:?})", f.name()));
         let table = self.fmu.variables();
-        let cached = self.resolved.holds(family, vrs);
-        let mut needs_outputs = cached && self.resolved.outputs;
-        if !cached {
+        // Whether the list is (now) kept, checked.
+        let mut kept = self.resolved.holds(family, vrs);
+        let mut needs_outputs = kept && self.resolved.outputs;
+        if !kept {
             self.resolved.family = None;
             for &vr in vrs {
                 match self.lookup(f, vr, family) {
@@ -430,6 +431,7 @@ impl<M: FmuModel> Instance<M> {
                     r.positions[i] = table.position(vr).expect("checked above") as u32 - 1;
                 }
                 (r.family, r.len, r.outputs) = (Some(family), vrs.len(), needs_outputs);
+                kept = true;
             }
         }
         let outputs = if needs_outputs {
@@ -446,7 +448,7 @@ impl<M: FmuModel> Instance<M> {
             Access::Input { get, .. } => Value::Real(get(&self.inputs, v.index)),
             Access::Output { get } => get(outputs.as_ref().expect("computed above"), v.index),
         };
-        if self.resolved.holds(family, vrs) {
+        if kept {
             for (o, &position) in out.iter_mut().zip(&self.resolved.positions[..vrs.len()]) {
                 *o = convert(value(&rows[position as usize]));
             }
