@@ -144,6 +144,10 @@ pub struct Simulation {
     contact_range_end: f64,
     /// Each wheel's last load Q [N] and its (Q/k_H)^{2/3} [m] (see `hertz_compression_of`).
     hertz_memo: std::cell::Cell<[(f64, f64); MAX_WHEELS]>,
+    /// Each wheel's suspension input for the inputs of the state (without a car; the car's
+    /// bodies drive the suspensions otherwise), kept for the outputs: measured (four moving
+    /// wheels, 10⁵ calls, best of 10), `contact_outputs` took 117 ns recomputing them.
+    suspensions: [SuspensionInput; MAX_WHEELS],
     state: SimulationState,
 }
 
@@ -335,6 +339,7 @@ impl Simulation {
             contact_range_start: track_support_first,
             contact_range_end,
             hertz_memo: std::cell::Cell::new([(f64::NAN, 0.0); MAX_WHEELS]),
+            suspensions: [SuspensionInput::default(); MAX_WHEELS],
             state: placeholder,
         };
         simulation.set_static(inputs)?;
@@ -470,7 +475,15 @@ impl Simulation {
         self.state.inputs = requested;
         self.state.shifts = 0;
         self.state.track = self.integrator.state();
+        self.refresh_suspensions();
         Ok(())
+    }
+
+    /// The suspension inputs of the state's inputs, for the outputs.
+    fn refresh_suspensions(&mut self) {
+        for i in 0..self.count {
+            self.suspensions[i] = self.suspension_input(i, &self.state.inputs);
+        }
     }
 
     /// Contact forces of the static equilibrium under `inputs` [N]: with the bogie points at
@@ -725,6 +738,7 @@ impl Simulation {
         self.state.wheels.copy_from_slice(&wheels[..n]);
         self.state.inputs = *inputs;
         self.state.shifts = shifts;
+        self.suspensions = suspensions;
         // A run that overflowed is reported, not carried on silently (the track's state has
         // moved with it, so the caller cannot continue from here). What is checked is what
         // `restore_state` checks, so that every state a successful step leaves is taken back.
@@ -775,7 +789,6 @@ impl Simulation {
     fn outputs_with(&self, blocks: bool) -> Outputs {
         let s = &self.state;
         let mut outputs = Outputs { distance: s.distance, ..Outputs::default() };
-        let inputs = self.effective_inputs(&s.inputs);
         let car_suspension_forces = self.car.as_ref().map(CarOnWheels::suspension_forces);
         if let Some(car) = &self.car {
             outputs.car_body = CarBodyOutputs {
@@ -787,7 +800,6 @@ impl Simulation {
             outputs.bogies = std::array::from_fn(|j| BogieOutputs { displacement: bounce[j], pitch: pitch[j] });
         }
         for (i, (run, out)) in s.wheels.iter().zip(outputs.wheels.iter_mut()).enumerate() {
-            let suspension = self.suspension_input(i, &inputs);
             let (block_displacement, block_velocity) = if blocks { self.block_motion(i) } else { (0.0, 0.0) };
             out.contact_force = run.contact_force;
             out.wheel_displacement = run.wheel.displacement;
@@ -796,7 +808,7 @@ impl Simulation {
             out.wheel_velocity = run.wheel.velocity;
             out.suspension_force = match &car_suspension_forces {
                 Some(forces) => forces[i],
-                None => self.wheels[i].suspension_force(&run.wheel, &suspension),
+                None => self.wheels[i].suspension_force(&run.wheel, &self.suspensions[i]),
             };
             out.block_displacement = block_displacement;
             out.ballast_force = self.params.ballast.stiffness * block_displacement + self.params.ballast.damping * block_velocity;
@@ -859,6 +871,7 @@ impl Simulation {
             self.integrator.set_contacts(&moved);
         }
         self.state = state.clone();
+        self.refresh_suspensions();
         Ok(())
     }
 

@@ -48,7 +48,6 @@ use crate::banded::{lowest_modes, Banded, Fold, Ordering};
 use crate::error::ModelError;
 use crate::integrator::{Integrator, TrackIntegrator, TrackState};
 use crate::newmark::{ContactWindow, StepCache};
-use crate::params::MAX_WHEELS;
 use crate::track::{PointVector, Track};
 
 /// Modes are kept up to ω_c = CUTOFF/Δt [rad/s], Δt the design step (`solver.timeStep`):
@@ -89,13 +88,57 @@ pub struct TruncatedState {
     pub rail: Vec<f64>,
 }
 
+/// One real value for each of [`LANES`] modes.
+type Lanes = [f64; LANES];
+
+/// The modal state of [`LANES`] modes and the coefficients that advance it, side by side
+/// (real parts, imaginary parts): a step reads and writes them together, so they are one
+/// stream through the cache rather than ten. Measured (a stand-alone model of the step's
+/// passes, four contacts, m_p = 240, best of 8 rounds of 200 000 steps, four runs):
+/// 1007–1059 ns a step with ten separate vectors, separate projections and the window
+/// columns read in place; 847–885 ns with these blocks, [`ProjectionBlock`]s and each
+/// contact's element columns gathered ([`NarrowBlock`]); 1149–1180 ns with the blocks but
+/// the columns read in place, and 1003–1076 ns with the columns gathered but the vectors
+/// separate: the gain needs both.
+#[derive(Debug, Clone, Copy, Default)]
+#[repr(C, align(64))]
+struct ModeBlock {
+    /// λ_k of the current step size.
+    lambda: [Lanes; 2],
+    /// β_k of the current step size [m/N per unit modal load].
+    beta: [Lanes; 2],
+    /// The modal coordinates y_k.
+    y: [Lanes; 2],
+    /// p_k = Σ_i F_i π_ik of the last step's forces (see `p_current`).
+    p: [Lanes; 2],
+    /// z_k = λ_k y_k + β_k p_k, the step's free state.
+    z: [Lanes; 2],
+}
+
+/// π_ik = ψ_kᵀφ_i of one contact over [`LANES`] modes (real parts, imaginary parts).
+#[derive(Debug, Clone, Copy, Default)]
+#[repr(C, align(64))]
+struct ProjectionBlock([Lanes; 2]);
+
+/// ψ_k at the four DOFs of one contact's element over [`LANES`] modes, per DOF the real parts
+/// then the imaginary ones, in single precision: what the moving contacts' projection reads
+/// where the CPU widens eight values in one instruction (AVX-512).
+#[derive(Debug, Clone, Copy, Default)]
+#[repr(C, align(64))]
+struct NarrowBlock([[[f32; LANES]; 2]; 4]);
+
+/// The same values in double precision, read elsewhere.
+#[derive(Debug, Clone, Copy, Default)]
+#[repr(C, align(64))]
+struct WideBlock([[Lanes; 2]; 4]);
+
 /// Per-step-size coefficients.
 #[derive(Debug, Clone)]
 struct Step {
-    lambda_re: Buffer<f64>,
-    lambda_im: Buffer<f64>,
-    beta_re: Buffer<f64>,
-    beta_im: Buffer<f64>,
+    lambda_re: Vec<f64>,
+    lambda_im: Vec<f64>,
+    beta_re: Vec<f64>,
+    beta_im: Vec<f64>,
     /// One step's flexibility between the window DOFs, Σ_k Re(ψ_ka β_k ψ_kb) + R_ab (W × W)
     /// [m/N].
     coupling: Vec<f64>,
@@ -123,7 +166,7 @@ struct Shift {
     /// them fast (AVX-512).
     narrow: Buffer<f32>,
     scratch: Buffer<f64>,
-    projection: Buffer<f64>,
+    projection: Vec<ProjectionBlock>,
 }
 
 /// The truncated modal integrator (see the module docs).
@@ -167,20 +210,28 @@ pub struct TruncatedModal {
     /// them. One buffer, not two swapped: measured (four moving wheels, the library's step
     /// with WheelRail4.fmu's outputs, best of 6 runs of 10 rounds of 1 s each), writing the
     /// new projections over the ones the last correction has just read, rather than into the
-    /// buffer of two steps before, took the step from 2.36 to 2.29 µs.
-    projections: Buffer<f64>,
+    /// buffer of two steps before, took the step from 2.36 to 2.29 µs. N × m_p / LANES
+    /// blocks, contact after contact.
+    projections: Vec<ProjectionBlock>,
     /// Whether `projections` is out of date with `contacts`.
     stale: bool,
     steps: StepCache<Step>,
     current: usize,
-    y_re: Buffer<f64>,
-    y_im: Buffer<f64>,
-    z_re: Buffer<f64>,
-    z_im: Buffer<f64>,
-    p_re: Buffer<f64>,
-    p_im: Buffer<f64>,
+    /// The modal state, [`LANES`] modes a block (m_p / LANES blocks).
+    modal: Vec<ModeBlock>,
+    /// The element columns (see [`NarrowBlock`]; m_p / LANES blocks each) of every window
+    /// element a contact has been in, gathered from the window columns the first time: in
+    /// single precision where the CPU has AVX-512, in double elsewhere (the other one empty).
+    narrow_elements: Vec<NarrowBlock>,
+    wide_elements: Vec<WideBlock>,
+    /// The gathered elements' four window columns, in the order they were gathered.
+    gathered: Vec<[usize; 4]>,
+    /// Which gathered element starts at each window column (usize::MAX: none yet).
+    element_at: Vec<usize>,
+    /// Where each contact's element's first block is among the element columns.
+    contact_elements: Vec<usize>,
     /// Whether p = Σ_i F_i π_i of the last step's forces where they act (the previous
-    /// projections) is still in `p_re`/`p_im`, as [`TrackIntegrator::correct`] leaves it: the
+    /// projections) is still in the blocks' `p`, as [`TrackIntegrator::correct`] leaves it: the
     /// next predict then starts from it instead of summing it again (the same sum, so the same
     /// bits). A window shift, a restored state or a static start clear it.
     p_current: bool,
@@ -213,6 +264,32 @@ impl std::fmt::Debug for TruncatedModal {
 
 fn pad(m: usize) -> usize {
     m.div_ceil(LANES) * LANES
+}
+
+/// One element's columns, block after block (see [`NarrowBlock`]), from the window columns
+/// `source` (per window column m_p real parts, then m_p imaginary ones), `columns` the
+/// element's four window columns.
+fn gather_element<T: Copy + Default>(source: &[T], mp: usize, columns: [usize; 4]) -> impl Iterator<Item = [[[T; LANES]; 2]; 4]> + '_ {
+    (0..mp / LANES).map(move |k| {
+        let mut block = [[[T::default(); LANES]; 2]; 4];
+        for (a, &c) in columns.iter().enumerate() {
+            for (part, lanes) in block[a].iter_mut().enumerate() {
+                let at = c * 2 * mp + part * mp + k * LANES;
+                lanes.copy_from_slice(&source[at..at + LANES]);
+            }
+        }
+        block
+    })
+}
+
+/// Whether the kernels read single-precision columns on this CPU (AVX-512).
+fn narrow_arch(arch: pulp::Arch) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if matches!(arch, pulp::Arch::V4(_)) {
+        return true;
+    }
+    let _ = arch;
+    false
 }
 
 impl TruncatedModal {
@@ -443,16 +520,16 @@ impl TruncatedModal {
             moving: window.is_some(),
             shift,
             contacts: contacts.to_vec(),
-            projections: zeros(count * 2 * padded),
+            projections: vec![ProjectionBlock::default(); count * padded / LANES],
             stale: true,
             steps: StepCache::default(),
             current: usize::MAX,
-            y_re: zeros(padded),
-            y_im: zeros(padded),
-            z_re: zeros(padded),
-            z_im: zeros(padded),
-            p_re: zeros(padded),
-            p_im: zeros(padded),
+            modal: vec![ModeBlock::default(); padded / LANES],
+            narrow_elements: Vec::new(),
+            wide_elements: Vec::new(),
+            gathered: Vec::new(),
+            element_at: vec![usize::MAX; width],
+            contact_elements: vec![0; count],
             p_current: false,
             forces: vec![0.0; count],
             rail: vec![0.0; count],
@@ -464,6 +541,17 @@ impl TruncatedModal {
             block_step: usize::MAX,
             static_flexibility: Vec::new(),
         };
+        if this.moving {
+            // Room for every element the contacts can enter (each starts at its own window
+            // column), so that gathering one in a step allocates nothing.
+            let blocks = width * padded / LANES;
+            if narrow_arch(this.arch) {
+                this.narrow_elements.reserve_exact(blocks);
+            } else {
+                this.wide_elements.reserve_exact(blocks);
+            }
+            this.gathered.reserve_exact(width);
+        }
         this.refresh_projections();
         this.static_flexibility = this.window_form(&this.static_window);
         Ok(this)
@@ -533,15 +621,61 @@ impl TruncatedModal {
 
     /// π_i = Σ_a φ_ia ψ_a for the current contacts.
     fn refresh_projections(&mut self) {
-        let mut out = std::mem::replace(&mut self.projections, Buffer::new(0));
+        let mut out = std::mem::take(&mut self.projections);
         self.project_into(&self.contacts, &mut out);
         self.projections = out;
         self.stale = false;
     }
 
-    /// The projections of `contacts`, one after another (2m_p values each).
-    fn project_into(&self, contacts: &[PointVector], out: &mut [f64]) {
+    /// The projections of `contacts`, one after another (m_p / LANES blocks each), read from
+    /// the window columns in place.
+    fn project_into(&self, contacts: &[PointVector], out: &mut [ProjectionBlock]) {
         self.arch.dispatch(Simd(Project { columns: (&self.columns, &self.narrow), column_of: &self.column_of, contacts, out }));
+    }
+
+    /// Finds each contact's element columns, gathering those of an element no contact has
+    /// been in before (see [`NarrowBlock`]).
+    fn find_elements(&mut self) {
+        let (mp, count) = (self.padded, self.padded / LANES);
+        for (i, contact) in self.contacts.iter().enumerate() {
+            let columns = contact.entries.map(|(d, _)| self.column_of[d]);
+            let known = self.element_at[columns[0]];
+            if known != usize::MAX && self.gathered[known] == columns {
+                self.contact_elements[i] = known * count;
+                continue;
+            }
+            if narrow_arch(self.arch) {
+                self.narrow_elements.extend(gather_element(&self.narrow, mp, columns).map(NarrowBlock));
+            } else {
+                self.wide_elements.extend(gather_element(&self.columns, mp, columns).map(WideBlock));
+            }
+            self.element_at[columns[0]] = self.gathered.len();
+            self.contact_elements[i] = self.gathered.len() * count;
+            self.gathered.push(columns);
+        }
+    }
+
+    /// The modal coordinate y_k.
+    fn y(&self, k: usize) -> c64 {
+        let block = &self.modal[k / LANES];
+        c64::new(block.y[0][k % LANES], block.y[1][k % LANES])
+    }
+
+    fn set_y(&mut self, k: usize, y: c64) {
+        let block = &mut self.modal[k / LANES];
+        (block.y[0][k % LANES], block.y[1][k % LANES]) = (y.re, y.im);
+    }
+
+    /// Puts the current step size's λ_k and β_k into the blocks.
+    fn load_coefficients(&mut self) {
+        let step = self.steps.get(self.current);
+        for (k, block) in self.modal.iter_mut().enumerate() {
+            let modes = k * LANES..(k + 1) * LANES;
+            block.lambda[0].copy_from_slice(&step.lambda_re[modes.clone()]);
+            block.lambda[1].copy_from_slice(&step.lambda_im[modes.clone()]);
+            block.beta[0].copy_from_slice(&step.beta_re[modes.clone()]);
+            block.beta[1].copy_from_slice(&step.beta_im[modes]);
+        }
     }
 
     /// The residual displacement at row r from the current forces at the current contacts.
@@ -557,15 +691,19 @@ impl TruncatedModal {
 
     fn row_motion(&self, row: &Row) -> (f64, f64) {
         let mp = self.padded;
-        let (y_re, y_im) = (&self.y_re[..], &self.y_im[..]);
-        let (displacement, velocity) = self.arch.dispatch(Simd(RowMotion { row, y: (y_re, y_im), mp }));
+        let (displacement, velocity) = self.arch.dispatch(Simd(RowMotion { row, blocks: &self.modal, mp }));
         (displacement + self.row_residual(row), velocity)
     }
 
     fn build_step(&self, h: f64) -> Step {
         let mp = self.padded;
-        let mut step =
-            Step { lambda_re: zeros(mp), lambda_im: zeros(mp), beta_re: zeros(mp), beta_im: zeros(mp), coupling: self.residual.clone() };
+        let mut step = Step {
+            lambda_re: vec![0.0; mp],
+            lambda_im: vec![0.0; mp],
+            beta_re: vec![0.0; mp],
+            beta_im: vec![0.0; mp],
+            coupling: self.residual.clone(),
+        };
         let one = c64::new(1.0, 0.0);
         for k in 0..self.modes {
             let half = self.mu[k] * (0.5 * h);
@@ -634,19 +772,20 @@ fn form_blocks(weights: &[[f64; 4]], blocks: &[f64], out: &mut [f64]) {
     }
 }
 
-/// p = Σ_i F_i π_i.
-#[inline(always)]
-fn accumulate(p_re: &mut [f64], p_im: &mut [f64], forces: &[f64], projections: &[f64], mp: usize) {
-    p_re.iter_mut().for_each(|p| *p = 0.0);
-    p_im.iter_mut().for_each(|p| *p = 0.0);
+/// p = Σ_i F_i π_i, in plain arithmetic (static starts).
+fn accumulate(blocks: &mut [ModeBlock], forces: &[f64], projections: &[ProjectionBlock]) {
+    let count = blocks.len();
+    blocks.iter_mut().for_each(|block| block.p = [[0.0; LANES]; 2]);
     for (i, &f) in forces.iter().enumerate() {
         if f == 0.0 {
             continue;
         }
-        let (pr, pi) = projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp);
-        for k in 0..mp {
-            p_re[k] += f * pr[k];
-            p_im[k] += f * pi[k];
+        for (block, q) in blocks.iter_mut().zip(&projections[i * count..(i + 1) * count]) {
+            for (p, q) in block.p.iter_mut().zip(&q.0) {
+                for (p, q) in p.iter_mut().zip(q) {
+                    *p += f * q;
+                }
+            }
         }
     }
 }
@@ -669,64 +808,47 @@ impl<K: Kernel> pulp::WithSimd for Simd<K> {
     }
 }
 
-type Pair<'a> = (&'a [f64], &'a [f64]);
-/// The SIMD vectors of a pair (real parts, imaginary parts).
-type VectorPair<'a, S> = (&'a [<S as pulp::Simd>::f64s], &'a [<S as pulp::Simd>::f64s]);
-type PairMut<'a> = (&'a mut [f64], &'a mut [f64]);
-
 /// The SIMD vectors of a slice (its length a multiple of [`LANES`]).
 #[inline(always)]
 fn vectors<S: pulp::Simd>(x: &[f64]) -> &[S::f64s] {
     S::as_simd_f64s(x).0
 }
 
+/// The SIMD vectors of [`LANES`] values: one with AVX-512, two with AVX2.
 #[inline(always)]
-fn vectors_mut<S: pulp::Simd>(x: &mut [f64]) -> &mut [S::f64s] {
+fn lanes<S: pulp::Simd>(x: &Lanes) -> &[S::f64s] {
+    S::as_simd_f64s(x).0
+}
+
+#[inline(always)]
+fn lanes_mut<S: pulp::Simd>(x: &mut Lanes) -> &mut [S::f64s] {
     S::as_mut_simd_f64s(x).0
 }
 
-/// The first `blocks` SIMD vectors of a slice: every slice of a pass cut to the same length,
-/// so that the compiler checks the bounds once, before the loop.
+/// How many SIMD vectors [`LANES`] values make.
 #[inline(always)]
-fn block<S: pulp::Simd>(x: &[f64], blocks: usize) -> &[S::f64s] {
-    &vectors::<S>(x)[..blocks]
+fn per_block<S: pulp::Simd>() -> usize {
+    size_of::<Lanes>() / size_of::<S::f64s>()
 }
 
+/// Σ_a w_a c_a over a contact's four DOFs. Every projection goes through this one sum, in
+/// this one order, so that every path (and a restored state) gives the same bits.
 #[inline(always)]
-fn block_mut<S: pulp::Simd>(x: &mut [f64], blocks: usize) -> &mut [S::f64s] {
-    &mut vectors_mut::<S>(x)[..blocks]
+fn combine<S: pulp::Simd>(simd: S, w: &[S::f64s; 4], c: [S::f64s; 4]) -> S::f64s {
+    let v = simd.mul_add_e_f64s(w[0], c[0], simd.mul_f64s(w[1], c[1]));
+    simd.mul_add_e_f64s(w[2], c[2], simd.mul_add_e_f64s(w[3], c[3], v))
 }
 
-/// p = Σ_i F_i π_i (π_i: real parts then imaginary parts, 2m_p values each).
+/// Eight single-precision values widened in one instruction (exactly).
+#[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn accumulate_simd<S: pulp::Simd>(simd: S, p: PairMut<'_>, forces: &[f64], projections: &[f64]) {
-    let mp = p.0.len();
-    let (pr, pi) = (vectors_mut::<S>(p.0), vectors_mut::<S>(p.1));
-    for (i, &force) in forces.iter().enumerate() {
-        let (qr, qi) = projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp);
-        let (qr, qi) = (vectors::<S>(qr), vectors::<S>(qi));
-        let f = simd.splat_f64s(force);
-        if i == 0 {
-            for k in 0..pr.len() {
-                pr[k] = simd.mul_f64s(f, qr[k]);
-                pi[k] = simd.mul_f64s(f, qi[k]);
-            }
-        } else {
-            for k in 0..pr.len() {
-                pr[k] = simd.mul_add_e_f64s(f, qr[k], pr[k]);
-                pi[k] = simd.mul_add_e_f64s(f, qi[k], pi[k]);
-            }
-        }
-    }
-    if forces.is_empty() {
-        let zero = simd.splat_f64s(0.0);
-        pr.iter_mut().chain(pi.iter_mut()).for_each(|v| *v = zero);
-    }
+fn widen(v4: pulp::x86::V4, x: &[f32; LANES]) -> pulp::f64x8 {
+    v4.convert_f32x8_to_f64x8(pulp::cast(*x))
 }
 
-/// out = Σ_a φ_a ψ_a over the contact's four DOFs (2m_p values: real parts, imaginary parts).
-/// Every projection goes through this one function, so that a restored state continues with
-/// the same round-off as the run it was saved from.
+/// The projections of several contacts from the window columns in place (a static start, a
+/// window shift): π = Σ_a φ_a ψ_a over each contact's four DOFs, into m_p / LANES blocks per
+/// contact.
 ///
 /// The columns are read in single precision where the CPU has AVX-512 (one instruction
 /// widens eight values), in double precision elsewhere: the values are the same (the shapes
@@ -735,72 +857,163 @@ fn accumulate_simd<S: pulp::Simd>(simd: S, p: PairMut<'_>, forces: &[f64], proje
 /// WheelRail4.fmu reports, best of 15 rounds of 1 s): the projection was 0.8 of 2.6 µs per
 /// step, bound by the 64 KB of columns it reads per step; reading half the bytes took the step
 /// from 2.63 to 2.31 µs.
-#[inline(always)]
-fn project_simd<S: pulp::Simd>(simd: S, columns: (&[f64], &[f32]), column_of: &[usize], contact: &PointVector, out: &mut [f64]) {
-    let size = out.len();
-    let [(d0, w0), (d1, w1), (d2, w2), (d3, w3)] = contact.entries;
-    let (w0, w1, w2, w3) = (simd.splat_f64s(w0), simd.splat_f64s(w1), simd.splat_f64s(w2), simd.splat_f64s(w3));
-    let combine = |c0: S::f64s, c1: S::f64s, c2: S::f64s, c3: S::f64s| {
-        let v = simd.mul_add_e_f64s(w0, c0, simd.mul_f64s(w1, c1));
-        simd.mul_add_e_f64s(w2, c2, simd.mul_add_e_f64s(w3, c3, v))
-    };
-    #[cfg(target_arch = "x86_64")]
-    if let Some(&v4) = (&simd as &dyn std::any::Any).downcast_ref::<pulp::x86::V4>() {
-        use pulp::{cast, f32x8, f64x8, Simd as _};
-        let column = |d: usize| pulp::as_arrays::<8, f32>(&columns.1[column_of[d] * size..(column_of[d] + 1) * size]).0;
-        let (c0, c1, c2, c3) = (column(d0), column(d1), column(d2), column(d3));
-        let [w0, w1, w2, w3] = contact.entries.map(|(_, w)| v4.splat_f64s(w));
-        let wide = |c: [f32; 8]| -> f64x8 { v4.convert_f32x8_to_f64x8(cast::<[f32; 8], f32x8>(c)) };
-        for (k, out) in pulp::as_arrays_mut::<8, f64>(out).0.iter_mut().enumerate() {
-            // The same operations as `combine`, in the same order.
-            let v = v4.mul_add_e_f64s(w0, wide(c0[k]), v4.mul_f64s(w1, wide(c1[k])));
-            *out = cast::<f64x8, [f64; 8]>(v4.mul_add_e_f64s(w2, wide(c2[k]), v4.mul_add_e_f64s(w3, wide(c3[k]), v)));
-        }
-        return;
-    }
-    let column = |d: usize| vectors::<S>(&columns.0[column_of[d] * size..(column_of[d] + 1) * size]);
-    let (c0, c1, c2, c3) = (column(d0), column(d1), column(d2), column(d3));
-    let out = vectors_mut::<S>(out);
-    for k in 0..out.len() {
-        out[k] = combine(c0[k], c1[k], c2[k], c3[k]);
-    }
-}
-
-/// The projections of several contacts.
 struct Project<'a> {
     columns: (&'a [f64], &'a [f32]),
     column_of: &'a [usize],
     contacts: &'a [PointVector],
-    out: &'a mut [f64],
+    out: &'a mut [ProjectionBlock],
 }
 
 impl Kernel for Project<'_> {
     type Output = ();
     #[inline(always)]
     fn run<S: pulp::Simd>(self, simd: S) {
-        let size = self.out.len() / self.contacts.len().max(1);
-        for (contact, out) in self.contacts.iter().zip(self.out.chunks_exact_mut(size.max(1))) {
-            project_simd(simd, self.columns, self.column_of, contact, out);
+        let count = self.out.len() / self.contacts.len().max(1);
+        let mp = count * LANES;
+        for (contact, out) in self.contacts.iter().zip(self.out.chunks_exact_mut(count.max(1))) {
+            let e = &contact.entries;
+            let offsets = [e[0].0, e[1].0, e[2].0, e[3].0].map(|d| self.column_of[d] * 2 * mp);
+            #[cfg(target_arch = "x86_64")]
+            if let Some(&v4) = (&simd as &dyn std::any::Any).downcast_ref::<pulp::x86::V4>() {
+                use pulp::Simd as _;
+                let w = [v4.splat_f64s(e[0].1), v4.splat_f64s(e[1].1), v4.splat_f64s(e[2].1), v4.splat_f64s(e[3].1)];
+                for (k, out) in out.iter_mut().enumerate() {
+                    for (part, out) in out.0.iter_mut().enumerate() {
+                        let at = part * mp + k * LANES;
+                        let c = |a: usize| widen(v4, self.columns.1[offsets[a] + at..][..LANES].try_into().expect("LANES values"));
+                        *out = pulp::cast(combine(v4, &w, [c(0), c(1), c(2), c(3)]));
+                    }
+                }
+                continue;
+            }
+            let w = [simd.splat_f64s(e[0].1), simd.splat_f64s(e[1].1), simd.splat_f64s(e[2].1), simd.splat_f64s(e[3].1)];
+            for (k, out) in out.iter_mut().enumerate() {
+                for (part, out) in out.0.iter_mut().enumerate() {
+                    let at = part * mp + k * LANES;
+                    let c = |a: usize, j: usize| vectors::<S>(&self.columns.0[offsets[a] + at..][..LANES])[j];
+                    for (j, out) in lanes_mut::<S>(out).iter_mut().enumerate() {
+                        *out = combine(simd, &w, [c(0, j), c(1, j), c(2, j), c(3, j)]);
+                    }
+                }
+            }
         }
     }
 }
 
-/// p = Σ_i F_i π_i of the previous step's projections (unless `p` holds it already), then
-/// (moving contacts) the new projections π_i over them, then in one pass over the modes
-/// z = λy + βp and w_free,i = Σ_k Re(π_ik z_k).
+/// Where the moving contacts' new projections come from: their gathered element columns, in
+/// double precision ([`Wide`]) or single ([`Narrow`], AVX-512).
+trait Elements<S: pulp::Simd> {
+    type Block;
+    /// π over SIMD vector j of one block of a contact's element columns, `w` the contact's
+    /// four shape-function weights (real parts, imaginary parts).
+    fn project(simd: S, columns: &Self::Block, j: usize, w: &[S::f64s; 4]) -> [S::f64s; 2];
+}
+
+struct Wide;
+
+impl<S: pulp::Simd> Elements<S> for Wide {
+    type Block = WideBlock;
+    #[inline(always)]
+    fn project(simd: S, columns: &WideBlock, j: usize, w: &[S::f64s; 4]) -> [S::f64s; 2] {
+        let c = |a: usize, part: usize| lanes::<S>(&columns.0[a][part])[j];
+        [combine(simd, w, [c(0, 0), c(1, 0), c(2, 0), c(3, 0)]), combine(simd, w, [c(0, 1), c(1, 1), c(2, 1), c(3, 1)])]
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+struct Narrow;
+
+#[cfg(target_arch = "x86_64")]
+impl Elements<pulp::x86::V4> for Narrow {
+    type Block = NarrowBlock;
+    #[inline(always)]
+    fn project(v4: pulp::x86::V4, columns: &NarrowBlock, _: usize, w: &[pulp::f64x8; 4]) -> [pulp::f64x8; 2] {
+        let c = |a: usize, part: usize| widen(v4, &columns.0[a][part]);
+        [combine(v4, w, [c(0, 0), c(1, 0), c(2, 0), c(3, 0)]), combine(v4, w, [c(0, 1), c(1, 1), c(2, 1), c(3, 1)])]
+    }
+}
+
+/// p = Σ_i F_i π_i over SIMD vector j of block k (real parts, imaginary parts): the one sum,
+/// in one order, of the correction and of a predict that sums p again (the same bits).
+#[inline(always)]
+fn modal_load<S: pulp::Simd, const C: usize>(
+    simd: S,
+    forces: &[S::f64s; C],
+    projections: &[&[ProjectionBlock]; C],
+    k: usize,
+    j: usize,
+) -> [S::f64s; 2] {
+    let q = |i: usize, part: usize| lanes::<S>(&projections[i][k].0[part])[j];
+    let (mut p_re, mut p_im) = (simd.mul_f64s(forces[0], q(0, 0)), simd.mul_f64s(forces[0], q(0, 1)));
+    for (i, &force) in forces.iter().enumerate().skip(1) {
+        p_re = simd.mul_add_e_f64s(force, q(i, 0), p_re);
+        p_im = simd.mul_add_e_f64s(force, q(i, 1), p_im);
+    }
+    [p_re, p_im]
+}
+
+/// Each contact's m_p / LANES projection blocks.
+#[inline(always)]
+fn per_contact<const C: usize>(projections: &[ProjectionBlock], count: usize) -> [&[ProjectionBlock]; C] {
+    std::array::from_fn(|i| &projections[i * count..(i + 1) * count])
+}
+
+/// p = Σ_i F_i π_i into the blocks.
+#[inline(always)]
+fn accumulate_simd<S: pulp::Simd, const C: usize>(simd: S, blocks: &mut [ModeBlock], forces: &[f64], projections: &[ProjectionBlock]) {
+    let forces: [S::f64s; C] = std::array::from_fn(|i| simd.splat_f64s(forces[i]));
+    let projections = per_contact::<C>(projections, blocks.len());
+    for (k, block) in blocks.iter_mut().enumerate() {
+        for j in 0..per_block::<S>() {
+            let [p_re, p_im] = modal_load(simd, &forces, &projections, k, j);
+            lanes_mut::<S>(&mut block.p[0])[j] = p_re;
+            lanes_mut::<S>(&mut block.p[1])[j] = p_im;
+        }
+    }
+}
+
+/// The moving contacts' projections π_i from their element columns, `first` where each
+/// contact's element starts among `elements`.
+#[inline(always)]
+fn project_elements<S: pulp::Simd, E: Elements<S>, const C: usize>(
+    simd: S,
+    points: &[PointVector],
+    first: &[usize],
+    elements: &[E::Block],
+    projections: &mut [ProjectionBlock],
+) {
+    let count = projections.len() / C;
+    for (i, out) in projections.chunks_exact_mut(count).enumerate() {
+        let e = &points[i].entries;
+        let w = [simd.splat_f64s(e[0].1), simd.splat_f64s(e[1].1), simd.splat_f64s(e[2].1), simd.splat_f64s(e[3].1)];
+        for (out, columns) in out.iter_mut().zip(&elements[first[i]..first[i] + count]) {
+            for j in 0..per_block::<S>() {
+                let [q_re, q_im] = E::project(simd, columns, j, &w);
+                lanes_mut::<S>(&mut out.0[0])[j] = q_re;
+                lanes_mut::<S>(&mut out.0[1])[j] = q_im;
+            }
+        }
+    }
+}
+
+/// The moving contacts: their points, where each one's element starts among the gathered
+/// element columns, and those (single precision, double precision: one of them empty).
+type Moving<'a> = (&'a [PointVector], &'a [usize], &'a [NarrowBlock], &'a [WideBlock]);
+
+/// The predict pass: p = Σ_i F_i π_i of the previous projections (unless the blocks hold it
+/// already), the moving contacts' new projections π_i over those, then in one pass over the
+/// modes z = λy + βp and w_free,i = Σ_k Re(π_ik z_k).
+///
+/// Measured (four moving wheels, the library's step with WheelRail4.fmu's outputs, median of
+/// 10 alternating runs of the best of 4 rounds of 1 s): 1.920 µs a step projecting in this
+/// separate pass, 1.948 µs projecting inside the pass over the modes (which then holds 16
+/// weights and 8 sums in registers).
 struct Predict<'a> {
-    lambda: Pair<'a>,
-    beta: Pair<'a>,
-    y: Pair<'a>,
-    z: PairMut<'a>,
-    p: PairMut<'a>,
-    p_current: bool,
-    previous: &'a [f64],
-    projections: &'a mut [f64],
-    columns: (&'a [f64], &'a [f32]),
-    column_of: &'a [usize],
-    contacts: &'a [PointVector],
-    fresh: bool,
+    blocks: &'a mut [ModeBlock],
+    projections: &'a mut [ProjectionBlock],
+    /// The last step's forces, when p must be summed again.
+    previous: Option<&'a [f64]>,
+    moving: Option<Moving<'a>>,
     free: &'a mut [f64],
 }
 
@@ -808,54 +1021,66 @@ impl Kernel for Predict<'_> {
     type Output = ();
     #[inline(always)]
     fn run<S: pulp::Simd>(self, simd: S) {
-        let mp = self.y.0.len();
-        let (pr, pi) = self.p;
-        if !self.p_current {
-            accumulate_simd(simd, (&mut *pr, &mut *pi), self.previous, self.projections);
+        match self.free.len() {
+            1 => self.pass::<S, 1>(simd),
+            2 => self.pass::<S, 2>(simd),
+            3 => self.pass::<S, 3>(simd),
+            4 => self.pass::<S, 4>(simd),
+            5 => self.pass::<S, 5>(simd),
+            6 => self.pass::<S, 6>(simd),
+            7 => self.pass::<S, 7>(simd),
+            8 => self.pass::<S, 8>(simd),
+            _ => {}
         }
-        if self.fresh {
-            for (i, contact) in self.contacts.iter().enumerate() {
-                project_simd(simd, self.columns, self.column_of, contact, &mut self.projections[i * 2 * mp..(i + 1) * 2 * mp]);
+    }
+}
+
+impl Predict<'_> {
+    /// The pass for C contacts (a constant, so that the loops over them unroll).
+    #[inline(always)]
+    fn pass<S: pulp::Simd, const C: usize>(self, simd: S) {
+        let count = self.blocks.len();
+        if let Some(forces) = self.previous {
+            accumulate_simd::<S, C>(simd, self.blocks, forces, self.projections);
+        }
+        if let Some((points, first, narrow, wide)) = self.moving {
+            let mut projected = false;
+            #[cfg(target_arch = "x86_64")]
+            if let (Some(&v4), false) = ((&simd as &dyn std::any::Any).downcast_ref::<pulp::x86::V4>(), narrow.is_empty()) {
+                project_elements::<_, Narrow, C>(v4, points, first, narrow, self.projections);
+                projected = true;
+            }
+            if !projected {
+                project_elements::<S, Wide, C>(simd, points, first, wide, self.projections);
             }
         }
-        let (lr, li, br, bi) =
-            (vectors::<S>(self.lambda.0), vectors::<S>(self.lambda.1), vectors::<S>(self.beta.0), vectors::<S>(self.beta.1));
-        let (yr, yi, pr, pi) = (vectors::<S>(self.y.0), vectors::<S>(self.y.1), vectors::<S>(pr), vectors::<S>(pi));
-        let (zr, zi) = (vectors_mut::<S>(&mut *self.z.0), vectors_mut::<S>(&mut *self.z.1));
-        let count = self.contacts.len();
         let zero = simd.splat_f64s(0.0);
         // Two sums per contact (the real and the imaginary products), so that the loop is not
         // one chain of dependent multiply-adds.
-        let (mut sums, mut sums_im) = ([zero; MAX_WHEELS], [zero; MAX_WHEELS]);
-        let projections: [Pair<'_>; MAX_WHEELS] =
-            std::array::from_fn(
-                |i| {
-                    if i < count {
-                        self.projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp)
-                    } else {
-                        (&[][..], &[][..])
-                    }
-                },
-            );
-        let projections: [VectorPair<'_, S>; MAX_WHEELS] =
-            std::array::from_fn(|i| (vectors::<S>(projections[i].0), vectors::<S>(projections[i].1)));
-        for k in 0..zr.len() {
-            // z = λy + βp (complex).
-            let re = simd.mul_add_e_f64s(lr[k], yr[k], simd.mul_f64s(br[k], pr[k]));
-            let re_minus = simd.mul_add_e_f64s(li[k], yi[k], simd.mul_f64s(bi[k], pi[k]));
-            let z_re = simd.sub_f64s(re, re_minus);
-            let im = simd.mul_add_e_f64s(lr[k], yi[k], simd.mul_f64s(li[k], yr[k]));
-            let z_im = simd.mul_add_e_f64s(br[k], pi[k], simd.mul_add_e_f64s(bi[k], pr[k], im));
-            zr[k] = z_re;
-            zi[k] = z_im;
-            // Re(π z) = π_re z_re − π_im z_im, for every contact.
-            for i in 0..count {
-                let (qr, qi) = projections[i];
-                sums[i] = simd.mul_add_e_f64s(qr[k], z_re, sums[i]);
-                sums_im[i] = simd.mul_add_e_f64s(qi[k], z_im, sums_im[i]);
+        let (mut sums, mut sums_im) = ([zero; C], [zero; C]);
+        let projections = per_contact::<C>(self.projections, count);
+        for (k, block) in self.blocks.iter_mut().enumerate() {
+            for j in 0..per_block::<S>() {
+                let v = |x: &Lanes| lanes::<S>(x)[j];
+                let (lr, li, br, bi) = (v(&block.lambda[0]), v(&block.lambda[1]), v(&block.beta[0]), v(&block.beta[1]));
+                let (yr, yi, pr, pi) = (v(&block.y[0]), v(&block.y[1]), v(&block.p[0]), v(&block.p[1]));
+                // z = λy + βp (complex).
+                let re = simd.mul_add_e_f64s(lr, yr, simd.mul_f64s(br, pr));
+                let re_minus = simd.mul_add_e_f64s(li, yi, simd.mul_f64s(bi, pi));
+                let z_re = simd.sub_f64s(re, re_minus);
+                let im = simd.mul_add_e_f64s(lr, yi, simd.mul_f64s(li, yr));
+                let z_im = simd.mul_add_e_f64s(br, pi, simd.mul_add_e_f64s(bi, pr, im));
+                lanes_mut::<S>(&mut block.z[0])[j] = z_re;
+                lanes_mut::<S>(&mut block.z[1])[j] = z_im;
+                // Re(π z) = π_re z_re − π_im z_im, for every contact.
+                for i in 0..C {
+                    let q = &projections[i][k].0;
+                    sums[i] = simd.mul_add_e_f64s(lanes::<S>(&q[0])[j], z_re, sums[i]);
+                    sums_im[i] = simd.mul_add_e_f64s(lanes::<S>(&q[1])[j], z_im, sums_im[i]);
+                }
             }
         }
-        for i in 0..count {
+        for i in 0..C {
             self.free[i] = simd.reduce_sum_f64s(simd.sub_f64s(sums[i], sums_im[i]));
         }
     }
@@ -863,12 +1088,9 @@ impl Kernel for Predict<'_> {
 
 /// p = Σ_i F_i π_i, y = z + βp.
 struct Correct<'a> {
-    beta: Pair<'a>,
-    z: Pair<'a>,
-    y: PairMut<'a>,
-    p: PairMut<'a>,
+    blocks: &'a mut [ModeBlock],
     forces: &'a [f64],
-    projections: &'a [f64],
+    projections: &'a [ProjectionBlock],
 }
 
 impl Kernel for Correct<'_> {
@@ -896,30 +1118,18 @@ impl Correct<'_> {
     /// constant.
     #[inline(always)]
     fn pass<S: pulp::Simd, const C: usize>(self, simd: S) {
-        let mp = self.y.0.len();
-        let blocks = vectors::<S>(self.y.0).len();
-        let (br, bi, zr, zi) =
-            (block::<S>(self.beta.0, blocks), block::<S>(self.beta.1, blocks), block::<S>(self.z.0, blocks), block::<S>(self.z.1, blocks));
-        let (pr, pi) = (block_mut::<S>(self.p.0, blocks), block_mut::<S>(self.p.1, blocks));
-        let (yr, yi) = (block_mut::<S>(self.y.0, blocks), block_mut::<S>(self.y.1, blocks));
         let forces: [S::f64s; C] = std::array::from_fn(|i| simd.splat_f64s(self.forces[i]));
-        let projections: [VectorPair<'_, S>; C] = std::array::from_fn(|i| {
-            let (qr, qi) = self.projections[i * 2 * mp..(i + 1) * 2 * mp].split_at(mp);
-            (block::<S>(qr, blocks), block::<S>(qi, blocks))
-        });
-        for k in 0..blocks {
-            // p = Σ_i F_i π_i, summed in the order of `accumulate_simd` (the same bits).
-            let (q0r, q0i) = projections[0];
-            let (mut p_re, mut p_im) = (simd.mul_f64s(forces[0], q0r[k]), simd.mul_f64s(forces[0], q0i[k]));
-            for i in 1..C {
-                let (qr, qi) = projections[i];
-                p_re = simd.mul_add_e_f64s(forces[i], qr[k], p_re);
-                p_im = simd.mul_add_e_f64s(forces[i], qi[k], p_im);
+        let projections = per_contact::<C>(self.projections, self.blocks.len());
+        for (k, block) in self.blocks.iter_mut().enumerate() {
+            for j in 0..per_block::<S>() {
+                let [p_re, p_im] = modal_load(simd, &forces, &projections, k, j);
+                lanes_mut::<S>(&mut block.p[0])[j] = p_re;
+                lanes_mut::<S>(&mut block.p[1])[j] = p_im;
+                let v = |x: &Lanes| lanes::<S>(x)[j];
+                let (br, bi, zr, zi) = (v(&block.beta[0]), v(&block.beta[1]), v(&block.z[0]), v(&block.z[1]));
+                lanes_mut::<S>(&mut block.y[0])[j] = simd.mul_add_e_f64s(br, p_re, simd.sub_f64s(zr, simd.mul_f64s(bi, p_im)));
+                lanes_mut::<S>(&mut block.y[1])[j] = simd.mul_add_e_f64s(br, p_im, simd.mul_add_e_f64s(bi, p_re, zi));
             }
-            pr[k] = p_re;
-            pi[k] = p_im;
-            yr[k] = simd.mul_add_e_f64s(br[k], p_re, simd.sub_f64s(zr[k], simd.mul_f64s(bi[k], p_im)));
-            yi[k] = simd.mul_add_e_f64s(br[k], p_im, simd.mul_add_e_f64s(bi[k], p_re, zi[k]));
         }
     }
 }
@@ -927,7 +1137,7 @@ impl Correct<'_> {
 /// The modal parts of a reported DOF's displacement and velocity.
 struct RowMotion<'a> {
     row: &'a Row,
-    y: Pair<'a>,
+    blocks: &'a [ModeBlock],
     mp: usize,
 }
 
@@ -938,14 +1148,17 @@ impl Kernel for RowMotion<'_> {
         let mp = self.mp;
         let (d, v) = (&self.row.displacement, &self.row.velocity);
         let (dr, di, vr, vi) = (vectors::<S>(&d[..mp]), vectors::<S>(&d[mp..]), vectors::<S>(&v[..mp]), vectors::<S>(&v[mp..]));
-        let (yr, yi) = (vectors::<S>(self.y.0), vectors::<S>(self.y.1));
         let zero = simd.splat_f64s(0.0);
         let (mut d0, mut d1, mut v0, mut v1) = (zero, zero, zero, zero);
-        for k in 0..dr.len() {
-            d0 = simd.mul_add_e_f64s(dr[k], yr[k], d0);
-            d1 = simd.mul_add_e_f64s(di[k], yi[k], d1);
-            v0 = simd.mul_add_e_f64s(vr[k], yr[k], v0);
-            v1 = simd.mul_add_e_f64s(vi[k], yi[k], v1);
+        let g = per_block::<S>();
+        for (k, block) in self.blocks.iter().enumerate() {
+            for j in 0..g {
+                let (yr, yi, at) = (lanes::<S>(&block.y[0])[j], lanes::<S>(&block.y[1])[j], k * g + j);
+                d0 = simd.mul_add_e_f64s(dr[at], yr, d0);
+                d1 = simd.mul_add_e_f64s(di[at], yi, d1);
+                v0 = simd.mul_add_e_f64s(vr[at], yr, v0);
+                v1 = simd.mul_add_e_f64s(vi[at], yi, v1);
+            }
         }
         (simd.reduce_sum_f64s(simd.sub_f64s(d0, d1)), simd.reduce_sum_f64s(simd.sub_f64s(v0, v1)))
     }
@@ -966,7 +1179,8 @@ struct MatVec<'a> {
     matrix: &'a [f64],
     narrow: &'a [f32],
     x: &'a [f64],
-    y: PairMut<'a>,
+    /// Where the result goes (y of the blocks).
+    blocks: &'a mut [ModeBlock],
     size: usize,
     mp: usize,
 }
@@ -976,13 +1190,10 @@ impl Kernel for MatVec<'_> {
     #[inline(always)]
     fn run<S: pulp::Simd>(self, simd: S) {
         let (size, mp) = (self.size, self.mp);
-        let (y_re, y_im) = self.y;
+        let blocks = self.blocks;
         let mut store = |i: usize, v: f64| {
-            if i < mp {
-                y_re[i] = v;
-            } else {
-                y_im[i - mp] = v;
-            }
+            let (part, k) = if i < mp { (0, i) } else { (1, i - mp) };
+            blocks[k / LANES].y[part][k % LANES] = v;
         };
         #[cfg(target_arch = "x86_64")]
         if let (Some(&v4), false) = ((&simd as &dyn std::any::Any).downcast_ref::<pulp::x86::V4>(), self.narrow.is_empty()) {
@@ -1100,13 +1311,12 @@ fn shift_map(
     }
     // The map in single precision (see [`MatVec`]), kept in the one form the CPU reads.
     let narrow: Buffer<f32> = Buffer::from_iter(0, matrix.iter().map(|&v| v as f32));
-    #[cfg(target_arch = "x86_64")]
-    if matches!(arch, pulp::Arch::V4(_)) {
-        return Ok(Shift { matrix: Buffer::new(0), narrow, scratch: zeros(size), projection: zeros(size) });
+    let projection = vec![ProjectionBlock::default(); padded / LANES];
+    if narrow_arch(arch) {
+        return Ok(Shift { matrix: Buffer::new(0), narrow, scratch: zeros(size), projection });
     }
-    let _ = arch;
     let matrix = Buffer::from_iter(0, narrow.iter().map(|&v| f64::from(v)));
-    Ok(Shift { matrix, narrow: Buffer::new(0), scratch: zeros(size), projection: zeros(size) })
+    Ok(Shift { matrix, narrow: Buffer::new(0), scratch: zeros(size), projection })
 }
 
 impl TrackIntegrator for TruncatedModal {
@@ -1118,36 +1328,32 @@ impl TrackIntegrator for TruncatedModal {
         let index = index?;
         // A new entry can take the index of the one it evicted (a full cache drops its
         // oldest), so a build invalidates what was formed from the step, as a change does.
-        if index != self.current || self.steps.builds != builds {
+        let changed = index != self.current || self.steps.builds != builds;
+        self.current = index;
+        if changed {
             self.flexibility_valid = false;
             self.block_step = usize::MAX;
+            self.load_coefficients();
         }
-        self.current = index;
         Ok(())
     }
 
     fn predict(&mut self, previous: &[f64], free: &mut [f64], flexibility: &mut [f64]) {
-        let mp = self.padded;
         let count = self.contacts.len();
+        // (Stationary contacts: their projections never change, and are never stale.)
         let fresh = self.stale;
-        let step = self.steps.get(self.current);
+        if fresh {
+            self.find_elements();
+        }
+        let p_current = self.p_current && previous[..count] == self.forces[..count];
         let arch = self.arch;
-        // (Stationary contacts: both projections are the same, and never stale.)
-        let Self { y_re, y_im, z_re, z_im, p_re, p_im, p_current, projections, columns, narrow, column_of, contacts, forces, .. } = self;
+        let Self { modal, projections, narrow_elements, wide_elements, contacts, contact_elements, .. } = self;
         arch.dispatch(Simd(Predict {
-            lambda: (&step.lambda_re[..mp], &step.lambda_im[..mp]),
-            beta: (&step.beta_re[..mp], &step.beta_im[..mp]),
-            y: (&y_re[..mp], &y_im[..mp]),
-            z: (&mut z_re[..mp], &mut z_im[..mp]),
-            p: (&mut p_re[..mp], &mut p_im[..mp]),
-            p_current: *p_current && previous[..count] == forces[..count],
-            previous,
+            blocks: modal,
             projections,
-            columns: (columns, narrow),
-            column_of,
-            contacts,
-            fresh,
-            free,
+            previous: (!p_current).then_some(&previous[..count]),
+            moving: fresh.then_some((&contacts[..], &contact_elements[..], &narrow_elements[..], &wide_elements[..])),
+            free: &mut free[..count],
         }));
         self.stale = false;
         if !self.flexibility_valid || self.moving {
@@ -1159,19 +1365,10 @@ impl TrackIntegrator for TruncatedModal {
     }
 
     fn correct(&mut self, forces: &[f64]) {
-        let mp = self.padded;
         let count = self.contacts.len();
-        let step = self.steps.get(self.current);
         let arch = self.arch;
-        let Self { y_re, y_im, z_re, z_im, p_re, p_im, projections, .. } = self;
-        arch.dispatch(Simd(Correct {
-            beta: (&step.beta_re[..mp], &step.beta_im[..mp]),
-            z: (&z_re[..mp], &z_im[..mp]),
-            y: (&mut y_re[..mp], &mut y_im[..mp]),
-            p: (&mut p_re[..mp], &mut p_im[..mp]),
-            forces,
-            projections,
-        }));
+        let Self { modal, projections, .. } = self;
+        arch.dispatch(Simd(Correct { blocks: modal, forces, projections }));
         self.forces.copy_from_slice(forces);
         self.p_current = true;
         for i in 0..count {
@@ -1185,16 +1382,12 @@ impl TrackIntegrator for TruncatedModal {
         if self.stale {
             self.refresh_projections();
         }
-        let mp = self.padded;
-        accumulate(&mut self.p_re, &mut self.p_im, loads, &self.projections, mp);
-        for k in 0..mp {
-            let y = if k < self.modes {
-                c64::new(0.0, 0.0) + self.static_gain[k] * c64::new(self.p_re[k], self.p_im[k])
-            } else {
-                c64::new(0.0, 0.0)
-            };
-            self.y_re[k] = y.re;
-            self.y_im[k] = y.im;
+        accumulate(&mut self.modal, loads, &self.projections);
+        for k in 0..self.padded {
+            let block = &self.modal[k / LANES];
+            let p = c64::new(block.p[0][k % LANES], block.p[1][k % LANES]);
+            let y = if k < self.modes { c64::new(0.0, 0.0) + self.static_gain[k] * p } else { c64::new(0.0, 0.0) };
+            self.set_y(k, y);
         }
         self.forces.copy_from_slice(loads);
         self.p_current = false;
@@ -1240,25 +1433,26 @@ impl TrackIntegrator for TruncatedModal {
     fn shift_one_bay(&mut self, forces: &[f64], at: &[PointVector], back: &[PointVector]) {
         let Some(mut shift) = self.shift.take() else { return };
         let mp = self.padded;
-        let mut projection = std::mem::replace(&mut shift.projection, Buffer::new(0));
+        let mut projection = std::mem::take(&mut shift.projection);
         // The quasi-static state of the forces at `points`, added with sign `sign`.
-        let add_static = |this: &mut Self, points: &[PointVector], sign: f64, projection: &mut [f64]| {
+        let add_static = |this: &mut Self, points: &[PointVector], sign: f64, projection: &mut [ProjectionBlock]| {
             for (force, point) in forces.iter().zip(points) {
                 this.project_into(std::slice::from_ref(point), projection);
                 for k in 0..this.modes {
-                    let y = this.static_gain[k] * c64::new(projection[k], projection[mp + k]) * (sign * force);
-                    this.y_re[k] += y.re;
-                    this.y_im[k] += y.im;
+                    let q = &projection[k / LANES].0;
+                    let y = this.static_gain[k] * c64::new(q[0][k % LANES], q[1][k % LANES]) * (sign * force);
+                    this.set_y(k, this.y(k) + y);
                 }
             }
         };
         add_static(self, at, -1.0, &mut projection);
         let size = 2 * mp;
-        shift.scratch[..mp].copy_from_slice(&self.y_re);
-        shift.scratch[mp..].copy_from_slice(&self.y_im);
+        for (k, block) in self.modal.iter().enumerate() {
+            shift.scratch[k * LANES..(k + 1) * LANES].copy_from_slice(&block.y[0]);
+            shift.scratch[mp + k * LANES..mp + (k + 1) * LANES].copy_from_slice(&block.y[1]);
+        }
         let (matrix, narrow, x) = (&shift.matrix, &shift.narrow, &shift.scratch);
-        let (y_re, y_im) = (&mut self.y_re, &mut self.y_im);
-        self.arch.dispatch(Simd(MatVec { matrix, narrow, x, y: (y_re, y_im), size, mp }));
+        self.arch.dispatch(Simd(MatVec { matrix, narrow, x, blocks: &mut self.modal, size, mp }));
         add_static(self, back, 1.0, &mut projection);
         shift.projection = projection;
         self.contacts.copy_from_slice(back);
@@ -1269,8 +1463,8 @@ impl TrackIntegrator for TruncatedModal {
 
     fn state(&self) -> TrackState {
         TrackState::Truncated(TruncatedState {
-            re: self.y_re[..self.modes].to_vec(),
-            im: self.y_im[..self.modes].to_vec(),
+            re: (0..self.modes).map(|k| self.y(k).re).collect(),
+            im: (0..self.modes).map(|k| self.y(k).im).collect(),
             forces: self.forces.clone(),
             rail: self.rail.clone(),
         })
@@ -1289,8 +1483,9 @@ impl TrackIntegrator for TruncatedModal {
                 reason: format!("truncated modal state has the wrong size (expected {} modes, {} contacts)", self.modes, self.forces.len()),
             });
         }
-        self.y_re[..self.modes].copy_from_slice(&state.re);
-        self.y_im[..self.modes].copy_from_slice(&state.im);
+        for (k, (&re, &im)) in state.re.iter().zip(&state.im).enumerate() {
+            self.set_y(k, c64::new(re, im));
+        }
         self.forces.copy_from_slice(&state.forces);
         self.rail.copy_from_slice(&state.rail);
         self.p_current = false;
@@ -1310,16 +1505,28 @@ impl TrackIntegrator for TruncatedModal {
 mod tests {
     use super::*;
 
-    /// The projection of one contact by each instruction set the CPU has.
-    fn projections(columns: &[f64], narrow: &[f32], contact: &PointVector) -> Vec<(&'static str, Vec<f64>)> {
+    /// The projection of one contact (real parts, then imaginary ones) by each instruction
+    /// set the CPU has, from the window columns in place and from the gathered element.
+    fn projections(columns: &[f64], narrow: &[f32], contact: &PointVector) -> Vec<(String, Vec<f64>)> {
         let column_of: Vec<usize> = (0..columns.len()).collect();
-        let size = columns.len() / 6;
+        let mp = columns.len() / 12;
+        let flat =
+            |blocks: &[ProjectionBlock]| -> Vec<f64> { (0..2).flat_map(|part| blocks.iter().flat_map(move |b| b.0[part])).collect() };
+        let element = contact.entries.map(|(d, _)| d);
+        let (narrow_element, wide_element): (Vec<NarrowBlock>, Vec<WideBlock>) =
+            (gather_element(narrow, mp, element).map(NarrowBlock).collect(), gather_element(columns, mp, element).map(WideBlock).collect());
         let mut out = Vec::new();
-        let mut run = |name: &'static str, arch: pulp::Arch| {
-            let mut projection = vec![0.0; size];
+        let mut run = |name: &str, arch: pulp::Arch| {
             let contacts = std::slice::from_ref(contact);
+            let mut projection = vec![ProjectionBlock::default(); mp / LANES];
             arch.dispatch(Simd(Project { columns: (columns, narrow), column_of: &column_of, contacts, out: &mut projection }));
-            out.push((name, projection));
+            out.push((format!("{name}, in place"), flat(&projection)));
+            let narrow = if narrow_arch(arch) { &narrow_element[..] } else { &[] };
+            let mut blocks = vec![ModeBlock::default(); mp / LANES];
+            let mut free = [0.0];
+            let moving = Some((contacts, &[0][..], narrow, &wide_element[..]));
+            arch.dispatch(Simd(Predict { blocks: &mut blocks, projections: &mut projection, previous: None, moving, free: &mut free }));
+            out.push((format!("{name}, gathered"), flat(&projection)));
         };
         #[cfg(target_arch = "x86_64")]
         {
@@ -1338,6 +1545,7 @@ mod tests {
     fn single_and_double_precision_columns_project_to_the_same_bits() {
         // Six window DOFs of 2 m_p = 48 values, rounded to single precision as at set-up.
         let columns: Vec<f64> = (0..6 * 48).map(|i| f64::from(((i as f64 * 0.739).sin() * 1e-3) as f32)).collect();
+        assert_eq!(columns.len() / 12, 24);
         let narrow: Vec<f32> = columns.iter().map(|&v| v as f32).collect();
         let contact = PointVector { entries: [(1, 0.31), (2, 0.047), (3, 0.69), (4, -0.021)] };
         let all = projections(&columns, &narrow, &contact);
@@ -1351,6 +1559,6 @@ mod tests {
         for (name, projection) in &all {
             assert_eq!(projection, &expected, "{name}");
         }
-        assert!(expected.iter().any(|&v| v != 0.0));
+        assert!(all.len() >= 4 && expected.iter().any(|&v| v != 0.0));
     }
 }

@@ -25,7 +25,7 @@ pub struct Wheel {
 }
 
 /// Inputs acting on the wheel through the suspension.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SuspensionInput {
     /// Static load Q [N].
     pub load: f64,
