@@ -18,7 +18,7 @@ use wheelrail::fmi::exports::*;
 use wheelrail::fmi::raw::*;
 use wheelrail::fmi::table::{Causality, VarType};
 use wheelrail::fmus::by_model_identifier;
-use wheelrail::{Inputs, Parameters, Simulation};
+use wheelrail::{Inputs, Outputs, Parameters, Simulation};
 
 const H: f64 = 1e-4;
 const STEPS: usize = 10_000;
@@ -41,11 +41,16 @@ fn library_round(case: &mut Case) {
     let inputs = Inputs::default();
     let mut simulation = Simulation::new(&parameters, &inputs).unwrap();
     let mut peak: f64 = 0.0;
+    let mut outputs = Outputs::default();
     let t0 = Instant::now();
     for _ in 0..STEPS {
         simulation.advance(H, &inputs).unwrap();
-        let outputs = if case.wheels == 1 { simulation.outputs() } else { simulation.contact_outputs() };
-        peak = peak.max(std::hint::black_box(outputs).wheels[0].contact_force);
+        if case.wheels == 1 {
+            simulation.write_outputs(&mut outputs);
+        } else {
+            simulation.write_contact_outputs(&mut outputs);
+        }
+        peak = peak.max(std::hint::black_box(&outputs).wheels[0].contact_force);
     }
     case.library = case.library.min(t0.elapsed().as_secs_f64());
     assert!(peak.is_finite() && peak > 0.0);

@@ -636,9 +636,17 @@ impl Simulation {
         if let Some(car) = self.car.as_mut() {
             car.prepare(h)?;
         }
-        let mut suspensions = [SuspensionInput { load: 0.0, reference: 0.0, bogie_displacement: 0.0, bogie_velocity: 0.0 }; MAX_WHEELS];
-        for (i, suspension) in suspensions.iter_mut().enumerate().take(n) {
-            *suspension = self.suspension_input(i, inputs);
+        // The suspension inputs of the last step, unless its loads or bogie points changed.
+        let same = |a: &WheelInputs, b: &WheelInputs| {
+            [(a.static_load, b.static_load), (a.bogie_displacement, b.bogie_displacement), (a.bogie_velocity, b.bogie_velocity)]
+                .iter()
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+        };
+        let mut suspensions = self.suspensions;
+        if !(0..n).all(|i| same(&inputs.wheels[i], &self.state.inputs.wheels[i])) {
+            for (i, suspension) in suspensions.iter_mut().enumerate().take(n) {
+                *suspension = self.suspension_input(i, inputs);
+            }
         }
         let hertz = self.params.contact.hertz_constant;
         let start_distance = self.state.distance;
@@ -775,7 +783,14 @@ impl Simulation {
 
     /// Every output of SPEC §5 (per wheel, §7.1) for the current state.
     pub fn outputs(&self) -> Outputs {
-        self.outputs_with(true)
+        let mut outputs = Outputs::default();
+        self.outputs_with(true, &mut outputs);
+        outputs
+    }
+
+    /// [`Self::outputs`] written over `out` (the wheels beyond N are left as they are).
+    pub fn write_outputs(&self, out: &mut Outputs) {
+        self.outputs_with(true, out);
     }
 
     /// The outputs without each wheel's block displacement and ballast force (left at 0), for
@@ -783,22 +798,34 @@ impl Simulation {
     /// a pass over the track's modes per wheel, 0.59 of the 3.54 µs of a four-wheel moving step
     /// (measured, the library's step, best of 15 rounds of 1 s).
     pub fn contact_outputs(&self) -> Outputs {
-        self.outputs_with(false)
+        let mut outputs = Outputs::default();
+        self.outputs_with(false, &mut outputs);
+        outputs
     }
 
-    fn outputs_with(&self, blocks: bool) -> Outputs {
+    /// [`Self::contact_outputs`] written over `out` (the wheels beyond N are left as they are).
+    pub fn write_contact_outputs(&self, out: &mut Outputs) {
+        self.outputs_with(false, out);
+    }
+
+    fn outputs_with(&self, blocks: bool, outputs: &mut Outputs) {
         let s = &self.state;
-        let mut outputs = Outputs { distance: s.distance, ..Outputs::default() };
+        outputs.distance = s.distance;
         let car_suspension_forces = self.car.as_ref().map(CarOnWheels::suspension_forces);
-        if let Some(car) = &self.car {
-            outputs.car_body = CarBodyOutputs {
-                displacement: car.car_body_displacement(),
-                acceleration: car.car_body_acceleration(),
-                pitch: car.car_body_pitch(),
-            };
-            let (bounce, pitch) = (car.bogie_bounce(), car.bogie_pitch());
-            outputs.bogies = std::array::from_fn(|j| BogieOutputs { displacement: bounce[j], pitch: pitch[j] });
-        }
+        (outputs.car_body, outputs.bogies) = match &self.car {
+            Some(car) => {
+                let (bounce, pitch) = (car.bogie_bounce(), car.bogie_pitch());
+                (
+                    CarBodyOutputs {
+                        displacement: car.car_body_displacement(),
+                        acceleration: car.car_body_acceleration(),
+                        pitch: car.car_body_pitch(),
+                    },
+                    std::array::from_fn(|j| BogieOutputs { displacement: bounce[j], pitch: pitch[j] }),
+                )
+            }
+            None => Default::default(),
+        };
         for (i, (run, out)) in s.wheels.iter().zip(outputs.wheels.iter_mut()).enumerate() {
             let (block_displacement, block_velocity) = if blocks { self.block_motion(i) } else { (0.0, 0.0) };
             out.contact_force = run.contact_force;
@@ -815,7 +842,6 @@ impl Simulation {
             out.irregularity = run.irregularity;
             out.contact_lost = run.contact_deflection <= 0.0;
         }
-        outputs
     }
 
     /// The support whose block is reported for stationary wheel i.

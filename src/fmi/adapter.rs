@@ -79,7 +79,7 @@ pub trait FmuModel: Sized + Send + Sync + 'static {
     /// Every input, held constant over a communication step.
     type Inputs: Clone + PartialEq + Default + Debug + Serialize + DeserializeOwned + 'static;
     /// Everything the table's output rows read.
-    type Outputs: 'static;
+    type Outputs: Default + 'static;
     /// One run.
     type Simulation: 'static;
     /// What `save` keeps of a run: enough to continue it bit for bit.
@@ -110,8 +110,11 @@ pub trait FmuModel: Sized + Send + Sync + 'static {
     fn advance(&self, simulation: &mut Self::Simulation, step: f64, inputs: &Self::Inputs) -> Result<(), StepError>;
     /// The run's own time since `build` [s].
     fn time(&self, simulation: &Self::Simulation) -> f64;
-    /// The outputs now.
-    fn outputs(&self, simulation: &Self::Simulation) -> Self::Outputs;
+    /// The outputs now, written over `out`: in place, since the outputs of a model of many
+    /// wheels are large and a host reads them at every communication point (measured, the
+    /// four-wheel model: returning its 704-byte outputs by value cost two copies of them per
+    /// fmi2GetReal).
+    fn outputs(&self, simulation: &Self::Simulation, out: &mut Self::Outputs);
 
     /// What `logEvents` watches, now (cheap: read at every communication point).
     fn watched(&self, simulation: &Self::Simulation) -> Self::Watched;

@@ -144,7 +144,8 @@ impl<M: FmuModel> AnyFmu for Fmu<M> {
         }
         model.validate_inputs(&inputs)?;
         let outputs = |simulation: &M::Simulation| {
-            let o = model.outputs(simulation);
+            let mut o = M::Outputs::default();
+            model.outputs(simulation, &mut o);
             table
                 .outputs()
                 .map(|v| match v.access {

@@ -85,6 +85,9 @@ pub struct Instance<M: FmuModel> {
     watched: M::Watched,
     /// The value references of the last fmi2Get call, checked, and their rows.
     resolved: Resolved,
+    /// The outputs an fmi2Get call reads, computed once per call (only the variables read
+    /// are current).
+    outputs: M::Outputs,
 }
 
 /// The value references of the last fmi2Get call, once checked, with their rows' positions in
@@ -141,6 +144,7 @@ impl<M: FmuModel> Instance<M> {
             provisional: None,
             watched: M::Watched::default(),
             resolved: Resolved::default(),
+            outputs: M::Outputs::default(),
         }
     }
 
@@ -378,12 +382,13 @@ impl<M: FmuModel> Instance<M> {
         Ok(v)
     }
 
-    /// The outputs now: of the running simulation, or in Initialization Mode of a provisional
-    /// one (the static equilibrium the simulation will start from).
-    fn outputs(&mut self, f: Function) -> Result<M::Outputs, fmi2Status> {
+    /// The outputs now, into `self.outputs`: of the running simulation, or in Initialization
+    /// Mode of a provisional one (the static equilibrium the simulation will start from).
+    fn outputs(&mut self, f: Function) -> Result<(), fmi2Status> {
         let model = self.model();
         if let Some(sim) = &self.simulation {
-            return Ok(model.outputs(sim));
+            model.outputs(sim, &mut self.outputs);
+            return Ok(());
         }
         if self.machine != MachineState::InitializationMode {
             return Err(self.refuse(
@@ -400,14 +405,17 @@ impl<M: FmuModel> Instance<M> {
             self.provisional = Some(Provisional { parameters: self.parameters.clone(), inputs: self.inputs.clone(), simulation });
         }
         match &self.provisional.as_ref().expect("just built").simulation {
-            Ok(sim) => Ok(model.outputs(sim)),
+            Ok(sim) => {
+                model.outputs(sim, &mut self.outputs);
+                Ok(())
+            }
             Err(e) => Err(self.refuse(f, format!("outputs cannot be computed in Initialization Mode: {e}"))),
         }
     }
 
     /// Checks every value reference first (so nothing is written on failure), then writes
     /// `convert(value)` for each into `out`. The outputs are computed once per call.
-    fn get<T>(&mut self, f: Function, family: Family, vrs: &[u32], out: &mut [T], convert: fn(Value) -> T) -> fmi2Status {
+    fn get<T>(&mut self, f: Function, family: Family, vrs: &[u32], out: &mut [T], convert: impl Fn(Value) -> T) -> fmi2Status {
         if let Err(s) = self.enter(f) {
             return s;
         }
@@ -434,19 +442,16 @@ impl<M: FmuModel> Instance<M> {
                 kept = true;
             }
         }
-        let outputs = if needs_outputs {
-            match self.outputs(f) {
-                Ok(o) => Some(o),
-                Err(s) => return s,
+        if needs_outputs {
+            if let Err(s) = self.outputs(f) {
+                return s;
             }
-        } else {
-            None
-        };
+        }
         let rows = table.rows();
         let value = |v: &Row<M>| match v.access {
             Access::Parameter { get, .. } => get(&self.parameters, v.index),
             Access::Input { get, .. } => Value::Real(get(&self.inputs, v.index)),
-            Access::Output { get } => get(outputs.as_ref().expect("computed above"), v.index),
+            Access::Output { get } => get(&self.outputs, v.index),
         };
         if kept {
             for (o, &position) in out.iter_mut().zip(&self.resolved.positions[..vrs.len()]) {

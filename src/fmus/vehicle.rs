@@ -255,8 +255,8 @@ impl FmuModel for Vehicle {
         simulation.time()
     }
 
-    fn outputs(&self, simulation: &CoachRun) -> CoachOutputs {
-        simulation.outputs()
+    fn outputs(&self, simulation: &CoachRun, out: &mut CoachOutputs) {
+        *out = simulation.outputs();
     }
 
     fn watched(&self, _simulation: &CoachRun) {}

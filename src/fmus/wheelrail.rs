@@ -85,8 +85,8 @@ impl FmuModel for WheelRail {
         simulation.time()
     }
 
-    fn outputs(&self, simulation: &Simulation) -> Outputs {
-        simulation.outputs()
+    fn outputs(&self, simulation: &Simulation, out: &mut Outputs) {
+        simulation.write_outputs(out);
     }
 
     fn watched(&self, simulation: &Simulation) -> bool {

@@ -365,9 +365,9 @@ impl FmuModel for WheelRailN {
         simulation.time()
     }
 
-    fn outputs(&self, simulation: &Simulation) -> Outputs {
+    fn outputs(&self, simulation: &Simulation, out: &mut Outputs) {
         // (This FMU reports no block displacement or ballast force.)
-        simulation.contact_outputs()
+        simulation.write_contact_outputs(out);
     }
 
     fn watched(&self, simulation: &Simulation) -> u8 {

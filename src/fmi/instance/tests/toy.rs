@@ -45,6 +45,7 @@ pub struct ToyInputs {
     pub force: [f64; MAX_WHEELS],
 }
 
+#[derive(Default)]
 pub struct ToyOutputs {
     pub position: [f64; MAX_WHEELS],
     pub moving: bool,
@@ -223,8 +224,8 @@ impl FmuModel for Toy {
         sim.state.steps as f64 * DT
     }
 
-    fn outputs(&self, sim: &ToySimulation) -> ToyOutputs {
-        ToyOutputs { position: sim.state.position, moving: self.watched(sim) }
+    fn outputs(&self, sim: &ToySimulation, out: &mut ToyOutputs) {
+        *out = ToyOutputs { position: sim.state.position, moving: self.watched(sim) };
     }
 
     fn watched(&self, sim: &ToySimulation) -> bool {
