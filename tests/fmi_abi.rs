@@ -358,6 +358,29 @@ fn instantiate_refuses_a_wrong_guid_type_or_missing_arguments() {
     }
 }
 
+/// The exports remember, per thread, the component last found live (so that a step does
+/// not lock the registry of instances); freeing one, from this thread or another, must end
+/// that.
+#[test]
+fn a_component_used_then_freed_is_refused_on_this_thread_and_others() {
+    let mut x = 0.0;
+    for case in cases() {
+        let vr = case.real_outputs()[0];
+        // Freed here, right after a call that found it live.
+        let here = Host::initialized(case, "used then freed");
+        let c = here.c;
+        unsafe { assert_eq!(fmi2GetReal(c, &vr, 1, &mut x), fmi2OK) };
+        drop(here);
+        unsafe { assert_eq!(fmi2GetReal(c, &vr, 1, &mut x), fmi2Error, "{case:?}") };
+        // Used here, freed on another thread (the host's own drop is then a no-op).
+        let there = Host::initialized(case, "freed elsewhere");
+        let address = there.c as usize;
+        unsafe { assert_eq!(fmi2GetReal(there.c, &vr, 1, &mut x), fmi2OK) };
+        std::thread::spawn(move || unsafe { fmi2FreeInstance(address as fmi2Component) }).join().unwrap();
+        unsafe { assert_eq!(fmi2GetReal(there.c, &vr, 1, &mut x), fmi2Error, "{case:?}") };
+    }
+}
+
 #[test]
 fn a_null_or_freed_component_is_refused_by_every_function() {
     let mut vr = 0u32;

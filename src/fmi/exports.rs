@@ -31,6 +31,7 @@ use std::collections::{BTreeSet, HashSet};
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
 use super::fmu::select;
@@ -52,6 +53,36 @@ static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
 
 fn live() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
     LIVE.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// How many instances have been freed: a thread's last check of a component ([`CHECKED`])
+/// holds while this is unchanged.
+static FREES: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    /// The component this thread last found live, and [`FREES`] then.
+    static CHECKED: Cell<(usize, u64)> = const { Cell::new((0, u64::MAX)) };
+}
+
+/// Whether `c` is a live component: looked up in [`LIVE`] unless this thread found it live
+/// since the last fmi2FreeInstance (a host calls one instance from one thread, call after
+/// call). Measured (WheelRail4.fmu moving, fmi2DoStep and fmi2GetReal of every output, median
+/// of 10 alternating runs of the best of 4 rounds of 1 s): the lock and the look-up at every
+/// call took 3 % of the step.
+fn is_live(c: fmi2Component) -> bool {
+    let address = c as usize;
+    let frees = FREES.load(Ordering::Acquire);
+    if c.is_null() {
+        return false;
+    }
+    if CHECKED.with(Cell::get) == (address, frees) {
+        return true;
+    }
+    let live = live().contains(&address);
+    if live {
+        CHECKED.with(|checked| checked.set((address, frees)));
+    }
+    live
 }
 
 thread_local! {
@@ -94,7 +125,7 @@ fn make_logger(callbacks: &fmi2CallbackFunctions, name: &str) -> Option<LogFn> {
 
 /// Runs `body` on a live component, catching panics.
 fn guarded(c: fmi2Component, function: Function, body: impl FnOnce(&mut Component) -> fmi2Status) -> fmi2Status {
-    if c.is_null() || !live().contains(&(c as usize)) {
+    if !is_live(c) {
         return fmi2Error;
     }
     let component = c as *mut Component;
@@ -253,8 +284,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() || !live().remove(&(c as usize)) {
-        return;
+    {
+        let mut live = live();
+        if c.is_null() || !live.remove(&(c as usize)) {
+            return;
+        }
+        // Every thread's check of a component expires (while the set is still locked, so
+        // that no check can pass against the set as it was).
+        FREES.fetch_add(1, Ordering::Release);
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `c` was live (made by Box::into_raw in fmi2Instantiate) and is now unlisted,
