@@ -108,6 +108,10 @@ impl WheelFlat {
 
     /// What the contact sees at rolled distance s [m]: the profile or the trajectory drop [m].
     pub fn irregularity(&self, distance: f64) -> f64 {
+        // (A round wheel: the phase's remainder, a software division, is not needed.)
+        if self.depth == 0.0 {
+            return 0.0;
+        }
         let Some(u) = self.phase(distance) else { return 0.0 };
         match &self.trajectory {
             None => self.profile(u),

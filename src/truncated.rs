@@ -761,11 +761,13 @@ fn form_blocks(weights: &[[f64; 4]], blocks: &[f64], out: &mut [f64]) {
     for i in 0..count {
         for j in i..count {
             let block: &[f64; 16] = blocks[(i * count + j) * 16..(i * count + j + 1) * 16].try_into().expect("4 × 4");
-            let mut g = 0.0;
-            for (a, &wa) in weights[i].iter().enumerate() {
-                let h: f64 = weights[j].iter().enumerate().map(|(b, &wb)| wb * block[a * 4 + b]).sum();
-                g += wa * h;
-            }
+            let (wi, wj) = (&weights[i], &weights[j]);
+            // h = B w_j, then g = w_i · h, each sum as two pairs (short chains).
+            let h: [f64; 4] = std::array::from_fn(|a| {
+                let r = &block[a * 4..a * 4 + 4];
+                (r[0] * wj[0] + r[1] * wj[1]) + (r[2] * wj[2] + r[3] * wj[3])
+            });
+            let g = (wi[0] * h[0] + wi[1] * h[1]) + (wi[2] * h[2] + wi[3] * h[3]);
             out[i * count + j] = g;
             out[j * count + i] = g;
         }
