@@ -609,13 +609,18 @@ impl TruncatedModal {
 
     #[inline(always)]
     fn step_flexibility_of<const C: usize>(&mut self) {
-        let columns: [[usize; 4]; C] = std::array::from_fn(|i| self.contacts[i].entries.map(|(d, _)| self.column_of[d]));
+        // (Plain loops: `array::from_fn` and `map` here were 30 % of the function, not inlined.)
+        let (mut columns, mut weights) = ([[0; 4]; C], [[0.0; 4]; C]);
+        for (i, contact) in self.contacts[..C].iter().enumerate() {
+            for (a, &(d, w)) in contact.entries.iter().enumerate() {
+                (columns[i][a], weights[i][a]) = (self.column_of[d], w);
+            }
+        }
         if self.block_step != self.current || self.block_columns[..] != columns[..] {
             gather_blocks(&self.steps.get(self.current).coupling, self.window.len(), &columns, &mut self.blocks);
             self.block_columns.copy_from_slice(&columns);
             self.block_step = self.current;
         }
-        let weights: [[f64; 4]; C] = std::array::from_fn(|i| self.contacts[i].entries.map(|(_, w)| w));
         form_blocks(&weights, &self.blocks, &mut self.flexibility[..C * C]);
     }
 
@@ -763,10 +768,10 @@ fn form_blocks(weights: &[[f64; 4]], blocks: &[f64], out: &mut [f64]) {
             let block: &[f64; 16] = blocks[(i * count + j) * 16..(i * count + j + 1) * 16].try_into().expect("4 × 4");
             let (wi, wj) = (&weights[i], &weights[j]);
             // h = B w_j, then g = w_i · h, each sum as two pairs (short chains).
-            let h: [f64; 4] = std::array::from_fn(|a| {
-                let r = &block[a * 4..a * 4 + 4];
-                (r[0] * wj[0] + r[1] * wj[1]) + (r[2] * wj[2] + r[3] * wj[3])
-            });
+            let mut h = [0.0; 4];
+            for (h, r) in h.iter_mut().zip(block.chunks_exact(4)) {
+                *h = (r[0] * wj[0] + r[1] * wj[1]) + (r[2] * wj[2] + r[3] * wj[3]);
+            }
             let g = (wi[0] * h[0] + wi[1] * h[1]) + (wi[2] * h[2] + wi[3] * h[3]);
             out[i * count + j] = g;
             out[j * count + i] = g;
