@@ -69,6 +69,7 @@ impl WheelFlat {
     }
 
     /// Wheel circumference 2πR [m].
+    #[inline]
     pub fn circumference(&self) -> f64 {
         2.0 * PI * self.radius
     }
@@ -80,6 +81,7 @@ impl WheelFlat {
 
     /// Profile depth ε(u) [m] at arc length u past the leading edge, inside the flat's extent;
     /// 0 outside.
+    #[inline]
     pub fn profile(&self, u: f64) -> f64 {
         if !(0.0..=self.length).contains(&u) || self.depth == 0.0 {
             return 0.0;
@@ -99,6 +101,7 @@ impl WheelFlat {
 
     /// Arc length past the leading edge at rolled distance s [m]: (s − s₀) mod 2πR, or None
     /// before the first passage.
+    #[inline]
     pub fn phase(&self, distance: f64) -> Option<f64> {
         if distance < self.start_distance {
             return None;
@@ -107,6 +110,7 @@ impl WheelFlat {
     }
 
     /// What the contact sees at rolled distance s [m]: the profile or the trajectory drop [m].
+    #[inline]
     pub fn irregularity(&self, distance: f64) -> f64 {
         // (A round wheel: the phase's remainder, a software division, is not needed.)
         if self.depth == 0.0 {

@@ -53,6 +53,7 @@ pub struct WheelPrediction {
 impl Wheel {
     /// Force of load and suspension on the wheel, downward positive [N]:
     /// P = Q − k_r (z_w − z_b − z̄) − c_r (ż_w − ż_b).
+    #[inline]
     pub fn suspension_force(&self, state: &WheelState, input: &SuspensionInput) -> f64 {
         input.load
             - self.stiffness * (state.displacement - input.bogie_displacement - input.reference)
@@ -60,6 +61,7 @@ impl Wheel {
     }
 
     /// First half of a Newmark step of size h [s].
+    #[inline]
     pub fn predict(&self, state: &WheelState, input: &SuspensionInput, h: f64, scheme: Newmark) -> WheelPrediction {
         let Newmark { gamma, beta } = scheme;
         let predicted_displacement = state.displacement + h * state.velocity + h * h * (0.5 - beta) * state.acceleration;
@@ -80,6 +82,7 @@ impl Wheel {
     }
 
     /// Completes the step with the contact force `force` [N].
+    #[inline]
     pub fn correct(prediction: &WheelPrediction, force: f64, h: f64, scheme: Newmark) -> WheelState {
         let acceleration = (prediction.resultant - force) / prediction.effective_mass;
         WheelState {

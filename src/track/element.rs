@@ -57,6 +57,7 @@ pub fn timoshenko(length: f64, bending: f64, shear: f64, mass_per_length: f64, r
 
 /// Shape functions of the Timoshenko element at ξ = x/L ∈ [0, 1]: deflection N_w (4) and
 /// rotation N_θ (4), with Φ = 12EI/(κGAL²); Φ = 0 gives the Hermite cubics.
+#[inline]
 pub fn timoshenko_shape(length: f64, phi: f64, xi: f64) -> (Vector4<f64>, Vector4<f64>) {
     let l = length;
     let d = 1.0 + phi;

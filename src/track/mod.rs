@@ -164,6 +164,7 @@ impl Track {
     }
 
     /// Number of rail elements.
+    #[inline]
     pub fn element_count(&self) -> usize {
         self.support_count * self.elements_per_bay
     }
@@ -221,6 +222,7 @@ impl Track {
 
     /// Shape-function vector of the rail deflection at x [m]: w_r(x) = φᵀu, and a unit point
     /// load at x has the consistent nodal load φ.
+    #[inline]
     pub fn point_vector(&self, x: f64) -> PointVector {
         let l = self.element_length;
         let e = ((x / l).floor() as isize).clamp(0, self.element_count() as isize - 1) as usize;
