@@ -62,9 +62,11 @@ pub const CUTOFF: f64 = 5.0;
 /// Modes are padded to a multiple of this, so that every loop runs in whole SIMD blocks.
 const LANES: usize = 8;
 
-/// The storage of every vector the kernels stream through: aligned to aligned-vec's cache line
-/// (128 bytes on x86-64), so that no 64-byte AVX-512 load straddles two lines (every vector's length is a multiple of
-/// [`LANES`], so every SIMD block of it is aligned too). Measured (four moving wheels, the
+/// The storage of the vectors the kernels stream through that are not vectors of blocks (the
+/// blocks, [`ModeBlock`] and the rest, are 64-byte aligned by their type): aligned to
+/// aligned-vec's cache line (128 bytes on x86-64), so that no 64-byte AVX-512 load straddles two
+/// lines (every vector's length is a multiple of [`LANES`], so every SIMD block of it is aligned
+/// too). Measured (four moving wheels, the
 /// library's step, best of 6 runs of 6 rounds of 1 s each, one run): 2.10 µs a step with the
 /// heap's 16-byte alignment, 1.96 µs with these buffers (and 1.86 µs with every allocation of
 /// the process 64-byte aligned, a test allocator); the run-to-run spread, which followed where
