@@ -59,6 +59,28 @@ use crate::track::{PointVector, Track};
 /// 5 keeps 143 modes for one wheel and 240 for four (6 kept 152 and 255) for the same error.
 pub const CUTOFF: f64 = 5.0;
 
+/// Evaluates `$call` with the number of contacts `$count` (1 … 8) as the constant `$c`, so that
+/// the loops over the contacts unroll; nothing for another number.
+macro_rules! with_contact_count {
+    ($count:expr, $c:ident => $call:expr) => {
+        match $count {
+            1 => with_contact_count!(@ 1, $c, $call),
+            2 => with_contact_count!(@ 2, $c, $call),
+            3 => with_contact_count!(@ 3, $c, $call),
+            4 => with_contact_count!(@ 4, $c, $call),
+            5 => with_contact_count!(@ 5, $c, $call),
+            6 => with_contact_count!(@ 6, $c, $call),
+            7 => with_contact_count!(@ 7, $c, $call),
+            8 => with_contact_count!(@ 8, $c, $call),
+            _ => {}
+        }
+    };
+    (@ $n:literal, $c:ident, $call:expr) => {{
+        const $c: usize = $n;
+        $call
+    }};
+}
+
 /// Modes are padded to a multiple of this, so that every loop runs in whole SIMD blocks.
 const LANES: usize = 8;
 
@@ -596,17 +618,7 @@ impl TruncatedModal {
     /// time, 310 with it a constant (best of 5 rounds of 1 s), and 263–273 against 220–233
     /// without and with the blocks kept (best of 8 rounds, three runs each).
     fn step_flexibility(&mut self) {
-        match self.contacts.len() {
-            1 => self.step_flexibility_of::<1>(),
-            2 => self.step_flexibility_of::<2>(),
-            3 => self.step_flexibility_of::<3>(),
-            4 => self.step_flexibility_of::<4>(),
-            5 => self.step_flexibility_of::<5>(),
-            6 => self.step_flexibility_of::<6>(),
-            7 => self.step_flexibility_of::<7>(),
-            8 => self.step_flexibility_of::<8>(),
-            _ => {}
-        }
+        with_contact_count!(self.contacts.len(), C => self.step_flexibility_of::<C>());
     }
 
     #[inline(always)]
@@ -1030,17 +1042,7 @@ impl Kernel for Predict<'_> {
     type Output = ();
     #[inline(always)]
     fn run<S: pulp::Simd>(self, simd: S) {
-        match self.free.len() {
-            1 => self.pass::<S, 1>(simd),
-            2 => self.pass::<S, 2>(simd),
-            3 => self.pass::<S, 3>(simd),
-            4 => self.pass::<S, 4>(simd),
-            5 => self.pass::<S, 5>(simd),
-            6 => self.pass::<S, 6>(simd),
-            7 => self.pass::<S, 7>(simd),
-            8 => self.pass::<S, 8>(simd),
-            _ => {}
-        }
+        with_contact_count!(self.free.len(), C => self.pass::<S, C>(simd));
     }
 }
 
@@ -1106,17 +1108,7 @@ impl Kernel for Correct<'_> {
     type Output = ();
     #[inline(always)]
     fn run<S: pulp::Simd>(self, simd: S) {
-        match self.forces.len() {
-            1 => self.pass::<S, 1>(simd),
-            2 => self.pass::<S, 2>(simd),
-            3 => self.pass::<S, 3>(simd),
-            4 => self.pass::<S, 4>(simd),
-            5 => self.pass::<S, 5>(simd),
-            6 => self.pass::<S, 6>(simd),
-            7 => self.pass::<S, 7>(simd),
-            8 => self.pass::<S, 8>(simd),
-            _ => {}
-        }
+        with_contact_count!(self.forces.len(), C => self.pass::<S, C>(simd));
     }
 }
 
