@@ -127,9 +127,10 @@ type Lanes = [f64; LANES];
 #[derive(Debug, Clone, Copy, Default)]
 #[repr(C, align(64))]
 struct ModeBlock {
-    /// λ_k of the current step size.
+    /// λ_k = (1 + hμ_k/2)/(1 − hμ_k/2) of the current step size h [1].
     lambda: [Lanes; 2],
-    /// β_k of the current step size [m/N per unit modal load].
+    /// β_k = (h/2)(w_k/a_k)/(1 − hμ_k/2) of the current step size: y_k per unit of
+    /// p_k,n + p_k,n+1 (see the module docs).
     beta: [Lanes; 2],
     /// The modal coordinates y_k.
     y: [Lanes; 2],
