@@ -593,7 +593,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
-// ---- derivatives (not provided) ----------------------------------------------------------------
+// ---- derivatives -------------------------------------------------------------------------------
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -605,9 +605,18 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
     let f = Function::GetDirectionalDerivative;
-    guarded(c, f, |comp| comp.instance.unsupported(f, "providesDirectionalDerivative=\"false\""))
+    guarded(c, f, |comp| {
+        let inst = comp.instance.as_mut();
+        // SAFETY: lengths checked against the pointers by slice_in/slice_out.
+        let Some(unknowns) = (unsafe { slice_in(vUnknown_ref, nUnknown) }) else {
+            return null(inst, f, "vUnknown_ref (with nUnknown > 0)");
+        };
+        let Some(knowns) = (unsafe { slice_in(vKnown_ref, nKnown) }) else { return null(inst, f, "vKnown_ref (with nKnown > 0)") };
+        let Some(seed) = (unsafe { slice_in(dvKnown, nKnown) }) else { return null(inst, f, "dvKnown (with nKnown > 0)") };
+        let Some(out) = (unsafe { slice_out(dvUnknown, nUnknown) }) else { return null(inst, f, "dvUnknown (with nUnknown > 0)") };
+        inst.get_directional_derivative(unknowns, knowns, seed, out)
+    })
 }
 
 #[no_mangle]
@@ -618,9 +627,15 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    let _ = (vr, nvr, order, value);
     let f = Function::SetRealInputDerivatives;
-    guarded(c, f, |comp| comp.instance.unsupported(f, "canInterpolateInputs=\"false\": inputs are held constant over a step"))
+    guarded(c, f, |comp| {
+        let inst = comp.instance.as_mut();
+        // SAFETY: lengths checked against the pointers by slice_in.
+        let Some(vrs) = (unsafe { slice_in(vr, nvr) }) else { return null(inst, f, "vr (with nvr > 0)") };
+        let Some(orders) = (unsafe { slice_in(order, nvr) }) else { return null(inst, f, "order (with nvr > 0)") };
+        let Some(values) = (unsafe { slice_in(value, nvr) }) else { return null(inst, f, "value (with nvr > 0)") };
+        inst.set_real_input_derivatives(vrs, orders, values)
+    })
 }
 
 #[no_mangle]
@@ -631,9 +646,15 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let _ = (vr, nvr, order, value);
     let f = Function::GetRealOutputDerivatives;
-    guarded(c, f, |comp| comp.instance.unsupported(f, "maxOutputDerivativeOrder=\"0\""))
+    guarded(c, f, |comp| {
+        let inst = comp.instance.as_mut();
+        // SAFETY: lengths checked against the pointers by slice_in/slice_out.
+        let Some(vrs) = (unsafe { slice_in(vr, nvr) }) else { return null(inst, f, "vr (with nvr > 0)") };
+        let Some(orders) = (unsafe { slice_in(order, nvr) }) else { return null(inst, f, "order (with nvr > 0)") };
+        let Some(out) = (unsafe { slice_out(value, nvr) }) else { return null(inst, f, "value (with nvr > 0)") };
+        inst.get_real_output_derivatives(vrs, orders, out)
+    })
 }
 
 // ---- stepping ----------------------------------------------------------------------------------

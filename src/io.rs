@@ -51,6 +51,23 @@ pub const MAX_DISPLACEMENT: f64 = 1.0;
 pub const MAX_VELOCITY: f64 = 100.0;
 
 impl Inputs {
+    /// The inputs a `fraction` (0 … 1) of the way from `self` to `end`, each linearly.
+    pub fn lerp(&self, end: &Inputs, fraction: f64) -> Inputs {
+        let at = |a: f64, b: f64| a + (b - a) * fraction;
+        Inputs {
+            speed: at(self.speed, end.speed),
+            wheels: std::array::from_fn(|i| {
+                let (a, b) = (&self.wheels[i], &end.wheels[i]);
+                WheelInputs {
+                    static_load: at(a.static_load, b.static_load),
+                    bogie_displacement: at(a.bogie_displacement, b.bogie_displacement),
+                    bogie_velocity: at(a.bogie_velocity, b.bogie_velocity),
+                    rail_irregularity: at(a.rail_irregularity, b.rail_irregularity),
+                }
+            }),
+        }
+    }
+
     /// The default inputs at speed v [m/s].
     pub fn at_speed(speed: f64) -> Self {
         Self { speed, ..Self::default() }

@@ -24,6 +24,18 @@ use crate::track::{ContactWindow, PointVector, Track};
 use crate::vehicle::wheel::{SuspensionInput, Wheel, WheelPrediction, WheelState};
 use crate::vehicle::{static_wheel_loads, CarOnWheels, CarOnWheelsState, WHEELS as CAR_WHEELS};
 
+/// ∂P_i/∂(input of wheel j) of a suspension force (see
+/// [`Simulation::suspension_force_partials`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SuspensionPartials {
+    /// ∂P_i/∂z_b,j [N/m].
+    pub bogie_displacement: f64,
+    /// ∂P_i/∂ż_b,j [N·s/m].
+    pub bogie_velocity: f64,
+    /// ∂P_i/∂Q_j [1].
+    pub static_load: f64,
+}
+
 /// How a run is computed (not physics: every choice gives the same results to round-off
 /// or truncation level, which the tests measure).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -629,8 +641,23 @@ impl Simulation {
     /// constant. A bad input or interval is refused before anything changes; a run that
     /// becomes non-finite returns [`ModelError::NonFinite`] after the step (it cannot go on).
     pub fn advance(&mut self, interval: f64, inputs: &Inputs) -> Result<(), ModelError> {
+        self.advance_between(interval, inputs, None)
+    }
+
+    /// Advances by `interval` [s] with the inputs ramping linearly from `start` at the
+    /// interval's beginning to `end` at its end (FMI input derivatives, order 1): each internal
+    /// step sees the inputs at its own end time, and the rolled distance is the integral of the
+    /// ramped speed. With `end` equal to `start` this is [`Self::advance`], bit for bit.
+    pub fn advance_ramped(&mut self, interval: f64, start: &Inputs, end: &Inputs) -> Result<(), ModelError> {
+        self.advance_between(interval, start, Some(end).filter(|end| *end != start))
+    }
+
+    fn advance_between(&mut self, interval: f64, inputs: &Inputs, ramp: Option<&Inputs>) -> Result<(), ModelError> {
         let n = self.count;
         inputs.validate(n)?;
+        if let Some(end) = ramp {
+            end.validate(n)?;
+        }
         let (steps, h) = self.substeps(interval)?;
         self.integrator.prepare(h)?;
         if let Some(car) = self.car.as_mut() {
@@ -670,12 +697,25 @@ impl Simulation {
             work.forces[i] = wheel.contact_force;
             work.deflections[i] = wheel.contact_deflection;
         }
+        // The inputs of the current internal step (ramped: at its end time).
+        let mut current = *inputs;
+        let mut previous_distance = start_distance;
         for k in 1..=steps {
-            let distance = start_distance + inputs.speed * (h * k as f64);
+            let distance = match ramp {
+                None => start_distance + inputs.speed * (h * k as f64),
+                Some(end) => {
+                    let (tau, fraction) = (h * k as f64, k as f64 / steps as f64);
+                    current = inputs.lerp(end, fraction);
+                    for (i, suspension) in suspensions.iter_mut().enumerate().take(n) {
+                        *suspension = self.suspension_input(i, &current);
+                    }
+                    start_distance + inputs.speed * tau + (end.speed - inputs.speed) * tau * tau / (2.0 * interval)
+                }
+            };
             if moving {
                 // Wheel 1 has crossed its bay: the window shifts back by one bay (repeatedly at
                 // high speed), carrying the state with the forces at their previous places.
-                let previous = distance - inputs.speed * h;
+                let previous = if ramp.is_none() { distance - inputs.speed * h } else { previous_distance };
                 while self.origins[0] + distance - shifts as f64 * spacing >= bay_end {
                     let at: [PointVector; MAX_WHEELS] = std::array::from_fn(|i| {
                         if i < n {
@@ -701,8 +741,9 @@ impl Simulation {
             }
             // Free response of wheels and rail, then the N contacts together, then the step's end.
             self.integrator.predict(&work.forces[..n], &mut work.rail_free[..n], &mut work.flexibility[..n * n]);
+            previous_distance = distance;
             for (i, wheel) in wheels[..n].iter_mut().enumerate() {
-                wheel.irregularity = self.irregularity(i, distance, &inputs.wheels[i]);
+                wheel.irregularity = self.irregularity(i, distance, &current.wheels[i]);
             }
             if let Some(car) = self.car.as_mut() {
                 // The car's four wheels: their free displacement and the 4 × 4 flexibility
@@ -742,9 +783,12 @@ impl Simulation {
             }
         }
         self.state.clock.advance(h, steps);
-        self.state.distance = start_distance + inputs.speed * (h * steps as f64);
+        self.state.distance = match ramp {
+            None => start_distance + inputs.speed * (h * steps as f64),
+            Some(_) => previous_distance,
+        };
         self.state.wheels.copy_from_slice(&wheels[..n]);
-        self.state.inputs = *inputs;
+        self.state.inputs = current;
         self.state.shifts = shifts;
         self.suspensions = suspensions;
         // A run that overflowed is reported, not carried on silently (the track's state has
@@ -870,6 +914,50 @@ impl Simulation {
             out.ballast_force = if blocks { self.ballast_force(i, (block_displacement, block_velocity)) } else { 0.0 };
             out.irregularity = run.irregularity;
             out.contact_lost = run.contact_deflection <= 0.0;
+        }
+    }
+
+    /// Wheel i's suspension force P_i [N] (its `suspensionForce` output) with the inputs
+    /// `inputs` set now, before the next step: P = Q − k_r (z_w − z_b − z̄(Q)) − c_r (ż_w − ż_b)
+    /// with the wheel where it is and the bogie point and loads of `inputs` (a direct
+    /// feedthrough). Equal to the step's own value while the inputs are those the last step
+    /// used; with the car (`vehicle.model = 2`) the car's, which ignore these inputs.
+    pub fn suspension_force_with(&self, i: usize, inputs: &Inputs) -> f64 {
+        if let Some(car) = &self.car {
+            return car.suspension_forces()[i];
+        }
+        let wheel = &self.state.wheels[i].wheel;
+        let n = self.count;
+        let same = |a: &WheelInputs, b: &WheelInputs| {
+            a.static_load == b.static_load && a.bogie_displacement == b.bogie_displacement && a.bogie_velocity == b.bogie_velocity
+        };
+        if (0..n).all(|j| same(&inputs.wheels[j], &self.state.inputs.wheels[j])) {
+            self.wheels[i].suspension_force(wheel, &self.suspensions[i])
+        } else {
+            self.wheels[i].suspension_force(wheel, &self.suspension_input(i, inputs))
+        }
+    }
+
+    /// The exact partial derivatives of wheel i's suspension force P_i (see
+    /// [`Self::suspension_force_with`]) now: with respect to its bogie displacement [N/m]
+    /// (k_r), its bogie velocity [N·s/m] (c_r), and wheel j's static load [1]
+    /// (δ_ij + k_r ∂z̄_i/∂Q_j, z̄_i = Σ_j f₀_ij Q_j + (Q_i/k_H)^{2/3}). All 0 with the car, whose
+    /// suspensions do not see these inputs.
+    pub fn suspension_force_partials(&self, i: usize, j: usize, inputs: &Inputs) -> SuspensionPartials {
+        if self.car.is_some() {
+            return SuspensionPartials::default();
+        }
+        let wheel = &self.wheels[i];
+        let n = self.count;
+        let mut reference = self.static_flexibility[i * n + j];
+        if i == j {
+            let load = inputs.wheels[i].static_load;
+            reference += 2.0 / 3.0 * self.hertz_compression_of(i, load) / load;
+        }
+        SuspensionPartials {
+            bogie_displacement: if i == j { wheel.stiffness } else { 0.0 },
+            bogie_velocity: if i == j { wheel.damping } else { 0.0 },
+            static_load: f64::from(u8::from(i == j)) + wheel.stiffness * reference,
         }
     }
 

@@ -20,7 +20,7 @@ use std::fmt::Debug;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 
-use super::table::Variables;
+use super::table::{VariableInfo, Variables};
 
 /// What makes an FMU itself: its names, its description, and its default experiment.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,6 +42,52 @@ pub struct Identity {
     pub log_events: &'static str,
     /// `<DefaultExperiment>`: start time, stop time and step size [s].
     pub default_experiment: DefaultExperiment,
+    /// What the FMU offers beyond inputs held over a step (`<CoSimulation>`'s flags).
+    pub capabilities: Capabilities,
+}
+
+/// What a model offers beyond inputs held over a step; the layer writes it into
+/// `<CoSimulation>` and serves the matching functions. Directional derivatives need no flag:
+/// they are provided when some output declares a dependency ([`FmuModel::dependencies`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Capabilities {
+    /// `canInterpolateInputs="true"`: `fmi2SetRealInputDerivatives` (order 1) makes the inputs
+    /// ramp through the next step ([`FmuModel::advance_ramped`]).
+    pub interpolates_inputs: bool,
+    /// `maxOutputDerivativeOrder="1"`: [`FmuModel::output_rates`] gives the first time
+    /// derivative of every Real output (`fmi2GetRealOutputDerivatives`).
+    pub output_derivatives: bool,
+}
+
+/// How an output depends on an input it declares (`dependenciesKind` of FMI 2.0 §2.2.8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DependencyKind {
+    /// Linearly, with a constant factor (`constant`).
+    Constant,
+    /// Linearly, with a factor fixed after initialization (a parameter's; `fixed`).
+    Fixed,
+    /// Any other way (`dependent`).
+    Dependent,
+}
+
+impl DependencyKind {
+    /// The attribute value.
+    pub fn name(self) -> &'static str {
+        match self {
+            DependencyKind::Constant => "constant",
+            DependencyKind::Fixed => "fixed",
+            DependencyKind::Dependent => "dependent",
+        }
+    }
+}
+
+/// A direct dependency of an output on an input: setting the input changes the output at once,
+/// before any step (direct feedthrough).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Dependency {
+    /// The input's name in the table.
+    pub input: &'static str,
+    pub kind: DependencyKind,
 }
 
 /// `<DefaultExperiment>` [s].
@@ -72,6 +118,8 @@ pub enum StepError {
 /// - `save` / `restore` / `rebuild` round-trip a run bit for bit; `restore` refuses a state
 ///   that does not fit (and then changes nothing).
 /// - `time` is the run's own time from 0 at `build`; the layer adds the experiment's start.
+/// - `outputs` may read the current `inputs` only for an output that declares them
+///   ([`FmuModel::dependencies`]); every other output is a function of the run alone.
 pub trait FmuModel: Sized + Send + Sync + 'static {
     /// Every parameter (fixed after initialization). `Default` plus the table's start values
     /// give the FMU's start values.
@@ -113,8 +161,54 @@ pub trait FmuModel: Sized + Send + Sync + 'static {
     /// The outputs now, written over `out`: in place, since the outputs of a model of many
     /// wheels are large and a host reads them at every communication point (measured, the
     /// four-wheel model: returning its 704-byte outputs by value cost two copies of them per
-    /// fmi2GetReal).
-    fn outputs(&self, simulation: &Self::Simulation, out: &mut Self::Outputs);
+    /// fmi2GetReal). `inputs` are the inputs now (set since the last step, perhaps), for the
+    /// outputs with a direct dependency on them.
+    fn outputs(&self, simulation: &Self::Simulation, inputs: &Self::Inputs, out: &mut Self::Outputs);
+
+    /// Advances `simulation` by `step` [s] with the inputs ramping linearly from `start` (at
+    /// the step's beginning) to `end` (at its end); only called when
+    /// [`Capabilities::interpolates_inputs`] and some input derivative is non-zero. Refused
+    /// steps change nothing, as for [`FmuModel::advance`].
+    fn advance_ramped(
+        &self,
+        simulation: &mut Self::Simulation,
+        step: f64,
+        start: &Self::Inputs,
+        end: &Self::Inputs,
+    ) -> Result<(), StepError> {
+        let _ = end;
+        self.advance(simulation, step, start)
+    }
+
+    /// The first time derivative of every Real output now, written over `out` in the outputs'
+    /// own layout (each field holds the rate of the quantity it holds in [`FmuModel::outputs`];
+    /// units per second). Only called when [`Capabilities::output_derivatives`].
+    fn output_rates(&self, simulation: &Self::Simulation, inputs: &Self::Inputs, out: &mut Self::Outputs) {
+        let _ = (simulation, inputs, out);
+    }
+
+    /// The inputs `output` (a row of the table) depends on directly, for `<ModelStructure>` and
+    /// `fmi2GetDirectionalDerivative`. None by default: outputs change only in a step.
+    fn dependencies(&self, output: &VariableInfo) -> Vec<Dependency> {
+        let _ = output;
+        Vec::new()
+    }
+
+    /// The exact partial derivative ∂output/∂input now (units of output per unit of input), for
+    /// one of the output's declared dependencies.
+    fn partial_derivative(&self, simulation: &Self::Simulation, inputs: &Self::Inputs, output: &VariableInfo, input: &VariableInfo) -> f64 {
+        let _ = (simulation, inputs, output, input);
+        0.0
+    }
+
+    /// A warning about the run as parameterised and driven now (e.g. a time step too coarse
+    /// for what the inputs ask), if any. The layer asks after initialization and after every
+    /// step until it has logged one, and logs it once (status fmi2Warning, category
+    /// `logStatusWarning`, whatever the debug-logging settings). Must be cheap.
+    fn warning(&self, simulation: &Self::Simulation, inputs: &Self::Inputs) -> Option<String> {
+        let _ = (simulation, inputs);
+        None
+    }
 
     /// What `logEvents` watches, now (cheap: read at every communication point).
     fn watched(&self, simulation: &Self::Simulation) -> Self::Watched;

@@ -9,7 +9,7 @@
 
 use std::sync::OnceLock;
 
-use super::adapter::{FmuModel, Identity};
+use super::adapter::{DependencyKind, FmuModel, Identity};
 use super::instance::{DynInstance, Instance, LogFn};
 use super::model_description;
 use super::table::{Access, Causality, EnumType, Unit, Value, VariableInfo, Variables};
@@ -21,13 +21,25 @@ pub struct Fmu<M: FmuModel> {
     identity: OnceLock<Identity>,
     variables: OnceLock<Variables<M>>,
     info: OnceLock<Vec<VariableInfo>>,
+    dependencies: OnceLock<Dependencies>,
     guid: OnceLock<String>,
 }
+
+/// Each row's direct dependencies (by row position, 0-based), resolved from the adapter's
+/// names once: empty for every row but an output that declares some.
+pub type Dependencies = Vec<Vec<(usize, DependencyKind)>>;
 
 impl<M: FmuModel> Fmu<M> {
     /// `model` as an FMU (a `static` of the registry).
     pub const fn new(model: M) -> Self {
-        Fmu { model, identity: OnceLock::new(), variables: OnceLock::new(), info: OnceLock::new(), guid: OnceLock::new() }
+        Fmu {
+            model,
+            identity: OnceLock::new(),
+            variables: OnceLock::new(),
+            info: OnceLock::new(),
+            dependencies: OnceLock::new(),
+            guid: OnceLock::new(),
+        }
     }
 
     /// The adapter.
@@ -45,6 +57,43 @@ impl<M: FmuModel> Fmu<M> {
         self.variables.get_or_init(|| self.model.variables())
     }
 
+    /// Each row's direct dependencies on inputs (row positions), from
+    /// [`FmuModel::dependencies`].
+    ///
+    /// # Panics
+    /// When an output names a row that is not an input of the table: the table is wrong, and no
+    /// FMU must be built from it.
+    pub fn dependencies(&self) -> &Dependencies {
+        self.dependencies.get_or_init(|| {
+            let table = self.variables();
+            table
+                .rows()
+                .iter()
+                .map(|row| {
+                    if row.causality != Causality::Output {
+                        return Vec::new();
+                    }
+                    self.model
+                        .dependencies(&row.info())
+                        .into_iter()
+                        .map(|d| {
+                            let input = table.by_name(d.input).filter(|v| v.causality == Causality::Input);
+                            let input = input.unwrap_or_else(|| panic!("{} depends on {}, which is not an input", row.name, d.input));
+                            (table.position(input.value_reference).expect("a row of the table") - 1, d.kind)
+                        })
+                        .collect::<std::collections::BTreeMap<_, _>>()
+                        .into_iter()
+                        .collect()
+                })
+                .collect()
+        })
+    }
+
+    /// Whether some output declares a dependency (`providesDirectionalDerivative`).
+    pub fn provides_directional_derivative(&self) -> bool {
+        self.dependencies().iter().any(|d| !d.is_empty())
+    }
+
     /// The GUID of this build's model description, `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`:
     /// the FNV-1a-128 digest of the model description rendered with an empty GUID.
     pub fn guid(&self) -> &str {
@@ -58,7 +107,7 @@ impl<M: FmuModel> Fmu<M> {
 
     fn render(&self, guid: &str) -> String {
         let v = self.variables();
-        model_description::render(self.identity(), v.rows(), v.units(), v.enum_types(), guid)
+        model_description::render(self.identity(), v.rows(), self.dependencies(), v.units(), v.enum_types(), guid)
     }
 }
 
@@ -145,7 +194,7 @@ impl<M: FmuModel> AnyFmu for Fmu<M> {
         model.validate_inputs(&inputs)?;
         let outputs = |simulation: &M::Simulation| {
             let mut o = M::Outputs::default();
-            model.outputs(simulation, &mut o);
+            model.outputs(simulation, &inputs, &mut o);
             table
                 .outputs()
                 .map(|v| match v.access {

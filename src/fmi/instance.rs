@@ -18,7 +18,7 @@ use super::fmu_state::{self, FmuState};
 use super::machine::{illegal_call_message, Function, MachineState};
 use super::model_description::LOG_CATEGORIES;
 use super::raw::{fmi2DoStepStatus, fmi2LastSuccessfulTime, fmi2PendingStatus, fmi2Status, fmi2StatusKind, fmi2Terminated};
-use super::table::{Access, Causality, Row, Value, VarType, Variable};
+use super::table::{Access, Causality, Row, Value, VarType, Variability, Variable};
 
 use fmi2Status::{fmi2Error, fmi2Fatal, fmi2OK, fmi2Warning};
 
@@ -88,6 +88,11 @@ pub struct Instance<M: FmuModel> {
     /// The outputs an fmi2Get call reads, computed once per call (only the variables read
     /// are current).
     outputs: M::Outputs,
+    /// First derivatives of inputs set by fmi2SetRealInputDerivatives for the next step: (row
+    /// position, rate in the input's unit per second). Cleared by every fmi2DoStep.
+    input_rates: Vec<(usize, f64)>,
+    /// Whether the model's warning ([`FmuModel::warning`]) has been logged.
+    warned: bool,
 }
 
 /// The value references of the last fmi2Get call, once checked, with their rows' positions in
@@ -145,6 +150,8 @@ impl<M: FmuModel> Instance<M> {
             watched: M::Watched::default(),
             resolved: Resolved::default(),
             outputs: M::Outputs::default(),
+            input_rates: Vec::new(),
+            warned: false,
         }
     }
 
@@ -335,6 +342,7 @@ impl<M: FmuModel> Instance<M> {
                 self.watched = self.model().watched(&simulation);
                 self.simulation = Some(simulation);
                 self.transition(MachineState::StepComplete);
+                self.check_warning();
                 fmi2OK
             }
             Err(e) => {
@@ -366,6 +374,8 @@ impl<M: FmuModel> Instance<M> {
         self.simulation = None;
         self.provisional = None;
         self.watched = M::Watched::default();
+        self.input_rates.clear();
+        self.warned = false;
         self.transition(MachineState::Instantiated);
         fmi2OK
     }
@@ -387,7 +397,7 @@ impl<M: FmuModel> Instance<M> {
     fn outputs(&mut self, f: Function) -> Result<(), fmi2Status> {
         let model = self.model();
         if let Some(sim) = &self.simulation {
-            model.outputs(sim, &mut self.outputs);
+            model.outputs(sim, &self.inputs, &mut self.outputs);
             return Ok(());
         }
         if self.machine != MachineState::InitializationMode {
@@ -406,7 +416,7 @@ impl<M: FmuModel> Instance<M> {
         }
         match &self.provisional.as_ref().expect("just built").simulation {
             Ok(sim) => {
-                model.outputs(sim, &mut self.outputs);
+                model.outputs(sim, &self.inputs, &mut self.outputs);
                 Ok(())
             }
             Err(e) => Err(self.refuse(f, format!("outputs cannot be computed in Initialization Mode: {e}"))),
@@ -616,9 +626,17 @@ impl<M: FmuModel> Instance<M> {
             ));
         }
         let model = self.model();
+        let end = match self.ramp_end(step) {
+            Ok(end) => end,
+            Err(reason) => return self.fail_step(reason),
+        };
         let sim = self.simulation.as_mut().expect("StepComplete has a simulation");
-        match model.advance(sim, step, &self.inputs) {
-            Ok(()) => {}
+        let result = match &end {
+            None => model.advance(sim, step, &self.inputs),
+            Some(end) => model.advance_ramped(sim, step, &self.inputs, end),
+        };
+        match result {
+            Ok(()) => self.input_rates.clear(),
             Err(StepError::Refused(reason)) => return self.fail_step(reason),
             Err(StepError::Broken(reason)) => {
                 // The step ran and overflowed: nothing to continue from (FMI 2.0: Error state).
@@ -630,6 +648,7 @@ impl<M: FmuModel> Instance<M> {
                 return self.fail_step(reason);
             }
         }
+        let sim = self.simulation.as_ref().expect("the step succeeded");
         let now = model.watched(sim);
         if now != self.watched {
             let before = std::mem::replace(&mut self.watched, now);
@@ -637,6 +656,174 @@ impl<M: FmuModel> Instance<M> {
             if let Some(message) = model.event(before, now, t) {
                 self.event(|| message);
             }
+        }
+        self.check_warning();
+        fmi2OK
+    }
+
+    /// The inputs at the end of a step of `step` [s] with the input derivatives set for it, or
+    /// None when none is (the inputs are held). Refused when a ramped input would leave its
+    /// range or the model refuses the end values.
+    fn ramp_end(&self, step: f64) -> Result<Option<M::Inputs>, String> {
+        if self.input_rates.iter().all(|&(_, rate)| rate == 0.0) {
+            return Ok(None);
+        }
+        let rows = self.fmu.variables().rows();
+        let mut end = self.inputs.clone();
+        for &(position, rate) in &self.input_rates {
+            let v = &rows[position];
+            let Access::Input { get, set } = v.access else { unreachable!("only inputs have rates") };
+            let value = get(&self.inputs, v.index) + rate * step;
+            check_range(v, Value::Real(value)).map_err(|e| format!("with its derivative {rate} over the step, {e}"))?;
+            set(&mut end, v.index, value);
+        }
+        self.model().validate_inputs(&end).map_err(|e| format!("at the end of the step, with the input derivatives: {e}"))?;
+        Ok(Some(end))
+    }
+
+    /// Logs the model's warning about the run, once per run.
+    fn check_warning(&mut self) {
+        if self.warned {
+            return;
+        }
+        let Some(sim) = &self.simulation else { return };
+        if let Some(message) = self.model().warning(sim, &self.inputs) {
+            self.warned = true;
+            if let Some(logger) = &self.logger {
+                logger(fmi2Warning, LOG_WARNING, &message);
+            }
+        }
+    }
+
+    // ---- derivatives -----------------------------------------------------------------------
+
+    /// fmi2SetRealInputDerivatives: the first derivatives [unit/s] of continuous Real inputs for
+    /// the next fmi2DoStep, which then ramps each input linearly from its value through the
+    /// step (`canInterpolateInputs`); the derivatives hold for that one step. Order 1 only.
+    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> fmi2Status {
+        let f = Function::SetRealInputDerivatives;
+        if let Err(s) = self.enter(f) {
+            return s;
+        }
+        self.trace(|| format!("{}(vr={vrs:?}, order={orders:?}, value={values:?})", f.name()));
+        if !self.fmu.identity().capabilities.interpolates_inputs {
+            return self.refuse(f, "not provided by this FMU: canInterpolateInputs=\"false\": inputs are held constant over a step");
+        }
+        let table = self.fmu.variables();
+        let mut rates = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let v = match self.lookup(f, vr, Family::Real) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if !matches!(v.access, Access::Input { .. }) || v.variability != Variability::Continuous {
+                return self.refuse(f, format!("{} is not a continuous input", v.name));
+            }
+            if order != 1 {
+                return self
+                    .refuse(f, format!("{}: derivative order {order}: only order 1 (a linear ramp through the step) is provided", v.name));
+            }
+            if !value.is_finite() {
+                return self.refuse(f, format!("{}: derivative {value} is not finite", v.name));
+            }
+            rates.push((table.position(vr).expect("looked up") - 1, value));
+        }
+        for (position, rate) in rates {
+            match self.input_rates.iter_mut().find(|(p, _)| *p == position) {
+                Some(entry) => entry.1 = rate,
+                None => self.input_rates.push((position, rate)),
+            }
+        }
+        fmi2OK
+    }
+
+    /// fmi2GetRealOutputDerivatives (order 1, `maxOutputDerivativeOrder="1"`): the first time
+    /// derivative of Real outputs now [unit/s]. Nothing is written unless every request is valid.
+    pub fn get_real_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> fmi2Status {
+        let f = Function::GetRealOutputDerivatives;
+        if let Err(s) = self.enter(f) {
+            return s;
+        }
+        self.trace(|| format!("{}(vr={vrs:?}, order={orders:?})", f.name()));
+        if !self.fmu.identity().capabilities.output_derivatives {
+            return self.refuse(f, "not provided by this FMU: maxOutputDerivativeOrder=\"0\"");
+        }
+        let mut rows = Vec::with_capacity(vrs.len());
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let v = match self.lookup(f, vr, Family::Real) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if !matches!(v.access, Access::Output { .. }) || v.ty != VarType::Real {
+                return self.refuse(f, format!("{} is not a Real output", v.name));
+            }
+            if order != 1 {
+                return self.refuse(f, format!("{}: derivative order {order}: maxOutputDerivativeOrder is 1", v.name));
+            }
+            rows.push(v);
+        }
+        let Some(sim) = &self.simulation else {
+            return self.refuse(f, format!("output derivatives are not available in state {} (no simulation)", self.machine));
+        };
+        let mut rates = M::Outputs::default();
+        self.model().output_rates(sim, &self.inputs, &mut rates);
+        for (o, v) in out.iter_mut().zip(rows) {
+            let Access::Output { get } = v.access else { unreachable!("checked above") };
+            *o = get(&rates, v.index).as_f64();
+        }
+        fmi2OK
+    }
+
+    /// fmi2GetDirectionalDerivative: dvUnknown = J dvKnown with J_ij = ∂unknown_i/∂known_j, the
+    /// unknowns outputs and the knowns inputs; exact for each declared dependency
+    /// ([`FmuModel::partial_derivative`]), 0 for an input an output does not depend on.
+    pub fn get_directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> fmi2Status {
+        let f = Function::GetDirectionalDerivative;
+        if let Err(s) = self.enter(f) {
+            return s;
+        }
+        self.trace(|| format!("{}(vUnknown_ref={unknowns:?}, vKnown_ref={knowns:?}, dvKnown={seed:?})", f.name()));
+        if !self.fmu.provides_directional_derivative() {
+            return self.refuse(f, "not provided by this FMU: providesDirectionalDerivative=\"false\"");
+        }
+        let table = self.fmu.variables();
+        let mut outputs = Vec::with_capacity(unknowns.len());
+        for &vr in unknowns {
+            let v = match self.lookup(f, vr, Family::Real) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if !matches!(v.access, Access::Output { .. }) || v.ty != VarType::Real {
+                return self.refuse(f, format!("unknown {} is not a Real output", v.name));
+            }
+            outputs.push(table.position(vr).expect("looked up") - 1);
+        }
+        let mut inputs = Vec::with_capacity(knowns.len());
+        for (&vr, &dv) in knowns.iter().zip(seed) {
+            let v = match self.lookup(f, vr, Family::Real) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if !matches!(v.access, Access::Input { .. }) {
+                return self.refuse(f, format!("known {} is not an input", v.name));
+            }
+            if !dv.is_finite() {
+                return self.refuse(f, format!("dvKnown {dv} for {} is not finite", v.name));
+            }
+            inputs.push((table.position(vr).expect("looked up") - 1, dv));
+        }
+        let Some(sim) = self.simulation.as_ref() else {
+            return self.refuse(f, format!("derivatives are not available in state {} (no simulation)", self.machine));
+        };
+        let (model, rows, dependencies) = (self.model(), table.rows(), self.fmu.dependencies());
+        for (o, &output) in out.iter_mut().zip(&outputs) {
+            let mut sum = 0.0;
+            for &(input, dv) in &inputs {
+                if dv != 0.0 && dependencies[output].iter().any(|&(j, _)| j == input) {
+                    sum += model.partial_derivative(sim, &self.inputs, &rows[output].info(), &rows[input].info()) * dv;
+                }
+            }
+            *o = sum;
         }
         fmi2OK
     }
@@ -740,6 +927,7 @@ impl<M: FmuModel> Instance<M> {
         self.inputs = state.inputs.clone();
         self.start_time = state.start_time;
         self.watched = state.watched;
+        self.input_rates.clear();
         self.transition(state.machine);
         fmi2OK
     }
@@ -800,6 +988,9 @@ pub trait DynInstance {
     fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status;
     fn set_string(&mut self, vrs: &[u32]) -> fmi2Status;
     fn do_step(&mut self, current_communication_point: f64, step: f64) -> fmi2Status;
+    fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> fmi2Status;
+    fn get_real_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> fmi2Status;
+    fn get_directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> fmi2Status;
     fn get_status(&self, kind: fmi2StatusKind) -> Result<fmi2Status, fmi2Status>;
     fn get_real_status(&self, kind: fmi2StatusKind) -> Result<f64, fmi2Status>;
     fn get_integer_status(&self, kind: fmi2StatusKind) -> Result<i32, fmi2Status>;
@@ -883,6 +1074,15 @@ impl<M: FmuModel> DynInstance for Instance<M> {
     }
     fn do_step(&mut self, current_communication_point: f64, step: f64) -> fmi2Status {
         Instance::do_step(self, current_communication_point, step)
+    }
+    fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> fmi2Status {
+        Instance::set_real_input_derivatives(self, vrs, orders, values)
+    }
+    fn get_real_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> fmi2Status {
+        Instance::get_real_output_derivatives(self, vrs, orders, out)
+    }
+    fn get_directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> fmi2Status {
+        Instance::get_directional_derivative(self, unknowns, knowns, seed, out)
     }
     fn get_status(&self, kind: fmi2StatusKind) -> Result<fmi2Status, fmi2Status> {
         Instance::get_status(self, kind)

@@ -31,7 +31,7 @@ use std::fmt::Write as _;
 
 use fmi_schema::fmi2 as schema;
 
-use super::adapter::Identity;
+use super::adapter::{DependencyKind, Identity};
 use super::table::{Causality, EnumType, Unit, Value, VarType, Variability, Variable};
 
 /// Log categories declared in `<LogCategories>` and accepted by fmi2SetDebugLogging, with
@@ -193,7 +193,14 @@ fn type_element<A>(v: &Variable<A>) -> String {
 
 /// The `modelDescription.xml` of an FMU: its identity, its rows (in `<ModelVariables>`
 /// order), the units and enumeration types they use, and its GUID (empty when computing it).
-pub fn render<A>(identity: &Identity, rows: &[Variable<A>], units: &[Unit], enum_types: &[&EnumType], guid: &str) -> String {
+pub fn render<A>(
+    identity: &Identity,
+    rows: &[Variable<A>],
+    dependencies: &[Vec<(usize, DependencyKind)>],
+    units: &[Unit],
+    enum_types: &[&EnumType],
+    guid: &str,
+) -> String {
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     // (No "--" inside an XML comment: the regeneration command is in the test's message.)
@@ -223,14 +230,14 @@ pub fn render<A>(identity: &Identity, rows: &[Variable<A>], units: &[Unit], enum
     let co_simulation = schema::CoSimulation {
         model_identifier: identity.model_identifier.into(),
         can_handle_variable_communication_step_size: Some(true),
-        can_interpolate_inputs: Some(false),
-        max_output_derivative_order: Some(0),
+        can_interpolate_inputs: Some(identity.capabilities.interpolates_inputs),
+        max_output_derivative_order: Some(u32::from(identity.capabilities.output_derivatives)),
         can_run_asynchronuously: Some(false),
         can_be_instantiated_only_once_per_process: Some(false),
         can_not_use_memory_management_functions: Some(true),
         can_get_and_set_fmu_state: Some(true),
         can_serialize_fmu_state: Some(true),
-        provides_directional_derivative: Some(false),
+        provides_directional_derivative: Some(dependencies.iter().any(|d| !d.is_empty())),
         ..Default::default()
     };
     writeln!(x, "  {}", fragment!(&co_simulation)).unwrap();
@@ -301,8 +308,9 @@ pub fn render<A>(identity: &Identity, rows: &[Variable<A>], units: &[Unit], enum
     }
     x.push_str("  </ModelVariables>\n");
 
-    // Outputs: every output; `dependencies=""` because an output changes only in fmi2DoStep
-    // (inputs set after a step act in the next one: no direct feedthrough).
+    // Outputs: every output, with the inputs it depends on directly (its value changes when they
+    // are set, before a step; `FmuModel::dependencies`); `dependencies=""` for an output that
+    // changes only in fmi2DoStep (inputs set after a step act in the next one).
     // InitialUnknowns: the outputs again (initial="calculated"); in Initialization Mode they
     // are the static equilibrium under the inputs and parameters set so far, so they depend on
     // (nearly) all of those knowns, which is what an absent `dependencies` attribute says.
@@ -310,7 +318,14 @@ pub fn render<A>(identity: &Identity, rows: &[Variable<A>], units: &[Unit], enum
     x.push_str("    <Outputs>\n");
     for (i, v) in rows.iter().enumerate() {
         if v.causality == Causality::Output {
-            writeln!(x, "      <Unknown index=\"{}\" dependencies=\"\"/>", i + 1).unwrap();
+            let known = &dependencies[i];
+            let indices: Vec<String> = known.iter().map(|(j, _)| (j + 1).to_string()).collect();
+            write!(x, "      <Unknown index=\"{}\" dependencies=\"{}\"", i + 1, indices.join(" ")).unwrap();
+            if !known.is_empty() {
+                let kinds: Vec<&str> = known.iter().map(|(_, kind)| kind.name()).collect();
+                write!(x, " dependenciesKind=\"{}\"", kinds.join(" ")).unwrap();
+            }
+            x.push_str("/>\n");
         }
     }
     x.push_str("    </Outputs>\n");

@@ -19,12 +19,15 @@
 //! (`suspensionForce` 205, `staticLoad` 101, `bogieDisplacement` 102, `bogieVelocity` 103);
 //! the `carBody.*` and `bogie[j].*` outputs of the four-wheel table (220–233).
 
-use crate::error::ModelError;
-use crate::fmi::adapter::{DefaultExperiment, FmuModel, Identity, StepError};
+use crate::fmi::adapter::{Capabilities, DefaultExperiment, FmuModel, Identity, StepError};
 use crate::fmi::fmu::Fmu;
 use crate::fmi::table::{indexed_name, indexed_value_reference, real_row, with_access, Access, Causality, Row, Value, Variable, Variables};
-use crate::fmus::wheelrail::{VARIABLES, VEHICLE_VARIABLES};
+use crate::fmus::wheelrail::{step_error, VARIABLES, VEHICLE_VARIABLES};
 use crate::vehicle::{CoachInputs, CoachOutputs, CoachParameters, CoachRun, CoachState, MAX_SUSPENSION_FORCE, WHEELS};
+
+/// The per-wheel numbers k (value reference 1000·i + k) of the interface Jacobian's parameters.
+const COUPLING_STIFFNESS: u32 = 70;
+const COUPLING_DAMPING: u32 = 71;
 
 /// The half coach as an FMU.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -99,6 +102,35 @@ impl Vehicle {
                     "Largest internal Newmark time step of the bodies dt [s]; a communication step is split into equal steps no longer";
             }
             rows.push(with_access(info, Access::Parameter { get, set }));
+        }
+        let couplings: [(&str, u32, &str, &str, ParameterGet, ParameterSet); 2] = [
+            (
+                "couplingStiffness",
+                COUPLING_STIFFNESS,
+                "N/m",
+                "Interface Jacobian dP/dz_b of wheel {n}'s suspension force [N/m]: inside a communication step the bogie frame \
+                 feels P = P_n + couplingStiffness (z_b - z_b,n) + couplingDamping (v_b - v_b,n), integrated implicitly \
+                 (0: plain Jacobi, the force held; the track FMU's primary stiffness k_r, from its directional derivative)",
+                |p, w| Value::Real(p.coupling.stiffness[w]),
+                |p, w, v| p.coupling.stiffness[w] = v.as_f64(),
+            ),
+            (
+                "couplingDamping",
+                COUPLING_DAMPING,
+                "N.s/m",
+                "Interface Jacobian dP/dv_b of wheel {n}'s suspension force [N.s/m] (see couplingStiffness; the track FMU's \
+                 primary damping c_r)",
+                |p, w| Value::Real(p.coupling.damping[w]),
+                |p, w, v| p.coupling.damping[w] = v.as_f64(),
+            ),
+        ];
+        for w in 0..WHEELS {
+            for (member, k, unit, description, get, set) in couplings {
+                let description = description.replace("{n}", &(w + 1).to_string());
+                let row =
+                    real_row(indexed_name("wheel", w, member), indexed_value_reference(w, k), w, Causality::Parameter, unit, description);
+                rows.push(with_access(Variable { start: Some(Value::Real(0.0)), min: Some(0.0), ..row }, Access::Parameter { get, set }));
+            }
         }
         let rest = CoachInputs::default().suspension_forces;
         for (w, rest) in rest.into_iter().enumerate() {
@@ -192,6 +224,7 @@ impl FmuModel for Vehicle {
                             positive downward from static equilibrium, units are SI.",
             log_events: "State-machine transitions",
             default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.02, step_size: 1e-4 },
+            capabilities: Capabilities { interpolates_inputs: true, output_derivatives: true },
         }
     }
 
@@ -222,18 +255,23 @@ impl FmuModel for Vehicle {
     }
 
     fn advance(&self, simulation: &mut CoachRun, step: f64, inputs: &CoachInputs) -> Result<(), StepError> {
-        simulation.advance(step, inputs).map_err(|e| match e {
-            ModelError::NonFinite { .. } => StepError::Broken(e.to_string()),
-            _ => StepError::Refused(e.to_string()),
-        })
+        simulation.advance(step, inputs).map_err(step_error)
+    }
+
+    fn advance_ramped(&self, simulation: &mut CoachRun, step: f64, start: &CoachInputs, end: &CoachInputs) -> Result<(), StepError> {
+        simulation.advance_ramped(step, start, end).map_err(step_error)
     }
 
     fn time(&self, simulation: &CoachRun) -> f64 {
         simulation.time()
     }
 
-    fn outputs(&self, simulation: &CoachRun, out: &mut CoachOutputs) {
+    fn outputs(&self, simulation: &CoachRun, _inputs: &CoachInputs, out: &mut CoachOutputs) {
         *out = simulation.outputs();
+    }
+
+    fn output_rates(&self, simulation: &CoachRun, _inputs: &CoachInputs, out: &mut CoachOutputs) {
+        *out = simulation.output_rates();
     }
 
     fn watched(&self, _simulation: &CoachRun) {}

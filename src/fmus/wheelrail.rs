@@ -13,10 +13,10 @@
 //! this single-wheel table has index 0 in every row and the functions do not read it.
 
 use crate::error::ModelError;
-use crate::fmi::adapter::{DefaultExperiment, FmuModel, Identity, StepError};
+use crate::fmi::adapter::{Capabilities, DefaultExperiment, Dependency, DependencyKind, FmuModel, Identity, StepError};
 use crate::fmi::fmu::Fmu;
-use crate::fmi::table::Variables;
 pub use crate::fmi::table::{Causality, EnumItem, EnumType, Unit, Value, VarType, Variability};
+use crate::fmi::table::{VariableInfo, Variables};
 use crate::io::{Inputs, Outputs};
 use crate::irregularity::Spectrum;
 use crate::params::Parameters;
@@ -42,7 +42,77 @@ pub const IDENTITY: Identity = Identity {
     log_events: "State-machine transitions, loss and recovery of wheel-rail contact",
     // SPEC: one pass of the paper case.
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.02, step_size: 1e-4 },
+    capabilities: TRACK_CAPABILITIES,
 };
+
+/// What the track FMUs offer beyond held inputs: every input ramps through a step with its
+/// derivative ([`Simulation::advance_ramped`]); no output derivatives (the rail's and the
+/// blocks' rates are not at hand in every integrator).
+pub const TRACK_CAPABILITIES: Capabilities = Capabilities { interpolates_inputs: true, output_derivatives: false };
+
+/// The `k` (value reference modulo 1000, the single-wheel number) of a suspension force output.
+const SUSPENSION_FORCE: u32 = 205;
+/// The `k` of the inputs a suspension force depends on: static load, bogie displacement and
+/// velocity.
+const STATIC_LOAD: u32 = 101;
+const BOGIE_DISPLACEMENT: u32 = 102;
+const BOGIE_VELOCITY: u32 = 103;
+
+/// The direct dependencies of a track FMU's output (SPEC §10): wheel i's suspension force
+/// P_i = Q_i − k_r (z_w − z_b − z̄) − c_r (ż_w − ż_b) on its bogie point's displacement and
+/// velocity (factors k_r, c_r: fixed) and on every wheel's static load (through the
+/// suspension reference z̄_i; dependent, for the Hertz compression of its own). `name(j, k)`
+/// is the name of wheel j's input of number k. Every other output changes only in a step.
+pub(crate) fn track_dependencies(output: &VariableInfo, wheels: usize, name: impl Fn(usize, u32) -> &'static str) -> Vec<Dependency> {
+    if output.value_reference % 1000 != SUSPENSION_FORCE {
+        return Vec::new();
+    }
+    let i = output.index;
+    let mut dependencies = vec![
+        Dependency { input: name(i, BOGIE_DISPLACEMENT), kind: DependencyKind::Fixed },
+        Dependency { input: name(i, BOGIE_VELOCITY), kind: DependencyKind::Fixed },
+    ];
+    for j in 0..wheels {
+        let kind = if j == i { DependencyKind::Dependent } else { DependencyKind::Fixed };
+        dependencies.push(Dependency { input: name(j, STATIC_LOAD), kind });
+    }
+    dependencies
+}
+
+/// ∂output/∂input for a dependency of [`track_dependencies`], exact
+/// ([`Simulation::suspension_force_partials`]).
+pub(crate) fn track_partial(simulation: &Simulation, inputs: &Inputs, output: &VariableInfo, input: &VariableInfo) -> f64 {
+    let partials = simulation.suspension_force_partials(output.index, input.index, inputs);
+    match input.value_reference % 1000 {
+        BOGIE_DISPLACEMENT => partials.bogie_displacement,
+        BOGIE_VELOCITY => partials.bogie_velocity,
+        STATIC_LOAD => partials.static_load,
+        _ => 0.0,
+    }
+}
+
+/// Writes every wheel's suspension force with the inputs set now (a direct feedthrough: see
+/// [`Simulation::suspension_force_with`]) over the outputs of the last step.
+pub(crate) fn write_suspension_forces(simulation: &Simulation, inputs: &Inputs, out: &mut Outputs) {
+    for i in 0..simulation.wheel_count() {
+        out.wheels[i].suspension_force = simulation.suspension_force_with(i, inputs);
+    }
+}
+
+/// [`FmuModel::advance_ramped`] of the track FMUs, with the physics' errors in the layer's terms.
+pub(crate) fn track_advance_ramped(simulation: &mut Simulation, step: f64, start: &Inputs, end: &Inputs) -> Result<(), StepError> {
+    simulation.advance_ramped(step, start, end).map_err(step_error)
+}
+
+/// The layer's reading of a failed step of the physics.
+pub(crate) fn step_error(e: ModelError) -> StepError {
+    match e {
+        // The step ran and overflowed: nothing to continue from.
+        ModelError::NonFinite { .. } => StepError::Broken(e.to_string()),
+        // Refused before anything changed.
+        _ => StepError::Refused(e.to_string()),
+    }
+}
 
 impl FmuModel for WheelRail {
     type Parameters = Parameters;
@@ -84,20 +154,33 @@ impl FmuModel for WheelRail {
     }
 
     fn advance(&self, simulation: &mut Simulation, step: f64, inputs: &Inputs) -> Result<(), StepError> {
-        simulation.advance(step, inputs).map_err(|e| match e {
-            // The step ran and overflowed: nothing to continue from.
-            ModelError::NonFinite { .. } => StepError::Broken(e.to_string()),
-            // Refused before anything changed.
-            _ => StepError::Refused(e.to_string()),
-        })
+        simulation.advance(step, inputs).map_err(step_error)
+    }
+
+    fn advance_ramped(&self, simulation: &mut Simulation, step: f64, start: &Inputs, end: &Inputs) -> Result<(), StepError> {
+        track_advance_ramped(simulation, step, start, end)
+    }
+
+    fn dependencies(&self, output: &VariableInfo) -> Vec<Dependency> {
+        let names = |_: usize, k: u32| match k {
+            STATIC_LOAD => "staticLoad",
+            BOGIE_DISPLACEMENT => "bogieDisplacement",
+            _ => "bogieVelocity",
+        };
+        track_dependencies(output, 1, names)
+    }
+
+    fn partial_derivative(&self, simulation: &Simulation, inputs: &Inputs, output: &VariableInfo, input: &VariableInfo) -> f64 {
+        track_partial(simulation, inputs, output, input)
     }
 
     fn time(&self, simulation: &Simulation) -> f64 {
         simulation.time()
     }
 
-    fn outputs(&self, simulation: &Simulation, out: &mut Outputs) {
+    fn outputs(&self, simulation: &Simulation, inputs: &Inputs, out: &mut Outputs) {
         simulation.write_outputs(out);
+        write_suspension_forces(simulation, inputs, out);
     }
 
     fn watched(&self, simulation: &Simulation) -> bool {

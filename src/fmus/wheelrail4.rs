@@ -12,13 +12,15 @@
 //! `wheel[2].contactForce` is 2200; `wheel[i].offset`, which has no single-wheel counterpart,
 //! has k = 50).
 
-use crate::fmi::adapter::{DefaultExperiment, FmuModel, Identity, StepError};
+use crate::fmi::adapter::{DefaultExperiment, Dependency, FmuModel, Identity, StepError};
 use crate::fmi::fmu::Fmu;
 use crate::fmi::table::{
     indexed_name, indexed_value_reference, leak, real_row, with_access, Access, Causality, Row, Value, VarType, Variability, Variable,
-    Variables,
+    VariableInfo, Variables,
 };
-use crate::fmus::wheelrail::{WheelRail, WHEELRAIL};
+use crate::fmus::wheelrail::{
+    track_advance_ramped, track_dependencies, track_partial, write_suspension_forces, WheelRail, TRACK_CAPABILITIES, WHEELRAIL,
+};
 use crate::fmus::wheelrail::{ENUM_TYPES, UNITS, VARIABLES, VEHICLE_MODEL, VEHICLE_UNITS, VEHICLE_VARIABLES};
 use crate::io::{Inputs, Outputs};
 use crate::params::{default_support_count, Parameters, DEFAULT_OFFSETS};
@@ -263,6 +265,7 @@ impl FmuModel for WheelRailN {
             )),
             log_events: "State-machine transitions, loss and recovery of each wheel's contact",
             default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 0.02, step_size: 1e-4 },
+            capabilities: TRACK_CAPABILITIES,
         }
     }
 
@@ -327,13 +330,34 @@ impl FmuModel for WheelRailN {
         WheelRail.advance(simulation, step, inputs)
     }
 
+    fn advance_ramped(&self, simulation: &mut Simulation, step: f64, start: &Inputs, end: &Inputs) -> Result<(), StepError> {
+        track_advance_ramped(simulation, step, start, end)
+    }
+
+    fn dependencies(&self, output: &VariableInfo) -> Vec<Dependency> {
+        let names = |j: usize, k: u32| {
+            let member = match k % 1000 {
+                101 => "staticLoad",
+                102 => "bogieDisplacement",
+                _ => "bogieVelocity",
+            };
+            indexed_name("wheel", j, member)
+        };
+        track_dependencies(output, self.wheels, names)
+    }
+
+    fn partial_derivative(&self, simulation: &Simulation, inputs: &Inputs, output: &VariableInfo, input: &VariableInfo) -> f64 {
+        track_partial(simulation, inputs, output, input)
+    }
+
     fn time(&self, simulation: &Simulation) -> f64 {
         simulation.time()
     }
 
-    fn outputs(&self, simulation: &Simulation, out: &mut Outputs) {
+    fn outputs(&self, simulation: &Simulation, inputs: &Inputs, out: &mut Outputs) {
         // (This FMU reports no block displacement or ballast force.)
         simulation.write_contact_outputs(out);
+        write_suspension_forces(simulation, inputs, out);
     }
 
     fn watched(&self, simulation: &Simulation) -> u8 {

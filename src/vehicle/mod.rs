@@ -262,6 +262,13 @@ fn body_outputs(displacement: &[f64], acceleration: &[f64]) -> (CarBodyOutputs, 
 #[derive(Debug, Clone)]
 pub struct VehicleBodies {
     bodies: Bodies,
+    /// The interface Jacobian at the bogie points (SPEC §10), k_c [N/m] and c_c [N·s/m] per
+    /// wheel, or None for plain Jacobi (held forces).
+    coupling: Option<Couplings>,
+    /// K + B K_c Bᵀ and C + B C_c Bᵀ: the matrices a coupled step integrates (the bodies' own
+    /// without coupling).
+    step_stiffness: Matrix6<f64>,
+    step_damping: Matrix6<f64>,
     scheme: Newmark,
     static_loads: [f64; WHEELS],
     displacement: Vector6<f64>,
@@ -278,6 +285,9 @@ impl VehicleBodies {
         let bodies = Bodies::new(params)?;
         positive("wheel.mass", wheel_mass)?;
         Ok(Self {
+            coupling: None,
+            step_stiffness: bodies.stiffness,
+            step_damping: bodies.damping,
             bodies,
             scheme,
             static_loads: static_wheel_loads(params, wheel_mass),
@@ -289,6 +299,31 @@ impl VehicleBodies {
         })
     }
 
+    /// The same bodies with the interface Jacobian `couplings` at the bogie points (SPEC §10):
+    /// inside a coupled step ([`Self::step_coupled`]) the suspension force on wheel i is
+    /// P_i(t) = P_i,n + k_c,i (z_bp,i(t) − z_bp,i(t_n)) + c_c,i (ż_bp,i(t) − ż_bp,i(t_n)),
+    /// integrated implicitly: K + B K_c Bᵀ and C + B C_c Bᵀ enter the step's matrices. All
+    /// zeros leave the bodies as they are (plain Jacobi, bit for bit).
+    pub fn with_coupling(mut self, couplings: &Couplings) -> Result<Self, ParameterError> {
+        couplings.validate()?;
+        if couplings.is_zero() {
+            return Ok(self);
+        }
+        let points = &self.bodies.wheel_points;
+        let diagonal = |values: [f64; WHEELS]| Matrix4::from_diagonal(&Vector4::from(values));
+        self.step_stiffness = self.bodies.stiffness + points * diagonal(couplings.stiffness) * points.transpose();
+        self.step_damping = self.bodies.damping + points * diagonal(couplings.damping) * points.transpose();
+        self.coupling = Some(*couplings);
+        self.steps = StepCache::default();
+        self.current = None;
+        Ok(self)
+    }
+
+    /// The interface Jacobian, if any.
+    pub fn coupling(&self) -> Option<&Couplings> {
+        self.coupling.as_ref()
+    }
+
     /// Makes h [s] the current step size, factorising M + γhC + βh²K the first time h is seen
     /// (the last [`crate::integrators::newmark::STEP_CACHE_SIZE`] step sizes are kept).
     pub fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
@@ -297,9 +332,8 @@ impl VehicleBodies {
             return Ok(());
         }
         let (bodies, scheme) = (&self.bodies, self.scheme);
-        let index = self
-            .steps
-            .get_or_build(h, || BodiesStep::new(&bodies.mass, &bodies.damping, &bodies.stiffness, &bodies.wheel_points, h, scheme))?;
+        let (damping, stiffness) = (&self.step_damping, &self.step_stiffness);
+        let index = self.steps.get_or_build(h, || BodiesStep::new(&bodies.mass, damping, stiffness, &bodies.wheel_points, h, scheme))?;
         self.current = Some(index);
         Ok(())
     }
@@ -308,13 +342,37 @@ impl VehicleBodies {
     /// `suspensionForce`, downward on the wheel); the bogie frames feel Q_i − P_i downward at the
     /// bogie points. A non-finite force or step is refused and the state left as it was.
     pub fn step(&mut self, h: f64, suspension_forces: &[f64; WHEELS]) -> Result<(), ModelError> {
+        self.step_with(h, suspension_forces, None)
+    }
+
+    /// One Newmark step of h [s] inside a communication step that began at the bogie points'
+    /// `anchor` (their displacement and velocity then, [`Self::anchor`]): the suspension force
+    /// is `suspension_forces` (P_n, or its ramp at the step's end) plus the interface Jacobian's
+    /// k_c (z_bp − z_bp,n) + c_c (ż_bp − ż_bp,n), integrated implicitly. Without coupling, [`Self::step`].
+    pub fn step_coupled(&mut self, h: f64, suspension_forces: &[f64; WHEELS], anchor: &Anchor) -> Result<(), ModelError> {
+        self.step_with(h, suspension_forces, Some(anchor))
+    }
+
+    /// The bogie points' displacement [m] and velocity [m/s] now, where a coupled
+    /// communication step starts from.
+    pub fn anchor(&self) -> Anchor {
+        Anchor { displacement: self.bogie_point_displacements(), velocity: self.bogie_point_velocities() }
+    }
+
+    fn step_with(&mut self, h: f64, suspension_forces: &[f64; WHEELS], anchor: Option<&Anchor>) -> Result<(), ModelError> {
         if let Some(i) = suspension_forces.iter().position(|p| !p.is_finite()) {
             let name = SUSPENSION_FORCE_NAMES[i];
             return Err(InputError::OutOfRange { name: name.to_string(), value: suspension_forces[i], range: "finite" }.into());
         }
         self.prepare(h)?;
         let step = self.steps.get(self.current.expect("prepared"));
-        let primary = Vector4::from_fn(|i, _| self.static_loads[i] - suspension_forces[i]);
+        let mut primary = Vector4::from_fn(|i, _| self.static_loads[i] - suspension_forces[i]);
+        if let (Some(c), Some(anchor)) = (&self.coupling, anchor) {
+            // Q − P_n − k_c (z − z_n) − c_c (ż − ż_n): the z and ż parts sit in the step's matrices.
+            for i in 0..WHEELS {
+                primary[i] += c.stiffness[i] * anchor.displacement[i] + c.damping[i] * anchor.velocity[i];
+            }
+        }
         let (x, v) = predictors(&self.displacement, &self.velocity, &self.acceleration, h, self.scheme);
         let acceleration = step.acceleration(&primary, &x, &v);
         self.displacement = x + acceleration * (self.scheme.beta * h * h);
@@ -346,6 +404,24 @@ impl VehicleBodies {
     /// The car body's and the bogie frames' motion as outputs (`carBody.*`, `bogie[j].*`).
     pub fn body_outputs(&self) -> (CarBodyOutputs, [BogieOutputs; BOGIES]) {
         body_outputs(self.displacement.as_slice(), self.acceleration.as_slice())
+    }
+
+    /// Acceleration of the bogie point above each wheel z̈_bp,i [m/s²].
+    pub fn bogie_point_accelerations(&self) -> [f64; WHEELS] {
+        self.bodies.bogie_points(&self.acceleration)
+    }
+
+    /// The bodies' velocity ẋ [m/s, rad/s].
+    pub fn velocity(&self) -> &Vector6<f64> {
+        &self.velocity
+    }
+
+    /// The bodies' jerk x⃛ [m/s³, rad/s³] now under held suspension forces: differentiating
+    /// M ẍ + C ẋ + K x = B (Q − P) with P held (plus the interface Jacobian's k_c ż_bp + c_c z̈_bp
+    /// when coupled) gives M x⃛ = −C' ẍ − K' ẋ with the step's matrices C', K'.
+    pub fn jerk(&self) -> Vector6<f64> {
+        let rhs = -(self.step_damping * self.acceleration) - self.step_stiffness * self.velocity;
+        Vector6::from_fn(|k, _| rhs[k] / self.bodies.mass[(k, k)])
     }
 
     /// Number of factorisations made so far (one per distinct step size while it stays cached).
@@ -694,6 +770,49 @@ impl CarOnWheels {
 /// Largest magnitude of a suspension force input the co-simulated coach accepts [N].
 pub const MAX_SUSPENSION_FORCE: f64 = 1.0e8;
 
+/// The interface Jacobian of SPEC §10 at the four bogie points: ∂P_i/∂z_bp,i and ∂P_i/∂ż_bp,i
+/// of the wheel model's suspension forces, FMI `wheel[i].couplingStiffness` and
+/// `wheel[i].couplingDamping`. 0 (the default) is plain Jacobi coupling; the paper's primary
+/// suspension k_r, c_r is what the track FMU reports (`fmi2GetDirectionalDerivative`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "camelCase", default)]
+pub struct Couplings {
+    /// k_c,i [N/m], wheel 1 … 4.
+    pub stiffness: [f64; WHEELS],
+    /// c_c,i [N·s/m], wheel 1 … 4.
+    pub damping: [f64; WHEELS],
+}
+
+/// FMI names of the coupling parameters (for error messages).
+const COUPLING_STIFFNESS_NAMES: [&str; WHEELS] =
+    ["wheel[1].couplingStiffness", "wheel[2].couplingStiffness", "wheel[3].couplingStiffness", "wheel[4].couplingStiffness"];
+const COUPLING_DAMPING_NAMES: [&str; WHEELS] =
+    ["wheel[1].couplingDamping", "wheel[2].couplingDamping", "wheel[3].couplingDamping", "wheel[4].couplingDamping"];
+
+impl Couplings {
+    /// Refuses a negative or non-finite value, naming it.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        for i in 0..WHEELS {
+            non_negative(COUPLING_STIFFNESS_NAMES[i], self.stiffness[i])?;
+            non_negative(COUPLING_DAMPING_NAMES[i], self.damping[i])?;
+        }
+        Ok(())
+    }
+
+    /// Whether every value is 0 (plain Jacobi).
+    pub fn is_zero(&self) -> bool {
+        self.stiffness.iter().chain(&self.damping).all(|&v| v == 0.0)
+    }
+}
+
+/// Where a coupled communication step starts: the bogie points' displacement z_bp,n [m] and
+/// velocity ż_bp,n [m/s].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Anchor {
+    pub displacement: [f64; WHEELS],
+    pub velocity: [f64; WHEELS],
+}
+
 /// The wheel's mass, the one wheel parameter the bodies need (for the static loads):
 /// FMI `wheel.mass`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -717,6 +836,8 @@ pub struct CoachParameters {
     pub vehicle: VehicleParameters,
     pub wheel: WheelMass,
     pub solver: crate::params::Solver,
+    /// The interface Jacobian (`wheel[i].coupling*`).
+    pub coupling: Couplings,
 }
 
 impl CoachParameters {
@@ -724,6 +845,7 @@ impl CoachParameters {
     pub fn validate(&self) -> Result<(), ParameterError> {
         self.vehicle.validate()?;
         positive("wheel.mass", self.wheel.mass)?;
+        self.coupling.validate()?;
         self.solver.validate()
     }
 
@@ -807,7 +929,7 @@ impl CoachRun {
     pub fn new(params: &CoachParameters, inputs: &CoachInputs) -> Result<Self, ModelError> {
         params.validate()?;
         inputs.validate()?;
-        let bodies = VehicleBodies::new(&params.vehicle, params.wheel.mass, params.scheme())?;
+        let bodies = VehicleBodies::new(&params.vehicle, params.wheel.mass, params.scheme())?.with_coupling(&params.coupling)?;
         let clock = crate::clock::Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 };
         Ok(Self { params: *params, bodies, clock, inputs: *inputs })
     }
@@ -825,11 +947,46 @@ impl CoachRun {
     /// Advances by `interval` [s] with `inputs` held; a bad input or interval is refused
     /// before anything changes.
     pub fn advance(&mut self, interval: f64, inputs: &CoachInputs) -> Result<(), ModelError> {
+        self.advance_between(interval, inputs, None)
+    }
+
+    /// Advances by `interval` [s] with the suspension forces ramping linearly from `start` to
+    /// `end` (FMI input derivatives, order 1: P_n + Ṗ τ). With the interface Jacobian the ramp
+    /// is taken without the part the bogie points' own motion explains, Ṗ − k_c ż_bp,n − c_c z̈_bp,n,
+    /// since that part is integrated implicitly: a host that passes the total rate Ṗ of the
+    /// wheel model's force gets P(t) = P_n + Ṗ τ to first order either way.
+    pub fn advance_ramped(&mut self, interval: f64, start: &CoachInputs, end: &CoachInputs) -> Result<(), ModelError> {
+        self.advance_between(interval, start, Some(end).filter(|end| *end != start))
+    }
+
+    fn advance_between(&mut self, interval: f64, inputs: &CoachInputs, ramp: Option<&CoachInputs>) -> Result<(), ModelError> {
         inputs.validate()?;
+        if let Some(end) = ramp {
+            end.validate()?;
+        }
         let (steps, h) = crate::clock::substeps(self.time(), interval, self.params.solver.time_step)?;
         self.bodies.prepare(h)?;
-        for _ in 0..steps {
-            self.bodies.step(h, &inputs.suspension_forces)?;
+        let anchor = self.bodies.anchor();
+        // The rate of each force through the step [N/s]: the host's, less the coupled part.
+        let rates: Option<[f64; WHEELS]> = ramp.map(|end| {
+            let acceleration = self.bodies.bogie_point_accelerations();
+            std::array::from_fn(|i| {
+                let own = (end.suspension_forces[i] - inputs.suspension_forces[i]) / interval;
+                let c = &self.params.coupling;
+                own - c.stiffness[i] * anchor.velocity[i] - c.damping[i] * acceleration[i]
+            })
+        });
+        let coupled = self.bodies.coupling().is_some();
+        for k in 1..=steps {
+            let forces = match &rates {
+                None => inputs.suspension_forces,
+                Some(rates) => std::array::from_fn(|i| inputs.suspension_forces[i] + rates[i] * (h * k as f64)),
+            };
+            if coupled {
+                self.bodies.step_coupled(h, &forces, &anchor)?;
+            } else {
+                self.bodies.step(h, &forces)?;
+            }
         }
         self.clock.advance(h, steps);
         self.inputs = *inputs;
@@ -848,6 +1005,24 @@ impl CoachRun {
             bogie_displacement: b.bogie_point_displacements(),
             bogie_velocity: b.bogie_point_velocities(),
             static_load: b.static_loads(),
+            car_body,
+            bogies,
+        }
+    }
+
+    /// The rate of every output now [unit/s], in the outputs' own layout (see
+    /// [`CoachOutputs`]): the bogie points' velocity and acceleration, 0 for the static loads,
+    /// the car body's velocity, jerk and pitch rate, the bogie frames' velocity and pitch rate;
+    /// exact for the bodies' equations with the forces held (the derivatives a host sets hold
+    /// for one step only).
+    pub fn output_rates(&self) -> CoachOutputs {
+        let b = &self.bodies;
+        let (velocity, jerk) = (b.velocity(), b.jerk());
+        let (car_body, bogies) = body_outputs(velocity.as_slice(), jerk.as_slice());
+        CoachOutputs {
+            bogie_displacement: b.bogie_point_velocities(),
+            bogie_velocity: b.bogie_point_accelerations(),
+            static_load: [0.0; WHEELS],
             car_body,
             bogies,
         }
@@ -999,5 +1174,165 @@ mod tests {
             car.correct(&q);
         }
         assert_eq!(car.factorisations(), 2);
+    }
+
+    /// A wheel side whose force is exactly linear in the bogie point's motion,
+    /// P_i = Q_i + k (z_bp,i) + c ż_bp,i + F_i (the wheels held still on a rigid rail, F_i a
+    /// constant extra load): the interface Jacobian k_c = k, c_c = c then makes a coarse
+    /// communication step exact, to round-off, whatever its length; plain Jacobi at the same
+    /// step drifts far from it.
+    fn linear_wheels(params: &CoachParameters, step: f64, stop: f64) -> CoachOutputs {
+        let (k, c) = (2.21e6, 165.96e3);
+        let mut run = CoachRun::new(params, &CoachInputs::default()).unwrap();
+        let q = static_wheel_loads(&params.vehicle, params.wheel.mass);
+        let extra = [-2.0e4, 0.0, 0.0, 0.0];
+        let steps = (stop / step).round() as usize;
+        for _ in 0..steps {
+            let o = run.outputs();
+            let forces = std::array::from_fn(|i| q[i] + k * o.bogie_displacement[i] + c * o.bogie_velocity[i] + extra[i]);
+            run.advance(step, &CoachInputs { suspension_forces: forces }).unwrap();
+        }
+        run.outputs()
+    }
+
+    #[test]
+    fn the_interface_jacobian_makes_a_linear_coupling_exact_at_any_step() {
+        let coupled =
+            CoachParameters { coupling: Couplings { stiffness: [2.21e6; WHEELS], damping: [165.96e3; WHEELS] }, ..Default::default() };
+        let reference = linear_wheels(&coupled, 1e-4, 0.06);
+        for step in [2e-3, 5e-3, 1e-2] {
+            let o = linear_wheels(&coupled, step, 0.06);
+            for i in 0..WHEELS {
+                let (a, b) = (o.bogie_displacement[i], reference.bogie_displacement[i]);
+                assert!((a - b).abs() <= 1e-9 * reference.bogie_displacement[0].abs(), "H = {step}: wheel {i}: {a} against {b}");
+            }
+        }
+        // The bogie sinks under the extra 20 kN: the comparison is of a real motion.
+        assert!(reference.bogie_displacement[0] > 1e-4, "{:?}", reference.bogie_displacement);
+        // Plain Jacobi holds the force over the step: at 5 ms it is off by far more.
+        let plain = linear_wheels(&CoachParameters::default(), 5e-3, 0.06);
+        let plain_reference = linear_wheels(&CoachParameters::default(), 1e-4, 0.06);
+        let error = (plain.bogie_displacement[0] - plain_reference.bogie_displacement[0]).abs();
+        let coupled_error = (linear_wheels(&coupled, 5e-3, 0.06).bogie_displacement[0] - reference.bogie_displacement[0]).abs();
+        assert!(
+            error > 1e-4 * reference.bogie_displacement[0] && error > 1e3 * coupled_error,
+            "plain Jacobi at 5 ms: {error}, coupled {coupled_error}"
+        );
+    }
+
+    #[test]
+    fn zero_coupling_is_plain_jacobi_bit_for_bit() {
+        let params = CoachParameters::default();
+        let mut run = CoachRun::new(&params, &CoachInputs::default()).unwrap();
+        let mut bodies = VehicleBodies::new(&params.vehicle, params.wheel.mass, AVERAGE_ACCELERATION).unwrap();
+        let q = bodies.static_loads();
+        for k in 0..200 {
+            let forces = [q[0] + 1e3 * (k as f64 * 0.1).sin(), q[1], q[2] - 500.0, q[3]];
+            run.advance(1e-3, &CoachInputs { suspension_forces: forces }).unwrap();
+            for _ in 0..10 {
+                bodies.step(1e-4, &forces).unwrap();
+            }
+        }
+        assert_eq!(run.save_state().bodies, bodies.state());
+    }
+
+    #[test]
+    fn a_ramped_step_is_the_fine_steps_of_its_ramp() {
+        for coupling in [Couplings::default(), Couplings { stiffness: [1e6; WHEELS], damping: [1e5; WHEELS] }] {
+            let params = CoachParameters { coupling, ..Default::default() };
+            let q = CoachInputs::default().suspension_forces;
+            let (start, end) = ([q[0] - 3e3, q[1], q[2], q[3] + 1e3], [q[0] + 2e3, q[1] - 1e3, q[2], q[3]]);
+            let mut ramped = CoachRun::new(&params, &CoachInputs::default()).unwrap();
+            ramped.advance(2e-3, &CoachInputs { suspension_forces: start }).unwrap();
+            let mut fine = ramped.clone();
+            let anchor_rates: [f64; WHEELS] = {
+                let (v, a) = (fine.bodies.bogie_point_velocities(), fine.bodies.bogie_point_accelerations());
+                std::array::from_fn(|i| coupling.stiffness[i] * v[i] + coupling.damping[i] * a[i])
+            };
+            ramped.advance_ramped(1e-3, &CoachInputs { suspension_forces: start }, &CoachInputs { suspension_forces: end }).unwrap();
+            // By hand: ten internal steps, each under the force at its end, the coupled part
+            // taken out of the ramp (and anchored at the step's start).
+            let anchor = fine.bodies.anchor();
+            for k in 1..=10 {
+                let tau = 1e-4 * k as f64;
+                let forces = std::array::from_fn(|i| start[i] + ((end[i] - start[i]) / 1e-3 - anchor_rates[i]) * tau);
+                if coupling.is_zero() {
+                    fine.bodies.step(1e-4, &forces).unwrap();
+                } else {
+                    fine.bodies.step_coupled(1e-4, &forces, &anchor).unwrap();
+                }
+            }
+            let (a, b) = (ramped.save_state().bodies, fine.save_state().bodies);
+            for k in 0..BODY_DOFS {
+                assert!(
+                    (a.displacement[k] - b.displacement[k]).abs() <= 1e-15 + 1e-12 * b.displacement[k].abs(),
+                    "{coupling:?}: {a:?} {b:?}"
+                );
+            }
+            // The same ramp with equal ends is the held step, bit for bit.
+            let mut held = CoachRun::new(&params, &CoachInputs::default()).unwrap();
+            let mut same = held.clone();
+            held.advance(1e-3, &CoachInputs { suspension_forces: start }).unwrap();
+            same.advance_ramped(1e-3, &CoachInputs { suspension_forces: start }, &CoachInputs { suspension_forces: start }).unwrap();
+            assert_eq!(held.save_state(), same.save_state());
+        }
+    }
+
+    #[test]
+    fn output_rates_are_the_time_derivatives_of_the_outputs() {
+        for coupling in [Couplings::default(), Couplings { stiffness: [2.21e6; WHEELS], damping: [165.96e3; WHEELS] }] {
+            let params =
+                CoachParameters { coupling, solver: crate::params::Solver { time_step: 1e-7, ..Default::default() }, ..Default::default() };
+            let mut run = CoachRun::new(&params, &CoachInputs::default()).unwrap();
+            let q = CoachInputs::default().suspension_forces;
+            // The force on the bodies must go on smoothly through the next communication
+            // point: held for plain Jacobi; for the coupled bodies, the force of wheels held
+            // still, P = Q + k z_bp + c ż_bp + ΔP, exactly what the coupling continues.
+            let (k, c) = (coupling.stiffness[0], coupling.damping[0]);
+            let push = |o: &CoachOutputs| CoachInputs {
+                suspension_forces: std::array::from_fn(|i| {
+                    q[i] + [-2e4, 5e3, 0.0, -1e4][i] + k * o.bogie_displacement[i] + c * o.bogie_velocity[i]
+                }),
+            };
+            for _ in 0..50 {
+                let inputs = if coupling.is_zero() { push(&CoachOutputs::default()) } else { push(&run.outputs()) };
+                run.advance(1e-3, &inputs).unwrap();
+            }
+            let (before, rates) = (run.outputs(), run.output_rates());
+            // The outputs a short time on.
+            let dt = 1e-6;
+            let after = {
+                let mut r = run.clone();
+                let inputs = if coupling.is_zero() { push(&CoachOutputs::default()) } else { push(&before) };
+                r.advance(dt, &inputs).unwrap();
+                r.outputs()
+            };
+            let check = |name: &str, a: f64, b: f64, rate: f64| {
+                let difference = (b - a) / dt;
+                assert!(
+                    (difference - rate).abs() <= 1e-3 * rate.abs().max(1e-9),
+                    "{name} ({coupling:?}): rate {rate} against {difference}"
+                );
+            };
+            for i in 0..WHEELS {
+                check("bogieDisplacement", before.bogie_displacement[i], after.bogie_displacement[i], rates.bogie_displacement[i]);
+                check("bogieVelocity", before.bogie_velocity[i], after.bogie_velocity[i], rates.bogie_velocity[i]);
+            }
+            check("carBody.displacement", before.car_body.displacement, after.car_body.displacement, rates.car_body.displacement);
+            check("carBody.acceleration", before.car_body.acceleration, after.car_body.acceleration, rates.car_body.acceleration);
+            check("carBody.pitch", before.car_body.pitch, after.car_body.pitch, rates.car_body.pitch);
+            check("bogie[1].pitch", before.bogies[0].pitch, after.bogies[0].pitch, rates.bogies[0].pitch);
+            assert_eq!(rates.static_load, [0.0; WHEELS]);
+        }
+    }
+
+    #[test]
+    fn a_negative_coupling_is_refused_by_name() {
+        let mut params = CoachParameters::default();
+        params.coupling.damping[2] = -1.0;
+        match params.validate() {
+            Err(ParameterError::OutOfRange { name, .. }) => assert_eq!(name, "wheel[3].couplingDamping"),
+            other => panic!("{other:?}"),
+        }
     }
 }

@@ -112,6 +112,7 @@ impl FmuModel for Toy {
             documentation: "masses on springs.",
             log_events: "State-machine transitions, start and end of motion",
             default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: DT },
+            capabilities: Default::default(),
         }
     }
 
@@ -224,7 +225,7 @@ impl FmuModel for Toy {
         sim.state.steps as f64 * DT
     }
 
-    fn outputs(&self, sim: &ToySimulation, out: &mut ToyOutputs) {
+    fn outputs(&self, sim: &ToySimulation, _inputs: &ToyInputs, out: &mut ToyOutputs) {
         *out = ToyOutputs { position: sim.state.position, moving: self.watched(sim) };
     }
 
