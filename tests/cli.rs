@@ -839,3 +839,51 @@ fn receptance_quantity_ground_is_the_transfer_to_the_ground() {
     assert!((rail_rows[0][1] - 1.285e-3 / 61128.6).abs() < 0.01 * 1.285e-3 / 61128.6, "rail receptance at 0 Hz {}", rail_rows[0][1]);
     assert_usage_error(&wheelrail(&["receptance", "--quantity", "block"]), "--quantity");
 }
+
+/// The lines of stderr that are warnings.
+fn warnings(output: &Output) -> Vec<String> {
+    stderr(output).lines().filter(|line| line.starts_with("wheelrail: warning: ")).map(String::from).collect()
+}
+
+#[test]
+fn a_time_step_too_long_for_the_flat_is_warned_of_once() {
+    // The paper's flat at 30 m/s spans 8.3 steps of 0.1 ms (SPEC §10).
+    let out = wheelrail(&["simulate", "--stop-time", "0.01", "--set", "speed=30"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(
+        stderr(&out),
+        "wheelrail: warning: wheel flat spans 8.3 time steps at 30 m/s (fewer than 12): set solver.timeStep ≤ 6.94e-5 s\n"
+    );
+    // The CSV is the one the run writes anyway.
+    let (_, rows) = parse_csv(&stdout(&out));
+    assert_eq!(rows.len(), 101);
+    // The coach side names the wheel.
+    let out = wheelrail(&["simulate", "--wheels", "4", "--stop-time", "0.001", "--set", "speed=30"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let found = warnings(&out);
+    assert_eq!(found.len(), 1, "{}", stderr(&out));
+    assert!(found[0].contains("the flat of wheel[1] spans 8.3 time steps at 30 m/s"), "{}", found[0]);
+}
+
+#[test]
+fn a_time_step_that_fits_the_flat_is_not_warned_of() {
+    let silent: [&[&str]; 5] = [
+        // The paper case: 13.9 steps at 18 m/s.
+        &[],
+        // No flat.
+        &["--set", "speed=30", "--set", "flat.depth=0"],
+        // The step the warning advises.
+        &["--set", "speed=30", "--set", "solver.timeStep=6.94e-5"],
+        // An output interval shorter than solver.timeStep is the run's step: 16.7 steps.
+        &["--set", "speed=30", "--output-interval", "5e-5"],
+        // Standing still.
+        &["--set", "speed=0"],
+    ];
+    for extra in silent {
+        let mut args = vec!["simulate", "--stop-time", "0.002"];
+        args.extend_from_slice(extra);
+        let out = wheelrail(&args);
+        assert!(out.status.success(), "{extra:?}: {}", stderr(&out));
+        assert!(out.stderr.is_empty(), "{extra:?}: {}", stderr(&out));
+    }
+}

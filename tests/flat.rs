@@ -1,11 +1,12 @@
-//! Wheel flats: the rounded profile, the new (chord) flat and the wheel-centre trajectory.
+//! Wheel flats: the rounded profile, the new (chord) flat and the wheel-centre trajectory; the
+//! time step that fits a flat (SPEC §10).
 
 mod common;
 
 use std::f64::consts::PI;
 
 use common::force_extremes;
-use wheelrail::flat::WheelFlat;
+use wheelrail::flat::{check_flat_time_step, check_time_step, CoarseTimeStep, WheelFlat, MIN_STEPS_ACROSS_FLAT};
 use wheelrail::params::{FlatInput, FlatShape};
 use wheelrail::{Integrator, Parameters};
 
@@ -92,4 +93,98 @@ fn trajectory_input_gives_a_smaller_impact_than_the_profile() {
     assert!(trajectory < profile, "{trajectory} vs {profile}");
     assert!(trajectory > 61_128.6, "the flat still loads the rail: {trajectory}");
     assert!(new_flat > 61_128.6);
+}
+
+// A time step that fits the flat (SPEC §10): the flat must span MIN_STEPS_ACROSS_FLAT steps.
+
+/// The paper's flat (25 mm, rounded) at speed v [m/s] and the paper's Δt = 0.1 ms.
+fn paper_check(speed: f64) -> Option<CoarseTimeStep> {
+    let p = Parameters::default();
+    check_time_step(&p, speed, p.solver.time_step)
+}
+
+#[test]
+fn the_paper_flat_spans_14_steps_at_18_m_s_and_8_at_30() {
+    let p = Parameters::default();
+    let (l, dt) = (p.flat.length, p.solver.time_step);
+    let flat = WheelFlat::new(&p);
+    for speed in [18.0, 30.0] {
+        let closed_form = l / (speed * dt);
+        assert!((flat.steps_across(speed, dt) - closed_form).abs() < 1e-12, "{speed} m/s");
+    }
+    assert!((flat.steps_across(18.0, dt) - 13.889).abs() < 1e-3);
+    assert_eq!(MIN_STEPS_ACROSS_FLAT, 12.0);
+    // The paper case is resolved; 30 m/s is not, and the step that fits is l / (12 v).
+    assert_eq!(paper_check(18.0), None);
+    let coarse = paper_check(30.0).expect("8.3 steps at 30 m/s");
+    assert_eq!(coarse.wheel, None);
+    assert_eq!((coarse.speed, coarse.time_step), (30.0, dt));
+    assert!((coarse.steps_across - 25.0 / 3.0).abs() < 1e-12, "{}", coarse.steps_across);
+    assert!((coarse.fitting_step - l / (12.0 * 30.0)).abs() < 1e-18, "{}", coarse.fitting_step);
+    assert_eq!(coarse.to_string(), "wheel flat spans 8.3 time steps at 30 m/s (fewer than 12): set solver.timeStep ≤ 6.94e-5 s");
+    // The flat's own check is the parameter set's for one wheel.
+    assert_eq!(check_flat_time_step(&flat, 30.0, dt), Some(coarse));
+}
+
+#[test]
+fn the_warning_starts_below_12_steps_and_its_step_fits() {
+    let p = Parameters::default();
+    let l = p.flat.length;
+    for speed in [10.0, 18.0, 27.5, 30.0, 40.0, 150.0] {
+        let fitting = l / (MIN_STEPS_ACROSS_FLAT * speed);
+        assert_eq!(check_time_step(&p, speed, fitting * 0.999), None, "{speed} m/s, just inside");
+        let coarse = check_time_step(&p, speed, fitting * 1.001).unwrap_or_else(|| panic!("{speed} m/s, just outside"));
+        assert!((coarse.fitting_step - fitting).abs() <= 1e-15 * fitting);
+        assert!(coarse.steps_across < MIN_STEPS_ACROSS_FLAT && coarse.steps_across > 11.98);
+        // The step the warning advises (rounded down to three digits) is not warned of.
+        let text = coarse.to_string();
+        let advised: f64 = text.rsplit("≤ ").next().unwrap().trim_end_matches(" s").parse().unwrap();
+        assert!(advised <= fitting && advised > 0.99 * fitting, "{text}");
+        assert_eq!(check_time_step(&p, speed, advised), None, "{text}");
+    }
+    // The threshold in speed at the paper's Δt: l / (12 Δt) = 20.83 m/s.
+    let threshold = l / (MIN_STEPS_ACROSS_FLAT * p.solver.time_step);
+    assert_eq!(paper_check(threshold * 0.999), None);
+    assert!(paper_check(threshold * 1.001).is_some());
+}
+
+#[test]
+fn no_flat_or_no_speed_is_no_warning() {
+    let mut p = Parameters::default();
+    assert_eq!(check_time_step(&p, 0.0, 1e-4), None, "standing still");
+    assert_eq!(check_time_step(&p, f64::NAN, 1e-4), None);
+    assert_eq!(check_time_step(&p, 30.0, 0.0), None);
+    p.flat.depth = 0.0;
+    assert_eq!(check_time_step(&p, 30.0, 1e-4), None, "a round wheel");
+    assert_eq!(check_flat_time_step(&WheelFlat::new(&p), 30.0, 1e-4), None);
+    // The new flat's depth follows from its length (flat.depth unused), and it takes the arc
+    // 2Rα, a little more than its chord.
+    p.flat.shape = FlatShape::New;
+    let flat = WheelFlat::new(&p);
+    let coarse = check_time_step(&p, 30.0, 1e-4).expect("the new flat is a flat");
+    assert!((coarse.steps_across - flat.extent() / (30.0 * 1e-4)).abs() < 1e-12);
+    assert!(coarse.steps_across > 25.0 / 3.0);
+}
+
+#[test]
+fn every_wheel_s_own_flat_is_checked() {
+    let mut p = Parameters::with_wheels(4);
+    // The paper's flat on wheel 1 only (the coach side's defaults).
+    let coarse = check_time_step(&p, 30.0, 1e-4).expect("wheel 1's flat");
+    assert_eq!(coarse.wheel, Some(1));
+    assert!(coarse.to_string().starts_with("the flat of wheel[1] spans 8.3 time steps at 30 m/s"), "{coarse}");
+    assert_eq!(check_time_step(&p, 18.0, 1e-4), None);
+    // A flat on wheel 3 alone, of its own depth.
+    p.wheels.sites[0].flat_depth = Some(0.0);
+    assert_eq!(check_time_step(&p, 30.0, 1e-4), None, "every wheel round");
+    p.wheels.sites[2].flat_depth = Some(0.1e-3);
+    assert_eq!(check_time_step(&p, 30.0, 1e-4).map(|c| c.wheel), Some(Some(3)));
+    // Flats on wheels 2 and 3 (one length, so the same steps): the first is named.
+    p.wheels.sites[1].flat_depth = Some(0.3e-3);
+    assert_eq!(check_time_step(&p, 30.0, 1e-4).map(|c| c.wheel), Some(Some(2)));
+    // A wheel without its own depth has the shared flat.depth.
+    let mut p = Parameters::with_wheels(2);
+    p.wheels.sites[0].flat_depth = Some(0.0);
+    p.wheels.sites[1].flat_depth = None;
+    assert_eq!(check_time_step(&p, 30.0, 1e-4).map(|c| c.wheel), Some(Some(2)));
 }

@@ -3,6 +3,7 @@
 use std::io::Write;
 use std::path::PathBuf;
 
+use wheelrail::flat::check_time_step;
 use wheelrail::fmi::adapter::FmuModel;
 use wheelrail::fmi::docs::format_value;
 use wheelrail::fmus::wheelrail::{Access, Causality, Value, Variable, VARIABLES};
@@ -108,12 +109,20 @@ pub fn run(args: &Args) -> Result<(), Failure> {
             "--stop-time {stop_time} at --output-interval {interval} would write more than {MAX_ROWS:e} rows"
         )));
     }
-    // Refuse an interval the model cannot take before anything is written.
+    // Refuse an interval the model cannot take before anything is written, and find the
+    // run's longest internal step h (≤ solver.timeStep), which the flat must span.
+    let mut longest_step = 0.0f64;
     if full > 0 {
-        simulation.substeps(interval).map_err(|e| Failure::Refused(format!("--output-interval: {e}")))?;
+        let (_, h) = simulation.substeps(interval).map_err(|e| Failure::Refused(format!("--output-interval: {e}")))?;
+        longest_step = h;
     }
     if let Some(last) = last {
-        simulation.substeps(last).map_err(|e| Failure::Refused(format!("--stop-time: last interval: {e}")))?;
+        let (_, h) = simulation.substeps(last).map_err(|e| Failure::Refused(format!("--stop-time: last interval: {e}")))?;
+        longest_step = longest_step.max(h);
+    }
+    // SPEC §10: a time step too long for a wheel flat at the speed is worth a warning, once.
+    if let Some(coarse) = check_time_step(&parameters, inputs.speed, longest_step) {
+        eprintln!("wheelrail: warning: {coarse}");
     }
 
     let outputs: Vec<&Variable> = table.iter().filter(|v| v.causality == Causality::Output).collect();
