@@ -3,13 +3,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Vehicle"
-  guid="{6f8aabef-9aeb-e151-1658-d95c35f6e1e3}"
+  guid="{74c35d6b-a37c-05c2-9ebf-5673fb58935e}"
   description="Half coach over one rail, vertical plane: car body and two bogie frames (bounce and pitch) on the secondary suspension, driven by the four wheels&apos; primary suspension forces (co-simulation partner of WheelRail4)"
   version="0.1.0"
   license="MIT OR Apache-2.0"
   generationTool="wheelrail fmu-build 0.1.0"
   variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <CoSimulation modelIdentifier="Vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
@@ -84,108 +84,132 @@
       <Real unit="1" min="0.25" max="0.5" start="0.25"/>
     </ScalarVariable>
     <!-- 14 -->
+    <ScalarVariable name="wheel[1].couplingStiffness" valueReference="1070" description="Interface Jacobian dP/dz_b of wheel 1&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,n) + couplingDamping (v_b - v_b,n), integrated implicitly (0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="wheel[1].couplingDamping" valueReference="1071" description="Interface Jacobian dP/dv_b of wheel 1&apos;s suspension force [N.s/m] (see couplingStiffness; the track FMU&apos;s primary damping c_r)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="wheel[2].couplingStiffness" valueReference="2070" description="Interface Jacobian dP/dz_b of wheel 2&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,n) + couplingDamping (v_b - v_b,n), integrated implicitly (0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="wheel[2].couplingDamping" valueReference="2071" description="Interface Jacobian dP/dv_b of wheel 2&apos;s suspension force [N.s/m] (see couplingStiffness; the track FMU&apos;s primary damping c_r)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="wheel[3].couplingStiffness" valueReference="3070" description="Interface Jacobian dP/dz_b of wheel 3&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,n) + couplingDamping (v_b - v_b,n), integrated implicitly (0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="wheel[3].couplingDamping" valueReference="3071" description="Interface Jacobian dP/dv_b of wheel 3&apos;s suspension force [N.s/m] (see couplingStiffness; the track FMU&apos;s primary damping c_r)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="wheel[4].couplingStiffness" valueReference="4070" description="Interface Jacobian dP/dz_b of wheel 4&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,n) + couplingDamping (v_b - v_b,n), integrated implicitly (0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="wheel[4].couplingDamping" valueReference="4071" description="Interface Jacobian dP/dv_b of wheel 4&apos;s suspension force [N.s/m] (see couplingStiffness; the track FMU&apos;s primary damping c_r)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 22 -->
     <ScalarVariable name="wheel[1].suspensionForce" valueReference="1205" description="Total force P of static load and primary suspension on wheel 1, downward positive [N], the wheel model&apos;s wheel[1].suspensionForce (= wheel[1].staticLoad at rest; the bogie frame feels staticLoad - P)" causality="input" variability="continuous">
       <Real unit="N" min="-1e8" max="1e8" start="61128.56250000001"/>
     </ScalarVariable>
-    <!-- 15 -->
+    <!-- 23 -->
     <ScalarVariable name="wheel[2].suspensionForce" valueReference="2205" description="Total force P of static load and primary suspension on wheel 2, downward positive [N], the wheel model&apos;s wheel[2].suspensionForce (= wheel[2].staticLoad at rest; the bogie frame feels staticLoad - P)" causality="input" variability="continuous">
       <Real unit="N" min="-1e8" max="1e8" start="61128.56250000001"/>
     </ScalarVariable>
-    <!-- 16 -->
+    <!-- 24 -->
     <ScalarVariable name="wheel[3].suspensionForce" valueReference="3205" description="Total force P of static load and primary suspension on wheel 3, downward positive [N], the wheel model&apos;s wheel[3].suspensionForce (= wheel[3].staticLoad at rest; the bogie frame feels staticLoad - P)" causality="input" variability="continuous">
       <Real unit="N" min="-1e8" max="1e8" start="61128.56250000001"/>
     </ScalarVariable>
-    <!-- 17 -->
+    <!-- 25 -->
     <ScalarVariable name="wheel[4].suspensionForce" valueReference="4205" description="Total force P of static load and primary suspension on wheel 4, downward positive [N], the wheel model&apos;s wheel[4].suspensionForce (= wheel[4].staticLoad at rest; the bogie frame feels staticLoad - P)" causality="input" variability="continuous">
       <Real unit="N" min="-1e8" max="1e8" start="61128.56250000001"/>
     </ScalarVariable>
-    <!-- 18 -->
+    <!-- 26 -->
     <ScalarVariable name="wheel[1].staticLoad" valueReference="1101" description="Static load Q of wheel 1 on the rail, its share of the coach plus its own weight wheel.mass g [N] (constant)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 19 -->
+    <!-- 27 -->
     <ScalarVariable name="wheel[1].bogieDisplacement" valueReference="1102" description="Displacement of the bogie point above wheel 1 from static equilibrium, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 20 -->
+    <!-- 28 -->
     <ScalarVariable name="wheel[1].bogieVelocity" valueReference="1103" description="Velocity of the bogie point above wheel 1, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 21 -->
+    <!-- 29 -->
     <ScalarVariable name="wheel[2].staticLoad" valueReference="2101" description="Static load Q of wheel 2 on the rail, its share of the coach plus its own weight wheel.mass g [N] (constant)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 22 -->
+    <!-- 30 -->
     <ScalarVariable name="wheel[2].bogieDisplacement" valueReference="2102" description="Displacement of the bogie point above wheel 2 from static equilibrium, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 23 -->
+    <!-- 31 -->
     <ScalarVariable name="wheel[2].bogieVelocity" valueReference="2103" description="Velocity of the bogie point above wheel 2, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 24 -->
+    <!-- 32 -->
     <ScalarVariable name="wheel[3].staticLoad" valueReference="3101" description="Static load Q of wheel 3 on the rail, its share of the coach plus its own weight wheel.mass g [N] (constant)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 25 -->
+    <!-- 33 -->
     <ScalarVariable name="wheel[3].bogieDisplacement" valueReference="3102" description="Displacement of the bogie point above wheel 3 from static equilibrium, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 26 -->
+    <!-- 34 -->
     <ScalarVariable name="wheel[3].bogieVelocity" valueReference="3103" description="Velocity of the bogie point above wheel 3, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 27 -->
+    <!-- 35 -->
     <ScalarVariable name="wheel[4].staticLoad" valueReference="4101" description="Static load Q of wheel 4 on the rail, its share of the coach plus its own weight wheel.mass g [N] (constant)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 28 -->
+    <!-- 36 -->
     <ScalarVariable name="wheel[4].bogieDisplacement" valueReference="4102" description="Displacement of the bogie point above wheel 4 from static equilibrium, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 29 -->
+    <!-- 37 -->
     <ScalarVariable name="wheel[4].bogieVelocity" valueReference="4103" description="Velocity of the bogie point above wheel 4, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 30 -->
+    <!-- 38 -->
     <ScalarVariable name="carBody.displacement" valueReference="220" description="Car body centre displacement from static equilibrium, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 31 -->
+    <!-- 39 -->
     <ScalarVariable name="carBody.acceleration" valueReference="221" description="Car body centre vertical acceleration, downward positive [m/s2]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- 32 -->
+    <!-- 40 -->
     <ScalarVariable name="carBody.pitch" valueReference="222" description="Car body pitch from static equilibrium, positive when the rear goes down [rad]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 33 -->
+    <!-- 41 -->
     <ScalarVariable name="bogie[1].displacement" valueReference="230" description="Bounce of bogie 1&apos;s frame centre (wheels 1 and 2) from static equilibrium, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 34 -->
+    <!-- 42 -->
     <ScalarVariable name="bogie[1].pitch" valueReference="231" description="Pitch of bogie 1&apos;s frame, positive when the rear goes down [rad]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 35 -->
+    <!-- 43 -->
     <ScalarVariable name="bogie[2].displacement" valueReference="232" description="Bounce of bogie 2&apos;s frame centre (wheels 3 and 4) from static equilibrium, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 44 -->
     <ScalarVariable name="bogie[2].pitch" valueReference="233" description="Pitch of bogie 2&apos;s frame, positive when the rear goes down [rad]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
@@ -197,16 +221,16 @@
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
       <Unknown index="28"/>
@@ -218,6 +242,14 @@
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,13 +3,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelRail4"
-  guid="{6c1279fc-83a9-4b7b-aa10-7ee60b061ef6}"
+  guid="{7dca56a9-26d7-c858-479b-315ca6bda3aa}"
   description="4 wheels on one rail: each on its primary suspension with its own Hertz contact and flat, coupled through the UIC 54 rail on discrete pad-block-ballast supports, the contacts solved together every Newmark step"
   version="0.1.0"
   license="MIT OR Apache-2.0"
   generationTool="wheelrail fmu-build 0.1.0"
   variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="WheelRail4" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <CoSimulation modelIdentifier="WheelRail4" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -582,7 +582,7 @@
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
+      <Unknown index="61" dependencies="52 53 54 66 80 94" dependenciesKind="dependent fixed fixed fixed fixed fixed"/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="70" dependencies=""/>
@@ -590,7 +590,7 @@
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
+      <Unknown index="75" dependencies="52 66 67 68 80 94" dependenciesKind="fixed dependent fixed fixed fixed fixed"/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="84" dependencies=""/>
@@ -598,7 +598,7 @@
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
+      <Unknown index="89" dependencies="52 66 80 81 82 94" dependenciesKind="fixed fixed dependent fixed fixed fixed"/>
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
       <Unknown index="98" dependencies=""/>
@@ -606,7 +606,7 @@
       <Unknown index="100" dependencies=""/>
       <Unknown index="101" dependencies=""/>
       <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
+      <Unknown index="103" dependencies="52 66 80 94 95 96" dependenciesKind="fixed fixed fixed dependent fixed fixed"/>
       <Unknown index="104" dependencies=""/>
       <Unknown index="105" dependencies=""/>
       <Unknown index="116" dependencies=""/>

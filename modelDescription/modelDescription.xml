@@ -3,13 +3,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelRail"
-  guid="{80aa375e-b32c-f711-c24f-a10271983218}"
+  guid="{20d01c52-dcc8-4d13-f07c-a97fb59da0f3}"
   description="Vertical wheel-rail contact force under a wheel flat: wheel on its primary suspension, Hertz contact, UIC 54 rail as beam elements on discrete pad-block-ballast supports, Newmark time stepping"
   version="0.1.0"
   license="MIT OR Apache-2.0"
   generationTool="wheelrail fmu-build 0.1.0"
   variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="WheelRail" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <CoSimulation modelIdentifier="WheelRail" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -339,7 +339,7 @@
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
+      <Unknown index="58" dependencies="49 50 51" dependenciesKind="dependent fixed fixed"/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>

@@ -99,6 +99,14 @@ pub(crate) fn write_suspension_forces(simulation: &Simulation, inputs: &Inputs, 
     }
 }
 
+/// The track FMUs' warning (SPEC §10): a wheel flat spanning fewer than
+/// [`crate::flat::MIN_STEPS_ACROSS_FLAT`] internal steps at the current speed, with the step
+/// that would fit.
+pub(crate) fn track_warning(simulation: &Simulation, inputs: &Inputs) -> Option<String> {
+    let p = simulation.parameters();
+    crate::flat::check_time_step(p, inputs.speed, p.solver.time_step).map(|shortfall| shortfall.to_string())
+}
+
 /// [`FmuModel::advance_ramped`] of the track FMUs, with the physics' errors in the layer's terms.
 pub(crate) fn track_advance_ramped(simulation: &mut Simulation, step: f64, start: &Inputs, end: &Inputs) -> Result<(), StepError> {
     simulation.advance_ramped(step, start, end).map_err(step_error)
@@ -172,6 +180,10 @@ impl FmuModel for WheelRail {
 
     fn partial_derivative(&self, simulation: &Simulation, inputs: &Inputs, output: &VariableInfo, input: &VariableInfo) -> f64 {
         track_partial(simulation, inputs, output, input)
+    }
+
+    fn warning(&self, simulation: &Simulation, inputs: &Inputs) -> Option<String> {
+        track_warning(simulation, inputs)
     }
 
     fn time(&self, simulation: &Simulation) -> f64 {

@@ -19,7 +19,8 @@ use crate::fmi::table::{
     VariableInfo, Variables,
 };
 use crate::fmus::wheelrail::{
-    track_advance_ramped, track_dependencies, track_partial, write_suspension_forces, WheelRail, TRACK_CAPABILITIES, WHEELRAIL,
+    track_advance_ramped, track_dependencies, track_partial, track_warning, write_suspension_forces, WheelRail, TRACK_CAPABILITIES,
+    WHEELRAIL,
 };
 use crate::fmus::wheelrail::{ENUM_TYPES, UNITS, VARIABLES, VEHICLE_MODEL, VEHICLE_UNITS, VEHICLE_VARIABLES};
 use crate::io::{Inputs, Outputs};
@@ -348,6 +349,10 @@ impl FmuModel for WheelRailN {
 
     fn partial_derivative(&self, simulation: &Simulation, inputs: &Inputs, output: &VariableInfo, input: &VariableInfo) -> f64 {
         track_partial(simulation, inputs, output, input)
+    }
+
+    fn warning(&self, simulation: &Simulation, inputs: &Inputs) -> Option<String> {
+        track_warning(simulation, inputs)
     }
 
     fn time(&self, simulation: &Simulation) -> f64 {
