@@ -531,13 +531,34 @@ def scenario_illegal_calls():
     expect_error("setString (no String variables)", a.fmu.setString, [speed.valueReference], ["fast"])
     finish(a, "wrong variables")
 
-    # Unsupported functions: directional and input/output derivatives, asynchronous steps
+    # Derivatives as the model description declares them (SPEC §10), and asynchronous steps
+    cs = MD.coSimulation
     a = Instance()
-    expect_error("getDirectionalDerivative", a.fmu.getDirectionalDerivative, [force.valueReference], [speed.valueReference], [1.0])
-    expect_error("setRealInputDerivatives", a.fmu.setRealInputDerivatives, [speed.valueReference], [1], [1.0])
-    expect_error("getRealOutputDerivatives", a.fmu.getRealOutputDerivatives, [force.valueReference], [1])
+    a.run(10)
+    if cs.providesDirectionalDerivative:
+        # The first output does not depend on the first input: 0, not an error.
+        derivative = a.fmu.getDirectionalDerivative([force.valueReference], [speed.valueReference], [1.0])
+        assert derivative == [0.0], f"directional derivative of an independent pair: {derivative}"
+        expect_error("getDirectionalDerivative of an input", a.fmu.getDirectionalDerivative, [speed.valueReference], [speed.valueReference], [1.0])
+        expect_error("getDirectionalDerivative with dvKnown = NaN", a.fmu.getDirectionalDerivative, [force.valueReference], [speed.valueReference], [float("nan")])
+    else:
+        expect_error("getDirectionalDerivative", a.fmu.getDirectionalDerivative, [force.valueReference], [speed.valueReference], [1.0])
+    if cs.canInterpolateInputs:
+        a.fmu.setRealInputDerivatives([speed.valueReference], [1], [0.0])
+        expect_error("setRealInputDerivatives of order 2", a.fmu.setRealInputDerivatives, [speed.valueReference], [2], [1.0])
+        expect_error("setRealInputDerivatives of an output", a.fmu.setRealInputDerivatives, [force.valueReference], [1], [1.0])
+        expect_error("setRealInputDerivatives = inf", a.fmu.setRealInputDerivatives, [speed.valueReference], [1], [float("inf")])
+    else:
+        expect_error("setRealInputDerivatives", a.fmu.setRealInputDerivatives, [speed.valueReference], [1], [1.0])
+    if (cs.maxOutputDerivativeOrder or 0) >= 1:
+        rates = a.fmu.getRealOutputDerivatives([force.valueReference], [1])
+        assert all(math.isfinite(x) for x in rates), f"output derivative: {rates}"
+        expect_error("getRealOutputDerivatives of order 2", a.fmu.getRealOutputDerivatives, [force.valueReference], [2])
+    else:
+        expect_error("getRealOutputDerivatives", a.fmu.getRealOutputDerivatives, [force.valueReference], [1])
     expect_error("cancelStep", a.fmu.cancelStep)
-    finish(a, "unsupported functions")
+    same(a.run(STEPS - 10), expected[11:], "run after the derivative calls")
+    finish(a, "derivatives and cancelStep")
 
     # After terminate: no more steps or inputs; reset brings it back
     a = Instance()
