@@ -124,6 +124,10 @@ pub trait AnyFmu: Sync {
     fn documentation_html(&self) -> String;
     /// Its variables, in `<ModelVariables>` order (metadata only).
     fn variables(&self) -> &[VariableInfo];
+    /// Each variable's direct dependencies on inputs (positions in [`AnyFmu::variables`]):
+    /// empty but for the outputs that declare some (`<ModelStructure>`,
+    /// `fmi2GetDirectionalDerivative`).
+    fn dependencies(&self) -> &Dependencies;
     /// The units its variables use.
     fn units(&self) -> &'static [Unit];
     /// The enumeration types its variables use.
@@ -157,6 +161,10 @@ impl<M: FmuModel> AnyFmu for Fmu<M> {
 
     fn variables(&self) -> &[VariableInfo] {
         self.info.get_or_init(|| Fmu::variables(self).info())
+    }
+
+    fn dependencies(&self) -> &Dependencies {
+        Fmu::dependencies(self)
     }
 
     fn units(&self) -> &'static [Unit] {
