@@ -481,16 +481,26 @@ def ecco_execution(args, run_dir: Path, values: dict[str, float | int], kinds: d
 
 def run_libcosim(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
     """libcosim's fixed-step algorithm from the run's copy of OspSystemStructure.xml (its power
-    bonds dropped), or ECCO built from the same file through libcosimpy (ecco_execution)."""
+    bonds dropped), or ECCO built from the same file through libcosimpy (ecco_execution).
+
+    The whole interval runs in one libcosim call, simulate_until, with no Python in the loop: a
+    time-series observer keeps the CSV's variables at every communication point, and they are
+    read after the run. The rows are those a loop of execution.step() gives reading a
+    last-value observer after each step, bit for bit; that loop was slower by the Python per
+    step and by the observer, which has every variable of both FMUs read after every step."""
     from libcosimpy._internal import get_last_error_message
+    from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
     ecco = args.algorithm == "ecco"
-    if not ecco:
-        step_count(args.step, args.stop_time)
+    if ecco:
+        # Every ECCO step is at least its minimum step (+ 1: nanosecond rounding).
+        most_steps = math.ceil(args.stop_time / ecco_parameters(args)["MinimumStepSize"]) + 1
+    else:
+        most_steps = step_count(args.step, args.stop_time)
     config = osp_run_directory(args, fmus, run_dir, bonds=False)
     algorithm = None  # ECCO's: kept alive while its execution runs
     if ecco:
@@ -503,23 +513,68 @@ def run_libcosim(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
         if None in index.values():
             raise CosimError(f"libcosim has simulators {[s.name.decode() for s in execution.slave_infos()]}, not {TRACK} and {VEHICLE}")
         references = {name: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for name, i in index.items()}
-    observer = CosimObserver.create_last_value()
+    # The CSV's variables, (simulator, variable name), in its column order.
+    recorded = [(TRACK, n) for n in CONTACT_FORCES] + [(VEHICLE, n) for n in CAR_BODY]
+    observed = list(recorded)
+    if ecco:
+        # ECCO reads the power bonds' inputs from the simulators, but libcosim 0.11 exposes an
+        # input only for setting ("Variable with reference … not found in exposed variables"):
+        # a last-value observer exposes every variable for reading, a time-series observer only
+        # those it observes, so it observes the bonds' inputs too (they stay out of the CSV).
+        observed += [(c.target_element, c.target) for c, bond in osp_couplings(OSP_FILE) if bond]
+    # The buffer holds every sample of the run, step 0 (t = 0) included; a full buffer would drop
+    # the oldest, which time_series() refuses.
+    observer = CosimObserver.create_time_series(buffer_size=most_steps + 1)
     if not execution.add_observer(observer=observer):
         raise CosimError(f"libcosim: add_observer failed: {get_last_error_message()}")
-    forces = [references[TRACK][n] for n in CONTACT_FORCES]
-    car_body = [references[VEHICLE][n] for n in CAR_BODY]
+    for simulator, name in observed:
+        if not observer.start_time_series(index[simulator], references[simulator][name], CosimVariableType.REAL):
+            raise CosimError(f"libcosim: cannot observe {simulator}.{name}: {get_last_error_message()}")
 
-    recorder = Recorder()
     stop_ns = round(args.stop_time * 1e9)
-    now = 0
+    if not execution.simulate_until(stop_ns):
+        raise CosimError(f"libcosim: simulate_until failed at t = {execution.status().current_time * 1e-9} s: {get_last_error_message()}")
+    # simulate_until ends once less than 1 % of the last step is left before T; the rows end at
+    # the first communication point at or past T (ECCO's steps do not land on T), so finish with
+    # single steps if it stopped short.
+    now = execution.status().current_time
     while now < stop_ns:
         if not execution.step():
             raise CosimError(f"libcosim: step failed at t = {now * 1e-9} s: {get_last_error_message()}")
         now = execution.status().current_time
-        recorder.add(now * 1e-9, observer.last_real_values(index[TRACK], forces), observer.last_real_values(index[VEHICLE], car_body))
+    series = [time_series(observer, index[simulator], references[simulator][name], f"{simulator}.{name}", now) for simulator, name in recorded]
     execution.stop()
     del algorithm
+
+    times = series[0][0]
+    if any(other != times for other, _ in series[1:]):
+        raise CosimError("libcosim: the observer's samples of WheelRail4 and Vehicle are not at the same times")
+    columns = [samples for _, samples in series]
+    recorder = Recorder()
+    for k, t in enumerate(times):
+        recorder.add(t * 1e-9, [c[k] for c in columns[:WHEELS]], [c[k] for c in columns[WHEELS:]])
     return recorder
+
+
+def time_series(observer, slave: int, reference: int, name: str, end_ns: int) -> tuple[list[int], list[float]]:
+    """A libcosim time-series observer's samples of one Real variable (simulator `slave`, value
+    reference `reference`, `name` for messages) at the communication points t_1 … t_n = `end_ns`
+    (steps 1 … n): (times [ns], values). Read in chunks, as ECCO's n is not known before the run;
+    fails if the observer lost a sample."""
+    chunk = 1 << 15
+    times: list[int] = []
+    values: list[float] = []
+    while not times or times[-1] < end_ns:
+        # From step 1: libcosimpy trims what it read by counting the steps numbered 0.
+        first = len(times) + 1
+        t, steps, v = observer.time_series_real_samples(slave, reference, from_step=first, sample_count=chunk)
+        if not steps or steps != list(range(first, first + len(steps))):
+            raise CosimError(f"libcosim: the observer lost samples of {name} from step {first} on (its buffer was too small)")
+        times += t
+        values += v
+    if times[-1] != end_ns:
+        raise CosimError(f"libcosim: the last sample of {name} is at {times[-1]} ns, not {end_ns} ns")
+    return times, values
 
 
 # --- ecos --------------------------------------------------------------------------------
@@ -576,9 +631,14 @@ def run_ecos(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
     with EcosSimulation(ssp_path=str(path), step_size=args.step) as sim:
         if not sim.init(parameter_set="run"):
             raise CosimError(f"ecos: init failed: {EcosLib.get_last_error()}")
+        # One Python call per step, unlike run_libcosim: ecospy 0.7 can run many steps in one call
+        # (step(n), step_until), but its only recorder that needs no Python per step, the CSV
+        # writer, prints reals with std::to_string (six decimals: a car body displacement of
+        # 5.7e-7 m is written 0.000001) and the time to six digits; its listeners call back into
+        # Python at every step. So the loop stays, reading the values after each step.
         for _ in range(n):
-            sim.step()
-            recorder.add(sim.get_time(), [sim.get_real(f) for f in forces], [sim.get_real(c) for c in car_body])
+            t = sim.step()  # the time after the step, as get_time() gives it
+            recorder.add(t, [sim.get_real(f) for f in forces], [sim.get_real(c) for c in car_body])
         sim.terminate()
     return recorder
 
