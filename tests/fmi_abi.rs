@@ -516,20 +516,47 @@ fn illegal_call_orders_are_refused_and_logged() {
 }
 
 #[test]
-fn unsupported_functions_return_error_with_a_reason() {
+fn derivatives_are_served_as_declared_and_refused_with_a_reason_otherwise() {
     for case in cases() {
-        let h = Host::initialized(case, "unsupported");
+        let h = Host::initialized(case, "derivatives");
         let (v, order) = (case.first_output().value_reference, 1);
         let input = case.first_input().value_reference;
+        let capabilities = case.fmu.identity().capabilities;
+        let directional = case.fmu.dependencies().iter().any(|d| !d.is_empty());
         let mut x = 0.0;
         let mut status = fmi2OK;
         unsafe {
-            assert_eq!(fmi2GetDirectionalDerivative(h.c, &v, 1, &v, 1, &x, &mut x), fmi2Error);
-            assert!(h.last().contains("not provided"), "{}", h.last());
-            assert_eq!(fmi2SetRealInputDerivatives(h.c, &input, 1, &order, &x), fmi2Error);
-            assert!(h.last().contains("not provided"));
-            assert_eq!(fmi2GetRealOutputDerivatives(h.c, &v, 1, &order, &mut x), fmi2Error);
-            assert!(h.last().contains("not provided"));
+            // An output against an input: served (0 where no dependency is declared), or refused.
+            let (seed, mut out) = (1.0, f64::NAN);
+            let served = fmi2GetDirectionalDerivative(h.c, &v, 1, &input, 1, &seed, &mut out);
+            if directional {
+                assert_eq!((served, out), (fmi2OK, 0.0), "{case:?}");
+                // Unknown and known the wrong way round.
+                assert_eq!(fmi2GetDirectionalDerivative(h.c, &input, 1, &v, 1, &seed, &mut out), fmi2Error);
+                assert!(h.last().contains("not a Real output"), "{}", h.last());
+            } else {
+                assert_eq!(served, fmi2Error);
+                assert!(h.last().contains("not provided"), "{}", h.last());
+            }
+            let zero = 0.0;
+            if capabilities.interpolates_inputs {
+                assert_eq!(fmi2SetRealInputDerivatives(h.c, &input, 1, &order, &zero), fmi2OK);
+                assert_eq!(fmi2SetRealInputDerivatives(h.c, &input, 1, &2, &zero), fmi2Error);
+                assert!(h.last().contains("only order 1"), "{}", h.last());
+                assert_eq!(fmi2SetRealInputDerivatives(h.c, &v, 1, &order, &zero), fmi2Error);
+                assert!(h.last().contains("not a continuous input"), "{}", h.last());
+            } else {
+                assert_eq!(fmi2SetRealInputDerivatives(h.c, &input, 1, &order, &x), fmi2Error);
+                assert!(h.last().contains("not provided"));
+            }
+            if capabilities.output_derivatives {
+                assert_eq!(fmi2GetRealOutputDerivatives(h.c, &v, 1, &order, &mut x), fmi2OK);
+                assert!(x.is_finite());
+                assert_eq!(fmi2GetRealOutputDerivatives(h.c, &v, 1, &2, &mut x), fmi2Error);
+            } else {
+                assert_eq!(fmi2GetRealOutputDerivatives(h.c, &v, 1, &order, &mut x), fmi2Error);
+                assert!(h.last().contains("not provided"));
+            }
             assert_eq!(fmi2GetStatus(h.c, fmi2DoStepStatus, &mut status), fmi2Error);
             assert!(h.last().contains("asynchronous"));
             assert_eq!(fmi2GetIntegerStatus(h.c, 0, &mut 0), fmi2Error);

@@ -83,6 +83,12 @@ fn model_descriptions_read_back_through_fmi_schema() {
         assert_eq!(cs.can_serialize_fmu_state, Some(true));
         assert_eq!(cs.can_not_use_memory_management_functions, Some(true));
         assert_eq!(cs.can_be_instantiated_only_once_per_process, Some(false));
+        // The derivative capabilities as the identity and the table declare them (SPEC §10).
+        let capabilities = identity.capabilities;
+        assert_eq!(cs.can_interpolate_inputs, Some(capabilities.interpolates_inputs));
+        assert_eq!(cs.max_output_derivative_order, Some(u32::from(capabilities.output_derivatives)));
+        let directional = case.fmu.dependencies().iter().any(|d| !d.is_empty());
+        assert_eq!(cs.provides_directional_derivative, Some(directional));
         assert!(md.model_exchange.is_none());
         let de = md.default_experiment.as_ref().expect("DefaultExperiment");
         let expected = identity.default_experiment;
@@ -136,7 +142,16 @@ fn model_descriptions_read_back_through_fmi_schema() {
             variables.iter().filter(|v| v.causality == Causality::Output).map(|v| index(case, v.value_reference).unwrap() as u32).collect();
         let listed: Vec<u32> = md.model_structure.outputs.unknowns.iter().map(|u| u.index).collect();
         assert_eq!(listed, outputs, "ModelStructure/Outputs: every output, 1-based, in order");
-        assert!(md.model_structure.outputs.unknowns.iter().all(|u| u.dependencies.is_empty()));
+        // Each output's direct dependencies, 1-based and ordered; an input for each, its kind
+        // given for each.
+        let declared = case.fmu.dependencies();
+        for u in &md.model_structure.outputs.unknowns {
+            let expected: Vec<u32> = declared[u.index as usize - 1].iter().map(|(j, _)| *j as u32 + 1).collect();
+            assert_eq!(u.dependencies, expected, "{}: dependencies of output {}", case.id(), u.index);
+            assert!(u.dependencies.windows(2).all(|w| w[0] < w[1]), "ordered");
+            assert!(u.dependencies.iter().all(|&j| variables[j as usize - 1].causality == Causality::Input));
+            assert_eq!(u.dependencies_kind.len(), u.dependencies.len());
+        }
         let initial: Vec<u32> = md.model_structure.initial_unknowns.unknowns.iter().map(|u| u.index).collect();
         assert_eq!(initial, outputs, "InitialUnknowns: the outputs (initial=calculated)");
         assert!(md.model_structure.derivatives.unknowns.is_empty());
