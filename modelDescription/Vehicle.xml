@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Vehicle"
-  guid="{74c35d6b-a37c-05c2-9ebf-5673fb58935e}"
+  guid="{a190a409-95b9-ae54-90fe-62009f86e676}"
   description="Half coach over one rail, vertical plane: car body and two bogie frames (bounce and pitch) on the secondary suspension, driven by the four wheels&apos; primary suspension forces (co-simulation partner of WheelRail4)"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -84,7 +84,7 @@
       <Real unit="1" min="0.25" max="0.5" start="0.25"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="wheel[1].couplingStiffness" valueReference="1070" description="Interface Jacobian dP/dz_b of wheel 1&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,n) + couplingDamping (v_b - v_b,n), integrated implicitly (0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel[1].couplingStiffness" valueReference="1070" description="Interface Jacobian dP/dz_b of wheel 1&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,prev) + couplingDamping (v_b - v_b,prev), integrated implicitly, anchored at the bogie motion of the previous communication point (which a Jacobi master&apos;s P_n was computed from); 0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="0"/>
     </ScalarVariable>
     <!-- 15 -->
@@ -92,7 +92,7 @@
       <Real unit="N.s/m" min="0" start="0"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="wheel[2].couplingStiffness" valueReference="2070" description="Interface Jacobian dP/dz_b of wheel 2&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,n) + couplingDamping (v_b - v_b,n), integrated implicitly (0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel[2].couplingStiffness" valueReference="2070" description="Interface Jacobian dP/dz_b of wheel 2&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,prev) + couplingDamping (v_b - v_b,prev), integrated implicitly, anchored at the bogie motion of the previous communication point (which a Jacobi master&apos;s P_n was computed from); 0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="0"/>
     </ScalarVariable>
     <!-- 17 -->
@@ -100,7 +100,7 @@
       <Real unit="N.s/m" min="0" start="0"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="wheel[3].couplingStiffness" valueReference="3070" description="Interface Jacobian dP/dz_b of wheel 3&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,n) + couplingDamping (v_b - v_b,n), integrated implicitly (0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel[3].couplingStiffness" valueReference="3070" description="Interface Jacobian dP/dz_b of wheel 3&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,prev) + couplingDamping (v_b - v_b,prev), integrated implicitly, anchored at the bogie motion of the previous communication point (which a Jacobi master&apos;s P_n was computed from); 0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="0"/>
     </ScalarVariable>
     <!-- 19 -->
@@ -108,7 +108,7 @@
       <Real unit="N.s/m" min="0" start="0"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="wheel[4].couplingStiffness" valueReference="4070" description="Interface Jacobian dP/dz_b of wheel 4&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,n) + couplingDamping (v_b - v_b,n), integrated implicitly (0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel[4].couplingStiffness" valueReference="4070" description="Interface Jacobian dP/dz_b of wheel 4&apos;s suspension force [N/m]: inside a communication step the bogie frame feels P = P_n + couplingStiffness (z_b - z_b,prev) + couplingDamping (v_b - v_b,prev), integrated implicitly, anchored at the bogie motion of the previous communication point (which a Jacobi master&apos;s P_n was computed from); 0: plain Jacobi, the force held; the track FMU&apos;s primary stiffness k_r, from its directional derivative" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="0"/>
     </ScalarVariable>
     <!-- 21 -->

@@ -13,6 +13,12 @@
 //! P_i = Q_i, this FMU then keeps every body at 0: the coupled pair at rest is the monolithic
 //! car at rest.
 //!
+//! **Coupling at coarse steps** (SPEC §10): `wheel[i].couplingStiffness` [N/m] and
+//! `wheel[i].couplingDamping` [N·s/m] (value references 1000·i + 70, 71) are the interface
+//! Jacobian ∂P_i/∂z_b, ∂P_i/∂v_b, integrated implicitly inside each communication step (0, the
+//! default: plain Jacobi); the suspension forces accept input derivatives (they ramp through a
+//! step) and every output has its first derivative (`fmi2GetRealOutputDerivatives`).
+//!
 //! The table: the `vehicle.*` parameters of the four-wheel table (same names, value
 //! references 61–69, descriptions), `wheel.mass` and `solver.*` of `WheelRail.fmu` (1, 22–24);
 //! per wheel i the rows `1000·i + k` with k the single-wheel number of the same quantity
@@ -109,8 +115,9 @@ impl Vehicle {
                 COUPLING_STIFFNESS,
                 "N/m",
                 "Interface Jacobian dP/dz_b of wheel {n}'s suspension force [N/m]: inside a communication step the bogie frame \
-                 feels P = P_n + couplingStiffness (z_b - z_b,n) + couplingDamping (v_b - v_b,n), integrated implicitly \
-                 (0: plain Jacobi, the force held; the track FMU's primary stiffness k_r, from its directional derivative)",
+                 feels P = P_n + couplingStiffness (z_b - z_b,prev) + couplingDamping (v_b - v_b,prev), integrated implicitly, \
+                 anchored at the bogie motion of the previous communication point (which a Jacobi master's P_n was computed \
+                 from); 0: plain Jacobi, the force held; the track FMU's primary stiffness k_r, from its directional derivative",
                 |p, w| Value::Real(p.coupling.stiffness[w]),
                 |p, w, v| p.coupling.stiffness[w] = v.as_f64(),
             ),
