@@ -2,7 +2,8 @@
 
     python examples/cosim.py --host {monolithic,libcosim,ecos,fmpy} [--algorithm fixed|ecco]
         --step H --stop-time T --speed V --spectrum {none,germanLow,germanHigh,fra} --seed N
-        [--flat-depth D] --output FILE.csv
+        [--flat-depth D] [--coupling plain|jacobian] [--input-derivatives] [--solver-time-step DT]
+        --output FILE.csv
 
 The system is SPEC §7.3's half coach over one rail: the car body and two bogie frames (bounce and
 pitch) on the secondary suspension, the four wheels on their primary suspensions, the track under
@@ -32,6 +33,30 @@ The connections (the same in every host, read from SystemStructure.ssd), i = 1�
 WheelRail4.wheel[i].suspensionForce → Vehicle.wheel[i].suspensionForce;
 Vehicle.wheel[i].bogieDisplacement / bogieVelocity / staticLoad → WheelRail4's inputs of the
 same names.
+
+The coupling (`--coupling`, every co-simulating host): `jacobian` (the default) sets Vehicle.fmu's
+`wheel[i].couplingStiffness` k_c and `wheel[i].couplingDamping` c_c to ∂P_i/∂z_b,i and ∂P_i/∂v_b,i
+of the track: the bogie frame then feels P = P_n + k_c (z_b − z_b,n) + c_c (v_b − v_b,n) inside each
+communication step instead of the held P_n, anchored at the bogie motion of the communication
+point P_n was computed from (right for Jacobi masters, which every host here is). The values are
+read from WheelRail4.fmu itself, not copied: before the run the script instantiates WheelRail4 with
+the run's settings through fmpy, initializes it and asks fmi2GetDirectionalDerivative for
+∂ wheel[i].suspensionForce / ∂ wheel[i].bogieDisplacement and / ∂ wheel[i].bogieVelocity (the
+primary suspension's k_r and c_r). They reach Vehicle as fmpy's setReal before initialization,
+as Vehicle InitialValues in the libcosim run's OSP copy (and in the ECCO execution), and as a
+parameter binding on Vehicle in the ecos run's .ssd. `plain` sets them to 0: plain Jacobi, the
+force held over the step, bit for bit the FMUs' default.
+
+`--input-derivatives` (fmpy host only): at each communication point the master also gives
+WheelRail4's bogieDisplacement and bogieVelocity inputs their first derivatives,
+fmi2SetRealInputDerivatives, from Vehicle's fmi2GetRealOutputDerivatives of the connected
+outputs (the bogie velocity and acceleration), so the bogie inputs ramp through the step. The
+suspension force into Vehicle stays held (a ramp from backward differences of the track's force
+destabilises 5 ms steps).
+
+`--solver-time-step DT` sets `solver.timeStep` on both FMUs (and on the monolithic run); default
+the FMUs' 1e-4 s. The paper's 25 mm flat at 30 m/s needs DT ≤ 69.4 µs (12 steps across it):
+use 5e-5 there, and communication steps that are multiples of DT.
 
 Every host gets the same settings: the input `speed` = V [m/s]; the parameters
 `irregularity.spectrum` (1 none, 2 germanLow, 3 germanHigh, 4 fra), `irregularity.seed` = N,
@@ -128,8 +153,53 @@ def settings(args: argparse.Namespace, monolithic: bool) -> dict[str, float | in
     }
     for i in range(1, WHEELS + 1):
         values[f"wheel[{i}].flat.depth"] = float(args.flat_depth) if i == 1 else 0.0
+    if args.solver_time_step is not None:
+        values["solver.timeStep"] = float(args.solver_time_step)
     if monolithic:
         values["vehicle.model"] = VEHICLE_MODEL_CAR
+    return values
+
+
+COUPLING_STIFFNESS = [f"wheel[{i}].couplingStiffness" for i in range(1, WHEELS + 1)]
+COUPLING_DAMPING = [f"wheel[{i}].couplingDamping" for i in range(1, WHEELS + 1)]
+
+
+def track_coupling(args, fmus: dict[str, Path], work: Path) -> tuple[list[float], list[float]]:
+    """(k_c, c_c) per wheel from WheelRail4.fmu itself: an fmpy instance with the run's settings,
+    initialized, asked fmi2GetDirectionalDerivative for ∂ wheel[i].suspensionForce /
+    ∂ wheel[i].bogieDisplacement [N/m] and / ∂ wheel[i].bogieVelocity [N·s/m]."""
+    probe = Slave(fmus[TRACK], f"{TRACK}-coupling", work)
+    probe.set(settings(args, False))
+    probe.fmu.setupExperiment(startTime=0.0, stopTime=args.stop_time)
+    probe.fmu.enterInitializationMode()
+    probe.fmu.exitInitializationMode()
+    stiffness, damping = [], []
+    for i in range(1, WHEELS + 1):
+        force, = probe.references([f"wheel[{i}].suspensionForce"])
+        displacement, velocity = probe.references([f"wheel[{i}].bogieDisplacement", f"wheel[{i}].bogieVelocity"])
+        stiffness.append(float(probe.fmu.getDirectionalDerivative([force], [displacement], [1.0])[0]))
+        damping.append(float(probe.fmu.getDirectionalDerivative([force], [velocity], [1.0])[0]))
+    probe.fmu.terminate()
+    probe.fmu.freeInstance()
+    if not all(math.isfinite(v) and v >= 0 for v in stiffness + damping):
+        raise CosimError(f"{TRACK}.fmu's directional derivatives are not a usable coupling: k = {stiffness}, c = {damping}")
+    return stiffness, damping
+
+
+def vehicle_settings(args, fmus: dict[str, Path], work: Path) -> dict[str, float]:
+    """Vehicle.fmu's parameters for this run, by name: the coupling (jacobian: the track's
+    directional derivatives; plain: 0) and solver.timeStep when given."""
+    if args.coupling == "jacobian":
+        stiffness, damping = track_coupling(args, fmus, work)
+    else:
+        stiffness, damping = [0.0] * WHEELS, [0.0] * WHEELS
+    values: dict[str, float] = {**dict(zip(COUPLING_STIFFNESS, stiffness)), **dict(zip(COUPLING_DAMPING, damping))}
+    if args.solver_time_step is not None:
+        values["solver.timeStep"] = float(args.solver_time_step)
+    check_names(fmus[VEHICLE], values)
+    if args.coupling == "jacobian":
+        print("cosim.py: coupling from WheelRail4's directional derivatives: "
+              f"k_c = {', '.join(f'{k:.6g}' for k in stiffness)} N/m, c_c = {', '.join(f'{c:.6g}' for c in damping)} N·s/m", file=sys.stderr)
     return values
 
 
@@ -173,7 +243,8 @@ def host_copy(fmu: Path, names, destination: Path) -> Path:
     """A copy of `fmu` at `destination` whose modelDescription.xml declares the Enumeration
     variables among `names` as Integer (same value reference, start, and the items' range), for
     hosts that do not import Enumerations (libcosim 0.11, ecos 0.7). Every other entry of the
-    archive is copied byte for byte."""
+    archive is copied byte for byte, stored uncompressed (ZIP_STORED): recompressing the binary
+    cost more start-up time than the whole of a short run, and the host unpacks it faster too."""
     with zipfile.ZipFile(fmu) as archive:
         root = ET.fromstring(archive.read("modelDescription.xml"))
         items: dict[str, list[int]] = {}
@@ -194,10 +265,13 @@ def host_copy(fmu: Path, names, destination: Path) -> Path:
                 enum.set("max", enum.get("max", str(max(values))))
             changed.append(sv.get("name"))
         xml = ET.tostring(root, encoding="utf-8", xml_declaration=True)
-        with zipfile.ZipFile(destination, "w", zipfile.ZIP_DEFLATED) as out:
+        with zipfile.ZipFile(destination, "w", zipfile.ZIP_STORED) as out:
             for info in archive.infolist():
                 data = xml if info.filename == "modelDescription.xml" else archive.read(info)
-                out.writestr(info, data)
+                stored = zipfile.ZipInfo(info.filename, info.date_time)
+                stored.external_attr = info.external_attr
+                stored.compress_type = zipfile.ZIP_STORED
+                out.writestr(stored, data)
     if changed:
         print(f"cosim.py: the host's copy of {fmu.name} declares {', '.join(changed)} as Integer (it drops Enumerations)", file=sys.stderr)
     return destination
@@ -316,6 +390,12 @@ def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
     forces = track.references(CONTACT_FORCES)
     car_body = vehicle.references(CAR_BODY)
     track.set(settings(args, False))
+    vehicle.set(vehicle_settings(args, fmus, work))
+    # --input-derivatives: Vehicle's outputs that feed WheelRail4's bogie inputs, and those inputs.
+    ramped = [c for c in connections() if c.source_element == VEHICLE and c.target_element == TRACK
+              and c.target.endswith((".bogieDisplacement", ".bogieVelocity"))]
+    ramp_sources, ramp_targets = vehicle.references([c.source for c in ramped]), track.references([c.target for c in ramped])
+    first_order = [1] * len(ramped)
     for slave in slaves.values():
         slave.fmu.setupExperiment(startTime=0.0, stopTime=args.stop_time)
         slave.fmu.enterInitializationMode()
@@ -333,6 +413,10 @@ def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
         values = {name: slaves[name].fmu.getReal(outputs) for name, (_, outputs, _) in links.items()}
         for name, (target, _, inputs) in links.items():
             target.fmu.setReal(inputs, values[name])
+        if args.input_derivatives:
+            # Valid for the next doStep only: set before every step, from the outputs' rates at t_k.
+            rates = vehicle.fmu.getRealOutputDerivatives(ramp_sources, first_order)
+            track.fmu.setRealInputDerivatives(ramp_targets, first_order, rates)
         for slave in slaves.values():
             slave.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=args.step)
         recorder.add((k + 1) * args.step, track.fmu.getReal(forces), vehicle.fmu.getReal(car_body))
@@ -373,13 +457,20 @@ def osp_run_directory(args, fmus: dict[str, Path], run_dir: Path, bonds: bool) -
     ecco = child(root, "EccoConfiguration")
     for tag, value in ecco_parameters(args).items():
         child(ecco, tag).text = repr(value)
+    vehicle_values = vehicle_settings(args, fmus, run_dir)
     for simulator in child(root, "Simulators"):
         simulator.set("source", f"{simulator.get('name')}.fmu")
-        if simulator.get("name") != TRACK:
-            continue
-        initial = ET.SubElement(simulator, f"{{{OSP_NS}}}InitialValues")
-        for name, value in values.items():
-            kind = "Real" if track_variables[name].kind == "Real" else "Integer"
+        # The run's values replace the file's (Vehicle's coupling there is the default for
+        # hand-run files; the run's is read from the track FMU).
+        initial = simulator.find(f"{{{OSP_NS}}}InitialValues")
+        if initial is None:
+            initial = ET.SubElement(simulator, f"{{{OSP_NS}}}InitialValues")
+        run_values = values if simulator.get("name") == TRACK else vehicle_values
+        for entry in list(initial):
+            if entry.get("variable") in run_values:
+                initial.remove(entry)
+        for name, value in run_values.items():
+            kind = "Real" if simulator.get("name") != TRACK or track_variables[name].kind == "Real" else "Integer"
             entry = ET.SubElement(initial, f"{{{OSP_NS}}}InitialValue", {"variable": name})
             ET.SubElement(entry, f"{{{OSP_NS}}}{kind}", {"value": repr(value)})
     if not bonds:
@@ -452,12 +543,21 @@ def ecco_execution(args, run_dir: Path, values: dict[str, float | int], kinds: d
         if execution.connect_real_variables(index[c.source_element], references[c.source_element][c.source],
                                             index[c.target_element], references[c.target_element][c.target]) is False:
             raise CosimError(f"libcosim: cannot connect {c}: {get_last_error_message()}")
-    for name, value in values.items():
-        reference = references[TRACK][name]
-        ok = (execution.real_initial_value(index[TRACK], reference, float(value)) if kinds[name] == "Real"
-              else execution.integer_initial_value(index[TRACK], reference, int(value)))
-        if not ok:
-            raise CosimError(f"libcosim: cannot set {name} = {value}: {get_last_error_message()}")
+    # The run copy's InitialValues, every simulator's: WheelRail4's settings (`values`, `kinds`)
+    # and Vehicle's coupling and solver step, as the fixed-step algorithm gets them from the file.
+    for simulator in child(ET.parse(config).getroot(), "Simulators"):
+        name = simulator.get("name")
+        for entry in simulator.iter(f"{{{OSP_NS}}}InitialValue"):
+            variable, typed = entry.get("variable"), entry[0]
+            kind = typed.tag.split("}")[-1]
+            if name == TRACK and variable in values:
+                kind = "Real" if kinds[variable] == "Real" else "Integer"
+            reference = references[name][variable]
+            value = typed.get("value")
+            ok = (execution.real_initial_value(index[name], reference, float(value)) if kind == "Real"
+                  else execution.integer_initial_value(index[name], reference, int(value)))
+            if not ok:
+                raise CosimError(f"libcosim: cannot set {name}.{variable} = {value}: {get_last_error_message()}")
     bonds: dict[str, list[Connection]] = {}
     for c, bond in couplings:
         if bond:
@@ -582,8 +682,11 @@ def time_series(observer, slave: int, reference: int, name: str, end_ns: int) ->
 
 def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
     """The run's .ssp in `run_dir`: SystemStructure.ssd with the run's parameter set "run" on
-    WheelRail4, resources/WheelRail4.fmu (the host's copy) and resources/Vehicle.fmu."""
+    WheelRail4 and on Vehicle (its coupling and solver step, replacing the file's binding),
+    resources/WheelRail4.fmu (the host's copy) and resources/Vehicle.fmu, all stored without
+    compression (the FMUs are zip archives already)."""
     values = settings(args, False)
+    vehicle_values = vehicle_settings(args, fmus, run_dir)
     track_variables = check_names(fmus[TRACK], values)
     check_vehicle_model_default(fmus[TRACK])
     track_copy = host_copy(fmus[TRACK], values, run_dir / f"{TRACK}.fmu")
@@ -592,6 +695,18 @@ def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
     tree = ET.parse(SSD_FILE)
     root = tree.getroot()
     for component in root.iter(f"{{{SSD_NS}}}Component"):
+        if component.get("name") == VEHICLE:
+            for old in component.findall(f"{{{SSD_NS}}}ParameterBindings"):
+                component.remove(old)
+            bindings = ET.SubElement(component, f"{{{SSD_NS}}}ParameterBindings")
+            binding = ET.SubElement(bindings, f"{{{SSD_NS}}}ParameterBinding")
+            inline = ET.SubElement(binding, f"{{{SSD_NS}}}ParameterValues")
+            parameter_set = ET.SubElement(inline, f"{{{SSV_NS}}}ParameterSet", {"version": "1.0", "name": "run"})
+            parameters = ET.SubElement(parameter_set, f"{{{SSV_NS}}}Parameters")
+            for name, value in vehicle_values.items():
+                parameter = ET.SubElement(parameters, f"{{{SSV_NS}}}Parameter", {"name": name})
+                ET.SubElement(parameter, f"{{{SSV_NS}}}Real", {"value": repr(value)})
+            continue
         if component.get("name") != TRACK:
             continue
         # Connectors of the parameters the host sees as Integer (see host_copy).
@@ -612,7 +727,7 @@ def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
     ssd = run_dir / "SystemStructure.ssd"
     tree.write(ssd, encoding="utf-8", xml_declaration=True)
     path = run_dir / "coach.ssp"
-    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as archive:
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_STORED) as archive:
         archive.write(ssd, "SystemStructure.ssd")
         archive.write(track_copy, f"resources/{TRACK}.fmu")
         archive.write(fmus[VEHICLE], f"resources/{VEHICLE}.fmu")
@@ -665,6 +780,11 @@ def parse(argv) -> argparse.Namespace:
     parser.add_argument("--spectrum", choices=list(SPECTRA), default="none", help="track irregularity spectrum; default none")
     parser.add_argument("--seed", type=int, default=1, help="irregularity.seed; default 1")
     parser.add_argument("--flat-depth", type=float, default=0.0, help="wheel 1's flat depth D [m] (the others: 0); default 0, the paper's flat is 0.2e-3")
+    parser.add_argument("--coupling", choices=["plain", "jacobian"], default="jacobian",
+                        help="Vehicle's interface Jacobian: jacobian (default; k_c, c_c read from WheelRail4's directional derivatives) or plain (0: held force)")
+    parser.add_argument("--input-derivatives", action="store_true",
+                        help="fmpy host: set WheelRail4's bogie input derivatives from Vehicle's output derivatives before every step")
+    parser.add_argument("--solver-time-step", type=float, help="solver.timeStep of both FMUs [s] (default: the FMUs', 1e-4)")
     parser.add_argument("--output", type=Path, required=True, help="the CSV to write")
     parser.add_argument("--fmu-dir", type=Path, default=default_fmu_dir(), help="where WheelRail4.fmu and Vehicle.fmu are (default target/fmu)")
     parser.add_argument("--run-dir", type=Path, help="write the host's run files here and keep them (default: a temporary directory)")
@@ -675,6 +795,10 @@ def parse(argv) -> argparse.Namespace:
     args = parser.parse_args(argv)
     if args.algorithm == "ecco" and args.host != "libcosim":
         parser.error("--algorithm ecco needs --host libcosim")
+    if args.input_derivatives and args.host != "fmpy":
+        parser.error("--input-derivatives needs --host fmpy (libcosim's and ecos's fixed-step masters set no input derivatives)")
+    if args.solver_time_step is not None and not (args.solver_time_step > 0 and math.isfinite(args.solver_time_step)):
+        parser.error("--solver-time-step must be positive")
     if not (args.step > 0 and math.isfinite(args.step)) or not (args.stop_time > 0 and math.isfinite(args.stop_time)):
         parser.error("--step and --stop-time must be positive")
     return args
@@ -700,6 +824,8 @@ def main(argv=None) -> int:
             return 1
     recorder.write(args.output)
     label = f"{args.host}" + (f" ({args.algorithm})" if args.host == "libcosim" else "")
+    if args.host != "monolithic":
+        label += f", {args.coupling} coupling" + (" + input derivatives" if args.input_derivatives else "")
     print(
         f"cosim.py: {label}: wall time {wall:.3f} s for {args.stop_time:g} s simulated, "
         f"{len(recorder.rows)} communication steps (H = {args.step:g} s)",

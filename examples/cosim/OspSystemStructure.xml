@@ -44,7 +44,29 @@
     <Algorithm>fixedStep</Algorithm>
     <Simulators>
         <Simulator name="WheelRail4" source="../../target/fmu/WheelRail4.fmu"/>
-        <Simulator name="Vehicle" source="../../target/fmu/Vehicle.fmu"/>
+        <!--
+          Vehicle's interface Jacobian (SPEC §10): inside each communication step its bogie frames
+          feel P = P_n + k_c (z_b - z_b,n) + c_c (v_b - v_b,n) instead of the held suspension force
+          P_n, anchored at the bogie motion of the previous communication point (right for Jacobi
+          masters: libcosim's fixed step). k_c, c_c are WheelRail4's directional derivatives
+          d wheel[i].suspensionForce / d wheel[i].bogieDisplacement and / d wheel[i].bogieVelocity,
+          the track's primary suspension k_r = 2.21e6 N/m, c_r = 165.96e3 N s/m; with them the
+          coach stays stable up to H = 10 ms (0 for every one: plain Jacobi, unstable from 2 ms).
+          examples/cosim.py does not use these numbers: it reads k_c, c_c from WheelRail4.fmu
+          (fmi2GetDirectionalDerivative with the run's settings) and writes them into its copy.
+        -->
+        <Simulator name="Vehicle" source="../../target/fmu/Vehicle.fmu">
+            <InitialValues>
+                <InitialValue variable="wheel[1].couplingStiffness"><Real value="2.21e6"/></InitialValue>
+                <InitialValue variable="wheel[1].couplingDamping"><Real value="165.96e3"/></InitialValue>
+                <InitialValue variable="wheel[2].couplingStiffness"><Real value="2.21e6"/></InitialValue>
+                <InitialValue variable="wheel[2].couplingDamping"><Real value="165.96e3"/></InitialValue>
+                <InitialValue variable="wheel[3].couplingStiffness"><Real value="2.21e6"/></InitialValue>
+                <InitialValue variable="wheel[3].couplingDamping"><Real value="165.96e3"/></InitialValue>
+                <InitialValue variable="wheel[4].couplingStiffness"><Real value="2.21e6"/></InitialValue>
+                <InitialValue variable="wheel[4].couplingDamping"><Real value="165.96e3"/></InitialValue>
+            </InitialValues>
+        </Simulator>
     </Simulators>
     <Connections>
         <!-- wheel 1 -->
