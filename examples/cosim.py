@@ -168,7 +168,8 @@ def track_coupling(args, fmus: dict[str, Path], work: Path) -> tuple[list[float]
     """(k_c, c_c) per wheel from WheelRail4.fmu itself: an fmpy instance with the run's settings,
     initialized, asked fmi2GetDirectionalDerivative for ∂ wheel[i].suspensionForce /
     ∂ wheel[i].bogieDisplacement [N/m] and / ∂ wheel[i].bogieVelocity [N·s/m]."""
-    probe = Slave(fmus[TRACK], f"{TRACK}-coupling", work)
+    # Unzipped into a directory of its own: overwriting a loaded binary would crash the process.
+    probe = Slave(fmus[TRACK], f"{TRACK}-coupling", Path(tempfile.mkdtemp(prefix="coupling-", dir=work)))
     probe.set(settings(args, False))
     probe.fmu.setupExperiment(startTime=0.0, stopTime=args.stop_time)
     probe.fmu.enterInitializationMode()
@@ -407,6 +408,20 @@ def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
     transfer(TRACK)
 
     recorder = Recorder()
+    try:
+        fmpy_steps(args, n, slaves, links, track, vehicle, forces, car_body, ramp_sources, ramp_targets, first_order, recorder)
+    except Exception as e:  # fmpy's FMICallException: an FMU refused a call (a diverging run's inputs out of range)
+        if type(e).__name__ != "FMICallException":
+            raise
+        raise CosimError(f"fmpy master: {e} at t = {len(recorder.rows) * args.step:g} s (the FMU's range checks refuse a diverging run's inputs)") from None
+    for slave in slaves.values():
+        slave.fmu.terminate()
+        slave.fmu.freeInstance()
+    return recorder
+
+
+def fmpy_steps(args, n, slaves, links, track, vehicle, forces, car_body, ramp_sources, ramp_targets, first_order, recorder) -> None:
+    """run_fmpy's n communication steps."""
     for k in range(n):
         t = k * args.step
         # Jacobi: all outputs at t_k are read before any input is set.
@@ -420,10 +435,6 @@ def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
         for slave in slaves.values():
             slave.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=args.step)
         recorder.add((k + 1) * args.step, track.fmu.getReal(forces), vehicle.fmu.getReal(car_body))
-    for slave in slaves.values():
-        slave.fmu.terminate()
-        slave.fmu.freeInstance()
-    return recorder
 
 
 # --- libcosim ----------------------------------------------------------------------------

@@ -17,7 +17,14 @@ only.
   not move, in every host.
 - At H = 0.1 ms every co-simulation equals the monolithic run within COSIM_TOLERANCE (see there
   for why); libcosim's and ecos's fixed-step masters equal the fmpy master (the same Jacobi
-  scheme) to round-off; and the coupling error shrinks as H does (1 ms, 0.5 ms, 0.1 ms).
+  scheme) to round-off; and the coupling error shrinks as H does (1 ms, 0.5 ms, 0.1 ms). These
+  run the plain coupling (`--coupling plain`, Vehicle's couplingStiffness/Damping 0), which
+  pins plain Jacobi's results as they were before the interface Jacobian.
+- The interface Jacobian (`--coupling jacobian`, cosim.py's default; SPEC §10): the k_c, c_c that
+  cosim.py reads from WheelRail4's directional derivatives are the track's k_r, c_r; they reach
+  Vehicle in every host's run files; at rest nothing moves with either coupling (and with the
+  input derivatives); at H = 10 ms, where plain Jacobi diverges, every host stays bounded and
+  near the monolithic run, and libcosim and ecos give the fmpy master's forces.
 
 The FMUs are built by `cargo run --release -p fmu-build` (scripts/test.sh and CI build them
 before pytest); the tests that run them skip, saying so, only when they are not built.
@@ -106,19 +113,26 @@ def read_csv(path: Path) -> np.ndarray:
 
 
 def run_cosim(tmp_path: Path, host: str, *, step: float, stop_time: float, speed: float, spectrum: str, seed: int,
-              flat_depth: float, algorithm: str = "fixed", run_dir: Path | None = None, timeout: float = 900.0):
-    """examples/cosim.py in its own process; returns (result array, stderr)."""
-    label = f"{host}-{algorithm}-{step:g}-{spectrum}-{flat_depth:g}-{stop_time:g}"
+              flat_depth: float, algorithm: str = "fixed", run_dir: Path | None = None, timeout: float = 900.0,
+              coupling: str = "plain", input_derivatives: bool = False, expect_failure: bool = False):
+    """examples/cosim.py in its own process; returns (result array, stderr); with `expect_failure`,
+    asserts that the run fails and returns (None, stderr)."""
+    label = f"{host}-{algorithm}-{coupling}-{int(input_derivatives)}-{step:g}-{spectrum}-{flat_depth:g}-{stop_time:g}"
     output = tmp_path / f"{label}.csv"
     args = [
         sys.executable, str(COSIM), "--host", host, "--algorithm", algorithm, "--step", repr(step),
         "--stop-time", repr(stop_time), "--speed", repr(speed), "--spectrum", spectrum, "--seed", str(seed),
-        "--flat-depth", repr(flat_depth), "--output", str(output), "--fmu-dir", str(FMU_DIR),
+        "--flat-depth", repr(flat_depth), "--output", str(output), "--fmu-dir", str(FMU_DIR), "--coupling", coupling,
     ]
+    if input_derivatives:
+        args.append("--input-derivatives")
     if run_dir is not None:
         args += ["--run-dir", str(run_dir)]
     done = subprocess.run(args, capture_output=True, text=True, timeout=timeout)
     report = f"cosim.py {' '.join(args[2:])} exited with {done.returncode}\n--- stdout\n{done.stdout[-3000:]}\n--- stderr\n{done.stderr[-3000:]}"
+    if expect_failure:
+        assert done.returncode != 0, report
+        return None, done.stderr
     assert done.returncode == 0, report
     assert "wall time" in done.stderr, report
     result = read_csv(output)
@@ -253,6 +267,23 @@ def fmu_variables(fmu: Path) -> tuple[ET.Element, dict[str, ET.Element]]:
     return root, {sv.get("name"): sv for sv in root.iter("ScalarVariable")}
 
 
+def track_primary_suspension() -> tuple[float, float]:
+    """WheelRail4.fmu's primary suspension (k_r [N/m], c_r [N·s/m]): its parameters' defaults."""
+    variables = fmu_variables(TRACK_FMU)[1]
+    return tuple(float(variables[name].find("Real").get("start")) for name in ("suspension.stiffness", "suspension.damping"))
+
+
+def ssd_parameters(path: Path, component: str) -> dict[str, float]:
+    """The Real parameters bound inline on `component` in an SSD, by name."""
+    ssv = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+    found = {}
+    for element in ET.parse(path).getroot().iter(f"{SSD_NS}Component"):
+        if element.get("name") == component:
+            for parameter in element.iter(f"{ssv}Parameter"):
+                found[parameter.get("name")] = float(parameter.find(f"{ssv}Real").get("value"))
+    return found
+
+
 @needs_fmus
 def test_the_files_name_what_the_fmus_have():
     models = {"WheelRail4": fmu_variables(TRACK_FMU), "Vehicle": fmu_variables(VEHICLE_FMU)}
@@ -275,8 +306,8 @@ def test_the_run_copies_are_valid(tmp_path):
     host's copy of WheelRail4.fmu) are valid too."""
     args = dict(step=1e-3, stop_time=2e-3, speed=30.0, spectrum="germanHigh", seed=7, flat_depth=0.2e-3)
     osp_dir, ssp_dir = tmp_path / "osp", tmp_path / "ssp"
-    run_cosim(tmp_path, "libcosim", algorithm="ecco", run_dir=osp_dir, **args)
-    run_cosim(tmp_path, "ecos", run_dir=ssp_dir, **args)
+    run_cosim(tmp_path, "libcosim", algorithm="ecco", run_dir=osp_dir, coupling="jacobian", **args)
+    run_cosim(tmp_path, "ecos", run_dir=ssp_dir, coupling="jacobian", **args)
     osp_system_structure_schema().validate(str(osp_dir / "OspSystemStructure.xml"))
     assert set(osp_connections(osp_dir / "OspSystemStructure.xml")) == expected_connections()
     root = ET.parse(osp_dir / "OspSystemStructure.xml").getroot()
@@ -287,6 +318,18 @@ def test_the_run_copies_are_valid(tmp_path):
     ssp_schema().validate(str(ssp_dir / "SystemStructure.ssd"))
     with zipfile.ZipFile(ssp_dir / "coach.ssp") as archive:
         assert sorted(archive.namelist()) == ["SystemStructure.ssd", "resources/Vehicle.fmu", "resources/WheelRail4.fmu"]
+        # Stored, not recompressed (start-up time): the FMUs are zip archives already.
+        assert all(info.compress_type == zipfile.ZIP_STORED for info in archive.infolist())
+    with zipfile.ZipFile(osp_dir / "WheelRail4.fmu") as archive:
+        assert all(info.compress_type == zipfile.ZIP_STORED for info in archive.infolist())
+    # The run's coupling (the default, jacobian: read from the track FMU) on Vehicle, in both files.
+    k_r, c_r = track_primary_suspension()
+    vehicle = next(s for s in root.iter(f"{OSP_NS}Simulator") if s.get("name") == "Vehicle")
+    osp_vehicle = {v.get("variable"): float(v[0].get("value")) for v in vehicle.iter(f"{OSP_NS}InitialValue")}
+    ssd_vehicle = ssd_parameters(ssp_dir / "SystemStructure.ssd", "Vehicle")
+    for values in (osp_vehicle, ssd_vehicle):
+        assert values == {**{f"wheel[{i}].couplingStiffness": k_r for i in range(1, WHEELS + 1)},
+                          **{f"wheel[{i}].couplingDamping": c_r for i in range(1, WHEELS + 1)}}
     # The host's copy differs from the FMU only in the spectrum's declared type.
     original, copy = fmu_variables(TRACK_FMU)[1], fmu_variables(osp_dir / "WheelRail4.fmu")[1]
     assert original.keys() == copy.keys()
@@ -300,15 +343,23 @@ def test_the_run_copies_are_valid(tmp_path):
 
 # --- at rest -------------------------------------------------------------------------------
 
-REST_HOSTS = [("monolithic", "fixed"), ("fmpy", "fixed"), ("libcosim", "fixed"), ("libcosim", "ecco"), ("ecos", "fixed")]
+# (host, algorithm, coupling, input derivatives)
+REST_HOSTS = [("monolithic", "fixed", "plain", False)] + [
+    (host, algorithm, coupling, False)
+    for host, algorithm in (("fmpy", "fixed"), ("libcosim", "fixed"), ("libcosim", "ecco"), ("ecos", "fixed"))
+    for coupling in ("plain", "jacobian")
+] + [("fmpy", "fixed", "jacobian", True)]
 
 
 @needs_fmus
-@pytest.mark.parametrize("host,algorithm", REST_HOSTS, ids=[f"{h}-{a}" for h, a in REST_HOSTS])
-def test_the_coach_at_rest_stays_at_rest(tmp_path, host, algorithm):
-    """Standing on a perfect track with round wheels, 2 s at H = 0.1 ms: every contact force is Q
-    and the car body does not move."""
-    result, stderr = run_cosim(tmp_path, host, algorithm=algorithm, step=1e-4, stop_time=2.0, speed=0.0, spectrum="none", seed=1, flat_depth=0.0)
+@pytest.mark.parametrize("host,algorithm,coupling,derivatives", REST_HOSTS,
+                         ids=[f"{h}-{a}" + ("" if h == "monolithic" else f"-{c}") + ("-input-derivatives" if d else "") for h, a, c, d in REST_HOSTS])
+def test_the_coach_at_rest_stays_at_rest(tmp_path, host, algorithm, coupling, derivatives):
+    """Standing on a perfect track with round wheels, 2 s at H = 0.1 ms, with either coupling (and
+    the fmpy master with the input derivatives): every contact force is Q (|F - Q| ≤ 0.05 N <
+    1e-6 Q) and the car body does not move."""
+    result, stderr = run_cosim(tmp_path, host, algorithm=algorithm, step=1e-4, stop_time=2.0, speed=0.0, spectrum="none", seed=1,
+                               flat_depth=0.0, coupling=coupling, input_derivatives=derivatives)
     if algorithm == "ecco":
         # ECCO's adaptive steps stop at the first communication point at or past the stop time.
         assert 2.0 - 1e-9 <= result["time"][-1] <= 2.0 + 2e-3
@@ -316,10 +367,10 @@ def test_the_coach_at_rest_stays_at_rest(tmp_path, host, algorithm):
         assert result["time"][-1] == pytest.approx(2.0, abs=1e-9)
     worst = float(np.max(np.abs(forces(result) - Q)))
     drift = float(np.max(np.abs(forces(result) - forces(result)[0])))
-    print(f"{host} ({algorithm}) at rest: {len(result)} steps, max |F - Q| = {worst:.3e} N, drift {drift:.3e} N, "
+    print(f"{host} ({algorithm}, {coupling}{' + input derivatives' if derivatives else ''}) at rest: {len(result)} steps, max |F - Q| = {worst:.3e} N, drift {drift:.3e} N, "
           f"max |z_car| = {np.max(np.abs(result['carBody.displacement'])):.3e} m, "
           f"max |a_car| = {np.max(np.abs(result['carBody.acceleration'])):.3e} m/s2; {stderr.strip().splitlines()[-1]}")
-    assert worst <= REST_TOLERANCE, f"max |F - Q| = {worst} N"
+    assert worst <= REST_TOLERANCE < 1e-6 * Q, f"max |F - Q| = {worst} N"
     assert drift <= REST_DRIFT, f"the contact forces drift by {drift} N"
     assert np.max(np.abs(result["carBody.displacement"])) <= 1e-9
     assert np.max(np.abs(result["carBody.acceleration"])) <= 1e-6
@@ -405,6 +456,113 @@ def test_ecco_runs_the_case_near_the_monolithic_run(results):
     print(f"libcosim ECCO: {len(result)} steps of {steps.min() * 1e3:.3f}…{steps.max() * 1e3:.3f} ms; "
           f"contact force rms error {rms:.2f} N ({100 * rms / Q:.4f} % of Q), max {worst:.2f} N")
     assert rms <= ECCO_RMS_TOLERANCE
+
+
+# --- the interface Jacobian (SPEC §10) -------------------------------------------------------
+
+
+@needs_fmus
+def test_the_coupling_read_from_the_track_fmu_is_its_primary_suspension(tmp_path):
+    """cosim.py's k_c, c_c (fmi2GetDirectionalDerivative of WheelRail4 with the run's settings)
+    are the track's k_r, c_r, exactly, for every wheel; plain gives 0."""
+    import argparse
+
+    sys.path.insert(0, str(COSIM.parent))
+    try:
+        import cosim
+    finally:
+        sys.path.remove(str(COSIM.parent))
+    args = argparse.Namespace(speed=30.0, spectrum="germanHigh", seed=1, flat_depth=0.2e-3, stop_time=1.0, solver_time_step=5e-5,
+                              coupling="jacobian")
+    fmus = {"WheelRail4": TRACK_FMU, "Vehicle": VEHICLE_FMU}
+    k_r, c_r = track_primary_suspension()
+    assert (k_r, c_r) == (2.21e6, 165.96e3)
+    stiffness, damping = cosim.track_coupling(args, fmus, tmp_path)
+    assert stiffness == [k_r] * WHEELS and damping == [c_r] * WHEELS
+    values = cosim.vehicle_settings(args, fmus, tmp_path)
+    assert values["wheel[3].couplingStiffness"] == k_r and values["wheel[3].couplingDamping"] == c_r
+    assert values["solver.timeStep"] == 5e-5
+    args.coupling, args.solver_time_step = "plain", None
+    assert set(cosim.vehicle_settings(args, fmus, tmp_path).values()) == {0.0}
+
+
+def test_the_system_files_set_the_track_coupling_on_vehicle():
+    """OspSystemStructure.xml and SystemStructure.ssd give Vehicle the track's primary suspension
+    as its coupling (WheelRail4's directional derivatives, 2.21e6 N/m and 165.96e3 N·s/m)."""
+    expected = {**{f"wheel[{i}].couplingStiffness": 2.21e6 for i in range(1, WHEELS + 1)},
+                **{f"wheel[{i}].couplingDamping": 165.96e3 for i in range(1, WHEELS + 1)}}
+    root = ET.parse(COSIM_DIR / "OspSystemStructure.xml").getroot()
+    vehicle = next(s for s in root.iter(f"{OSP_NS}Simulator") if s.get("name") == "Vehicle")
+    assert {v.get("variable"): float(v[0].get("value")) for v in vehicle.iter(f"{OSP_NS}InitialValue")} == expected
+    assert ssd_parameters(COSIM_DIR / "SystemStructure.ssd", "Vehicle") == expected
+    assert ssd_parameters(COSIM_DIR / "SystemStructure.ssd", "WheelRail4") == {}
+
+
+def test_input_derivatives_need_the_fmpy_host(tmp_path):
+    for host in ("libcosim", "ecos", "monolithic"):
+        done = subprocess.run([sys.executable, str(COSIM), "--host", host, "--input-derivatives", "--stop-time", "1e-3",
+                               "--output", str(tmp_path / "x.csv")], capture_output=True, text=True, timeout=60)
+        assert done.returncode == 2 and "--input-derivatives needs --host fmpy" in done.stderr, done.stderr
+
+
+# German high interference at 30 m/s without a flat, 1 s at H = 10 ms: plain Jacobi diverges there
+# (the bogies leave the inputs' ±1 m range within the run); with the interface Jacobian the
+# scheme is stable. Measured (fmpy, libcosim and ecos alike): 7.99 % of Q rms off the monolithic
+# run at the communication points (cosim_study.py, case A), largest 12 kN; the bounds leave room
+# and sit far below a divergent run (forces of tens of Q).
+COARSE = dict(speed=30.0, spectrum="germanHigh", seed=1, flat_depth=0.0, stop_time=1.0)
+COARSE_STEP = 1e-2
+COARSE_RMS_TOLERANCE = 0.12 * Q
+COARSE_MAX_TOLERANCE = 0.4 * Q
+
+
+@pytest.fixture(scope="module")
+def coarse(tmp_path_factory):
+    """Runs of COARSE, once each: coarse(host, coupling, input derivatives, H) = array."""
+    directory = tmp_path_factory.mktemp("coarse")
+    cache = {}
+
+    def get(host: str, coupling: str = "jacobian", derivatives: bool = False, step: float = COARSE_STEP) -> np.ndarray:
+        key = (host, coupling, derivatives, step)
+        if key not in cache:
+            cache[key], stderr = run_cosim(directory, host, step=step, coupling=coupling, input_derivatives=derivatives, **COARSE)
+            print(stderr.strip().splitlines()[-1])
+        return cache[key]
+
+    return get
+
+
+@needs_fmus
+@pytest.mark.parametrize("host,derivatives", [("fmpy", False), ("fmpy", True), ("libcosim", False), ("ecos", False)],
+                         ids=["fmpy", "fmpy-input-derivatives", "libcosim", "ecos"])
+def test_the_jacobian_coupling_holds_at_ten_milliseconds(coarse, host, derivatives):
+    reference = coarse("monolithic", "plain", False, 1e-4)
+    result = coarse(host, "jacobian", derivatives)
+    assert len(result) == 100
+    rms, worst = coupling_error(reference, result)
+    print(f"{host}{' + input derivatives' if derivatives else ''}, jacobian, H = 10 ms: contact force rms {rms:.1f} N "
+          f"({100 * rms / Q:.2f} % of Q), max {worst:.0f} N")
+    assert rms <= COARSE_RMS_TOLERANCE and worst <= COARSE_MAX_TOLERANCE
+
+
+@needs_fmus
+def test_plain_jacobi_diverges_at_ten_milliseconds(tmp_path):
+    """The case of the test above is one where the coupling matters: plain Jacobi fails (the
+    bogie displacement leaves its ±1 m range)."""
+    _, stderr = run_cosim(tmp_path, "fmpy", step=COARSE_STEP, coupling="plain", expect_failure=True, **COARSE)
+    assert "cosim.py: fmpy master: fmi2SetReal failed" in stderr or "non-finite" in stderr, stderr[-2000:]
+
+
+@needs_fmus
+@pytest.mark.parametrize("host", ["libcosim", "ecos"])
+def test_the_jacobian_coupling_gives_the_same_forces_in_every_host(coarse, host):
+    """libcosim's and ecos's fixed steps are Jacobi with Vehicle's coupling from their run files:
+    the fmpy master's forces. Measured: identical, bit for bit; asked: 1e-9 relative."""
+    mine, theirs = coarse("fmpy"), coarse(host)
+    np.testing.assert_allclose(theirs["time"], mine["time"], rtol=0, atol=1e-9)
+    difference = float(np.max(np.abs(forces(mine) - forces(theirs))))
+    print(f"{host} against the fmpy master, jacobian at H = 10 ms: max contact force difference {difference:.3e} N")
+    assert difference <= 1e-9 * Q
 
 
 # --- the host's copy of an FMU, on WheelRail.fmu ---------------------------------------------
