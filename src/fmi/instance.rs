@@ -697,6 +697,26 @@ impl<M: FmuModel> Instance<M> {
 
     // ---- derivatives -----------------------------------------------------------------------
 
+    /// The Real row `vr` of a derivative call, refused unless `accepts` it (`kind`, e.g. "an
+    /// input", names it in the reason) and, for a call with orders, unless its order is 1 (`orders` says why).
+    fn derivative_row(
+        &self,
+        f: Function,
+        vr: u32,
+        order: Option<(i32, &str)>,
+        accepts: impl Fn(&Row<M>) -> bool,
+        kind: &str,
+    ) -> Result<&'static Row<M>, fmi2Status> {
+        let v = self.lookup(f, vr, Family::Real)?;
+        if !accepts(v) {
+            return Err(self.refuse(f, format!("{} is not {kind}", v.name)));
+        }
+        match order {
+            Some((order, why)) if order != 1 => Err(self.refuse(f, format!("{}: derivative order {order}: {why}", v.name))),
+            _ => Ok(v),
+        }
+    }
+
     /// fmi2SetRealInputDerivatives: the first derivatives [unit/s] of continuous Real inputs for
     /// the next fmi2DoStep, which then ramps each input linearly from its value through the
     /// step (`canInterpolateInputs`); the derivatives hold for that one step. Order 1 only.
@@ -712,17 +732,17 @@ impl<M: FmuModel> Instance<M> {
         let table = self.fmu.variables();
         let mut rates = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            let v = match self.lookup(f, vr, Family::Real) {
+            let continuous_input = |v: &Row<M>| matches!(v.access, Access::Input { .. }) && v.variability == Variability::Continuous;
+            let v = match self.derivative_row(
+                f,
+                vr,
+                Some((order, "only order 1 (a linear ramp through the step) is provided")),
+                continuous_input,
+                "a continuous input",
+            ) {
                 Ok(v) => v,
                 Err(s) => return s,
             };
-            if !matches!(v.access, Access::Input { .. }) || v.variability != Variability::Continuous {
-                return self.refuse(f, format!("{} is not a continuous input", v.name));
-            }
-            if order != 1 {
-                return self
-                    .refuse(f, format!("{}: derivative order {order}: only order 1 (a linear ramp through the step) is provided", v.name));
-            }
             if !value.is_finite() {
                 return self.refuse(f, format!("{}: derivative {value} is not finite", v.name));
             }
@@ -750,17 +770,10 @@ impl<M: FmuModel> Instance<M> {
         }
         let mut rows = Vec::with_capacity(vrs.len());
         for (&vr, &order) in vrs.iter().zip(orders) {
-            let v = match self.lookup(f, vr, Family::Real) {
-                Ok(v) => v,
+            match self.derivative_row(f, vr, Some((order, "maxOutputDerivativeOrder is 1")), real_output, "a Real output") {
+                Ok(v) => rows.push(v),
                 Err(s) => return s,
-            };
-            if !matches!(v.access, Access::Output { .. }) || v.ty != VarType::Real {
-                return self.refuse(f, format!("{} is not a Real output", v.name));
             }
-            if order != 1 {
-                return self.refuse(f, format!("{}: derivative order {order}: maxOutputDerivativeOrder is 1", v.name));
-            }
-            rows.push(v);
         }
         let Some(sim) = &self.simulation else {
             return self.refuse(f, format!("output derivatives are not available in state {} (no simulation)", self.machine));
@@ -789,24 +802,17 @@ impl<M: FmuModel> Instance<M> {
         let table = self.fmu.variables();
         let mut outputs = Vec::with_capacity(unknowns.len());
         for &vr in unknowns {
-            let v = match self.lookup(f, vr, Family::Real) {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if !matches!(v.access, Access::Output { .. }) || v.ty != VarType::Real {
-                return self.refuse(f, format!("unknown {} is not a Real output", v.name));
+            if let Err(s) = self.derivative_row(f, vr, None, real_output, "a Real output") {
+                return s;
             }
             outputs.push(table.position(vr).expect("looked up") - 1);
         }
         let mut inputs = Vec::with_capacity(knowns.len());
         for (&vr, &dv) in knowns.iter().zip(seed) {
-            let v = match self.lookup(f, vr, Family::Real) {
+            let v = match self.derivative_row(f, vr, None, |v| matches!(v.access, Access::Input { .. }), "an input") {
                 Ok(v) => v,
                 Err(s) => return s,
             };
-            if !matches!(v.access, Access::Input { .. }) {
-                return self.refuse(f, format!("known {} is not an input", v.name));
-            }
             if !dv.is_finite() {
                 return self.refuse(f, format!("dvKnown {dv} for {} is not finite", v.name));
             }
@@ -1125,6 +1131,11 @@ impl<M: FmuModel> DynInstance for Instance<M> {
 }
 
 /// Finite and inside the table's [min, max]; the message reads like the physics' errors.
+/// Whether a row is a Real output (what output derivatives and directional derivatives take).
+fn real_output<M: FmuModel>(v: &Row<M>) -> bool {
+    matches!(v.access, Access::Output { .. }) && v.ty == VarType::Real
+}
+
 fn check_range<A>(v: &Variable<A>, value: Value) -> Result<(), String> {
     let x = value.as_f64();
     let kind = if v.causality == Causality::Input { "input" } else { "parameter" };
