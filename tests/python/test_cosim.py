@@ -507,9 +507,9 @@ def test_input_derivatives_need_the_fmpy_host(tmp_path):
 
 # German high interference at 30 m/s without a flat, 1 s at H = 10 ms: plain Jacobi diverges there
 # (the bogies leave the inputs' ±1 m range within the run); with the interface Jacobian the
-# scheme is stable. Measured (fmpy, libcosim and ecos alike): 7.99 % of Q rms off the monolithic
-# run at the communication points (cosim_study.py, case A), largest 12 kN; the bounds leave room
-# and sit far below a divergent run (forces of tens of Q).
+# scheme is stable. Measured (fmpy, libcosim and ecos alike): 7.95 % of Q rms off the monolithic
+# run at the communication points (cosim_study.py --stop-time 1, case A), largest 14.5 kN; the
+# bounds (12 % and 0.4 Q) leave room and sit far below a divergent run (forces of tens of Q).
 COARSE = dict(speed=30.0, spectrum="germanHigh", seed=1, flat_depth=0.0, stop_time=1.0)
 COARSE_STEP = 1e-2
 COARSE_RMS_TOLERANCE = 0.12 * Q
