@@ -58,6 +58,22 @@
 //!   and rms error 9.4 × 10⁻¹⁰ m against an rms r of 4.21 mm (tests/irregularity.rs prints them);
 //!   the table's variance is 1.5 × 10⁻⁸ (relative) below Σ a_k²/2 between the grid points.
 //!
+//! # Cross-level (SPEC §9)
+//!
+//! The complete track has two rails, their rolling circles at ±b, b = [`HALF_GAUGE`]: the left
+//! rail at z_v + b θ, the right at z_v − b θ ([`TrackProfiles`]), z_v the vertical profile above
+//! and θ(x) [rad] the cross-level angle, a realisation of [`cross_level_psd`] (the German
+//! spectra only; FRA has none here, see [`has_cross_level`]) built by
+//! [`TrackIrregularity::cross_level`] exactly as the vertical profile is: the same band, period,
+//! wavenumbers Ω_k, cell integrals, scale, table and interpolation, so its variance is ∫ S_θ dΩ
+//! over the band (× scale²). Only its phases differ: ψ_k = 2π u_k from the same generator and
+//! conversion, started at `Pcg64::new(0x853c49e6748fea9b ^ seed, 0x9e3779b97f4a7c15f39cc0605cedc835)`
+//! (PCG-32's published initial state, and ⌊2¹²⁸/φ⌋ with its last bit set as the stream), the
+//! seed's 32 bits as above: another stream of the same seed, deterministic and independent of the
+//! vertical phases, which are drawn exactly as before (z_v is the same rail bit for bit, with or
+//! without the cross-level). German high interference with the default band: rms θ 1.98 × 10⁻³ rad,
+//! rms b θ 1.48 mm (tests/irregularity.rs prints them).
+//!
 //! The realisation depends only on the [`IrregularityParameters`]: the same parameters give the
 //! same rail on every call, in the library, the CLI and the FMUs. Across operating systems the
 //! values agree to round-off (the system's `sin`/`cos` in the phase factors and the FFT's
@@ -137,6 +153,44 @@ pub fn psd(spectrum: Spectrum, fra_class: i32, omega: f64) -> f64 {
 /// A_v [cm²·rad/m] of FRA class 1…6, None for any other class.
 fn fra_roughness(fra_class: i32) -> Option<f64> {
     usize::try_from(fra_class).ok().and_then(|c| c.checked_sub(1)).and_then(|i| FRA_AV.get(i)).copied()
+}
+
+/// Half the distance between the two rails' rolling circles, b [m] (SPEC §9: the rolling
+/// circles at ±b, 1.5 m apart on standard gauge). The cross-level angle θ turns into the rails'
+/// heights as z_left = z_v + b θ, z_right = z_v − b θ.
+pub const HALF_GAUGE: f64 = 0.75;
+/// German cross-level spectrum: the third corner wavenumber Ω_s [rad/m] (SPEC §9).
+pub const GERMAN_CROSS_LEVEL_CORNER: f64 = 0.4380;
+
+/// Whether `spectrum` has a cross-level spectrum: the German low and high interference spectra.
+/// None has no irregularity at all; FRA has none here, since SPEC §9 allows an FRA cross-level
+/// only with constants from the FRA report, cited, and this code has no such source at hand:
+/// with FRA both rails carry the vertical profile alone.
+pub fn has_cross_level(spectrum: Spectrum) -> bool {
+    matches!(spectrum, Spectrum::GermanLow | Spectrum::GermanHigh)
+}
+
+/// One-sided spectral density S_θ(Ω) [rad²/(rad/m)] of the cross-level angle θ at the
+/// wavenumber Ω = 2π/λ [rad/m] (SPEC §9), for the rolling circles at ±`half_gauge` (b [m];
+/// the model's is [`HALF_GAUGE`]), defined for Ω > 0:
+///
+/// * German low / high interference:
+///   S_θ = (A_v / b²) Ω_c² Ω² / ((Ω² + Ω_r²)(Ω² + Ω_c²)(Ω² + Ω_s²)), A_v, Ω_c, Ω_r those of
+///   [`psd`], Ω_s = [`GERMAN_CROSS_LEVEL_CORNER`];
+/// * 0 for [`Spectrum::None`] and for [`Spectrum::Fra`] (no cross-level: [`has_cross_level`]).
+///
+/// The difference of the rails' heights, 2 b θ, has the density 4 b² S_θ, which does not
+/// depend on b: b only converts that height difference [m] into an angle [rad].
+pub fn cross_level_psd(spectrum: Spectrum, omega: f64, half_gauge: f64) -> f64 {
+    let av = match spectrum {
+        Spectrum::GermanLow => GERMAN_LOW_AV,
+        Spectrum::GermanHigh => GERMAN_HIGH_AV,
+        Spectrum::None | Spectrum::Fra => return 0.0,
+    };
+    let omega2 = omega * omega;
+    let (c2, r2, s2) =
+        (GERMAN_CUTOFF * GERMAN_CUTOFF, GERMAN_ROLL_OFF * GERMAN_ROLL_OFF, GERMAN_CROSS_LEVEL_CORNER * GERMAN_CROSS_LEVEL_CORNER);
+    av / (half_gauge * half_gauge) * c2 * omega2 / ((omega2 + r2) * (omega2 + c2) * (omega2 + s2))
 }
 
 /// The track-irregularity parameters (`irregularity.*`; fixed during a run).
@@ -301,16 +355,23 @@ const GAUSS_LEGENDRE_5: [(f64, f64); 5] = [
     (0.906_179_845_938_664, 0.236_926_885_056_189_1),
 ];
 
-/// ∫ S dΩ over [from, to] [m²] by 5-point Gauss–Legendre.
-fn cell_integral(spectrum: Spectrum, fra_class: i32, from: f64, to: f64) -> f64 {
+/// ∫ S dΩ over [from, to] by 5-point Gauss–Legendre, for the spectral density `density` (Ω):
+/// [m²] for the vertical profile's S, [rad²] for the cross-level's S_θ.
+fn cell_integral(density: impl Fn(f64) -> f64, from: f64, to: f64) -> f64 {
     let (middle, half) = (0.5 * (from + to), 0.5 * (to - from));
-    half * GAUSS_LEGENDRE_5.iter().map(|&(node, weight)| weight * psd(spectrum, fra_class, middle + half * node)).sum::<f64>()
+    half * GAUSS_LEGENDRE_5.iter().map(|&(node, weight)| weight * density(middle + half * node)).sum::<f64>()
 }
 
 /// Multiplier of the phase generator's stream (PCG's default stream constant).
 const PHASE_STREAM: u128 = 0x0a02_bdbf_7bb3_c0a7_ac28_fa16_a64a_bf96;
 /// Base of the phase generator's state (PCG's default state constant), XOR the seed.
 const PHASE_STATE: u128 = 0xcafe_f00d_d15e_a5e5;
+/// Stream of the cross-level's phase generator: ⌊2¹²⁸/φ⌋ (φ the golden ratio) with its last
+/// bit set, a constant no other stream of the model uses.
+const CROSS_LEVEL_PHASE_STREAM: u128 = 0x9e37_79b9_7f4a_7c15_f39c_c060_5ced_c835;
+/// Base of the cross-level's phase generator's state (PCG-32's published initial state), XOR
+/// the seed.
+const CROSS_LEVEL_PHASE_STATE: u128 = 0x853c_49e6_748f_ea9b;
 
 impl TrackIrregularity {
     /// Builds the realisation for `parameters` (refusing them as [`IrregularityParameters::validate`]
@@ -322,6 +383,32 @@ impl TrackIrregularity {
             return Ok(Self::none());
         }
         let (spectrum, class) = (parameters.spectrum, parameters.fra_class);
+        let rng = Pcg64::new(PHASE_STATE ^ u128::from(parameters.seed as u32), PHASE_STREAM);
+        Self::realise(parameters, |omega| psd(spectrum, class, omega), rng)
+    }
+
+    /// Builds the realisation of the cross-level angle θ(x) [rad] for `parameters` (refusing
+    /// them as [`IrregularityParameters::validate`] does): the same band, grid, amplitudes rule
+    /// and table as [`new`](Self::new), with S_θ of [`cross_level_psd`] at b = [`HALF_GAUGE`]
+    /// in place of S, `irregularity.scale` on the amplitude, and its own phases (see the module
+    /// docs, "Cross-level"). θ ≡ 0 without a table for spectrum None, scale 0, and for the FRA
+    /// spectra (no cross-level constants: [`has_cross_level`]). Every method of the result reads
+    /// in rad where the vertical profile's reads in m ([`at`](Self::at) [rad],
+    /// [`slope_at`](Self::slope_at) [rad/m], [`variance`](Self::variance) [rad²]).
+    pub fn cross_level(parameters: &IrregularityParameters) -> Result<Self, ParameterError> {
+        parameters.validate()?;
+        if !parameters.is_active() || !has_cross_level(parameters.spectrum) {
+            return Ok(Self::none());
+        }
+        let spectrum = parameters.spectrum;
+        let rng = Pcg64::new(CROSS_LEVEL_PHASE_STATE ^ u128::from(parameters.seed as u32), CROSS_LEVEL_PHASE_STREAM);
+        Self::realise(parameters, |omega| cross_level_psd(spectrum, omega, HALF_GAUGE), rng)
+    }
+
+    /// The sum of cosines of the module docs for the one-sided spectral density `density` (Ω)
+    /// over the band of `parameters` (already validated, active), the phases drawn from `rng`
+    /// one per component in increasing wavenumber.
+    fn realise(parameters: &IrregularityParameters, density: impl Fn(f64) -> f64, mut rng: Pcg64) -> Result<Self, ParameterError> {
         let grid = Grid::for_band(parameters.min_wavelength, parameters.max_wavelength)?;
         let (n, h, period) = (grid.samples, grid.spacing, grid.period());
         let step = 2.0 * PI / period; // ΔΩ [rad/m]
@@ -330,13 +417,12 @@ impl TrackIrregularity {
         let last = (period / parameters.min_wavelength).floor() as usize;
         debug_assert!(first >= 1 && last < n / 2 && first <= last);
 
-        let mut rng = Pcg64::new(PHASE_STATE ^ u128::from(parameters.seed as u32), PHASE_STREAM);
         let components: Vec<Component> = (first..=last)
             .map(|k| {
                 let wavenumber = k as f64 * step;
                 let from = if k == first { band_low } else { wavenumber - 0.5 * step };
                 let to = if k == last { band_high } else { wavenumber + 0.5 * step };
-                let amplitude = parameters.scale * (2.0 * cell_integral(spectrum, class, from, to)).sqrt();
+                let amplitude = parameters.scale * (2.0 * cell_integral(&density, from, to)).sqrt();
                 let unit = (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
                 Component { wavenumber, amplitude, phase: 2.0 * PI * unit }
             })
@@ -468,6 +554,104 @@ impl TrackIrregularity {
 }
 
 impl Default for TrackIrregularity {
+    fn default() -> Self {
+        Self::none()
+    }
+}
+
+/// Both rails' vertical irregularities [m] (positive = dip), SPEC §9: the vertical profile z_v
+/// ([`TrackIrregularity::new`], the same rail bit for bit as the half track's) and the
+/// cross-level angle θ [rad] ([`TrackIrregularity::cross_level`], its own phases), combined as
+///
+/// ```text
+///     z_left(x) = z_v(x) + b θ(x),   z_right(x) = z_v(x) − b θ(x),   b = HALF_GAUGE,
+/// ```
+///
+/// so θ > 0 when the left rail (left in the direction of travel) lies lower than the right.
+/// Without the cross-level (`irregularity.crossLevel` false, spectrum FRA or None, scale 0)
+/// both rails are z_v exactly. Built once per parameter set (twice the vertical profile's cost
+/// and memory: 2 MiB for the default band), evaluated in O(1) at any x.
+#[derive(Debug, Clone)]
+pub struct TrackProfiles {
+    /// z_v [m].
+    vertical: TrackIrregularity,
+    /// θ [rad] (≡ 0 without a cross-level).
+    cross_level: TrackIrregularity,
+}
+
+impl TrackProfiles {
+    /// The two rails for `parameters`, with the cross-level when `cross_level` is true (SPEC's
+    /// `irregularity.crossLevel`, default true; the flag is kept out of
+    /// [`IrregularityParameters`] so that its serialised layout stays as it was). Refuses the
+    /// parameters as [`IrregularityParameters::validate`] does.
+    pub fn new(parameters: &IrregularityParameters, cross_level: bool) -> Result<Self, ParameterError> {
+        let vertical = TrackIrregularity::new(parameters)?;
+        let cross_level = if cross_level { TrackIrregularity::cross_level(parameters)? } else { TrackIrregularity::none() };
+        Ok(Self { vertical, cross_level })
+    }
+
+    /// Perfect rails: z_left = z_right ≡ 0.
+    pub fn none() -> Self {
+        Self { vertical: TrackIrregularity::none(), cross_level: TrackIrregularity::none() }
+    }
+
+    /// The vertical profile z_v(x) [m] at the distance x [m]: [`TrackIrregularity::at`] of
+    /// [`TrackIrregularity::new`] for the same parameters, bit for bit.
+    #[inline]
+    pub fn vertical_at(&self, x: f64) -> f64 {
+        self.vertical.at(x)
+    }
+
+    /// The cross-level angle θ(x) [rad] at x [m] (0 without a cross-level).
+    #[inline]
+    pub fn cross_level_at(&self, x: f64) -> f64 {
+        self.cross_level.at(x)
+    }
+
+    /// The left rail's irregularity z_v + b θ [m] at x [m] (z_v exactly without a cross-level).
+    #[inline]
+    pub fn left_at(&self, x: f64) -> f64 {
+        let z = self.vertical.at(x);
+        if self.cross_level.is_zero() {
+            z
+        } else {
+            z + HALF_GAUGE * self.cross_level.at(x)
+        }
+    }
+
+    /// The right rail's irregularity z_v − b θ [m] at x [m] (z_v exactly without a cross-level).
+    #[inline]
+    pub fn right_at(&self, x: f64) -> f64 {
+        let z = self.vertical.at(x);
+        if self.cross_level.is_zero() {
+            z
+        } else {
+            z - HALF_GAUGE * self.cross_level.at(x)
+        }
+    }
+
+    /// The vertical profile z_v [m].
+    pub fn vertical(&self) -> &TrackIrregularity {
+        &self.vertical
+    }
+
+    /// The cross-level angle θ [rad] (a realisation whose values are in rad).
+    pub fn cross_level(&self) -> &TrackIrregularity {
+        &self.cross_level
+    }
+
+    /// Whether the rails carry a cross-level (θ not ≡ 0).
+    pub fn has_cross_level(&self) -> bool {
+        !self.cross_level.is_zero()
+    }
+
+    /// Half the distance between the rolling circles, b [m] ([`HALF_GAUGE`]).
+    pub fn half_gauge(&self) -> f64 {
+        HALF_GAUGE
+    }
+}
+
+impl Default for TrackProfiles {
     fn default() -> Self {
         Self::none()
     }

@@ -7,10 +7,15 @@
 
 use std::f64::consts::PI;
 
+use rand_pcg::rand_core::Rng;
+use rand_pcg::Pcg64;
 use rustfft::num_complex::Complex;
 use rustfft::FftPlanner;
 use wheelrail::fmus::wheelrail::{self as variables, Access, Value};
-use wheelrail::irregularity::{psd, IrregularityParameters, Spectrum, TrackIrregularity};
+use wheelrail::irregularity::{
+    cross_level_psd, has_cross_level, psd, IrregularityParameters, Spectrum, TrackIrregularity, TrackProfiles, GERMAN_CROSS_LEVEL_CORNER,
+    GERMAN_CUTOFF, GERMAN_HIGH_AV, GERMAN_LOW_AV, GERMAN_ROLL_OFF, HALF_GAUGE,
+};
 use wheelrail::{ParameterError, Parameters};
 
 fn parameters(spectrum: Spectrum, fra_class: i32) -> IrregularityParameters {
@@ -96,14 +101,20 @@ fn band_errors(p: &IrregularityParameters) -> Vec<f64> {
     let rail = TrackIrregularity::new(p).unwrap();
     let n = (RECORD_LENGTH / RECORD_SPACING) as usize;
     let signal = record(&rail, RECORD_SPACING, n);
-    let (omega, estimate) = welch(&signal, RECORD_SPACING, (SEGMENT_LENGTH / RECORD_SPACING) as usize);
+    octave_errors(&signal, |omega| p.scale * p.scale * psd(p.spectrum, p.fra_class, omega))
+}
+
+/// For a record of RECORD_LENGTH sampled every RECORD_SPACING: its Welch estimate averaged over
+/// the bins of each octave against `formula` (Ω) averaged over the same bins, in dB.
+fn octave_errors(signal: &[f64], formula: impl Fn(f64) -> f64) -> Vec<f64> {
+    let (omega, estimate) = welch(signal, RECORD_SPACING, (SEGMENT_LENGTH / RECORD_SPACING) as usize);
     OCTAVES
         .iter()
         .map(|&(short, long)| {
             let (low, high) = (2.0 * PI / long, 2.0 * PI / short);
             let bins: Vec<usize> = (0..omega.len()).filter(|&k| omega[k] >= low && omega[k] < high).collect();
             let measured = bins.iter().map(|&k| estimate[k]).sum::<f64>() / bins.len() as f64;
-            let formula = bins.iter().map(|&k| p.scale * p.scale * psd(p.spectrum, p.fra_class, omega[k])).sum::<f64>() / bins.len() as f64;
+            let formula = bins.iter().map(|&k| formula(omega[k])).sum::<f64>() / bins.len() as f64;
             10.0 * (measured / formula).log10()
         })
         .collect()
@@ -574,4 +585,315 @@ fn the_cli_writes_the_librarys_values_bit_for_bit() {
         assert!(largest > 1e-4, "{args:?}: a real rail, not zeros (largest {largest:e} m)");
         eprintln!("cli == library bit for bit: {rows} rows, {args:?}");
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The cross-level and the two rails (SPEC §9): z_left = z_v + b θ, z_right = z_v − b θ.
+//
+// `cargo test --release --test irregularity cross_level -- --nocapture --test-threads 1` prints
+// the measured figures.
+
+/// FNV-1a over 64-bit words: a fingerprint of a sequence of f64 bit patterns.
+fn fingerprint(words: impl Iterator<Item = u64>) -> u64 {
+    words.fold(0xcbf2_9ce4_8422_2325, |hash, word| (hash ^ word).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// Distances where the vertical profile is compared: 60 000 points from −1000 m, every
+/// 0.0913 m (not a binary fraction: everywhere inside the cells, across 0 and beyond 4096 m).
+fn probe_points() -> impl Iterator<Item = f64> {
+    (0..60_000).map(|j| -1000.0 + j as f64 * 0.0913)
+}
+
+/// The vertical profiles of three parameter sets, fingerprinted with the code before the
+/// cross-level was added (commit 104b993): the components' (Ω_k, a_k, φ_k) bits, and the values
+/// and slopes at `probe_points`.
+const PINNED_VERTICAL: [(i32, Spectrum, u64, u64, u64); 3] = [
+    (1, Spectrum::GermanHigh, 0x926a_1c5e_1cde_9732, 0x39ad_d879_94c9_50b3, 0x0b45_e859_7bcb_a891),
+    (-17, Spectrum::GermanLow, 0xdf81_d6eb_8d47_33dd, 0xd5ad_f1e7_0e85_3297, 0x635f_f0a7_a65e_8315),
+    (5, Spectrum::Fra, 0x51be_946d_d3c0_ac9c, 0x785e_04f8_fe7a_547d, 0x6953_fbfb_62d5_680c),
+];
+
+#[test]
+fn cross_level_leaves_the_vertical_profile_bit_for_bit() {
+    for (seed, spectrum, components, values, slopes) in PINNED_VERTICAL {
+        let p = IrregularityParameters { seed, spectrum, ..Default::default() };
+        let vertical = TrackIrregularity::new(&p).unwrap();
+        // The components are integer arithmetic (phases), exact products (Ω_k = k·2π/L_p) and
+        // IEEE-exact +, ×, √ (the cell integrals): the same bits on every platform.
+        let found =
+            fingerprint(vertical.components().iter().flat_map(|c| [c.wavenumber.to_bits(), c.amplitude.to_bits(), c.phase.to_bits()]));
+        assert_eq!(found, components, "seed {seed} {spectrum:?}: the vertical components changed");
+        // The table also goes through the system's sin/cos and the FFT's twiddles (the module
+        // docs: the same bits on one platform, round-off across platforms): pinned where the
+        // fingerprints were taken.
+        if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+            assert_eq!(fingerprint(probe_points().map(|x| vertical.at(x).to_bits())), values, "seed {seed} {spectrum:?}: values changed");
+            assert_eq!(
+                fingerprint(probe_points().map(|x| vertical.slope_at(x).to_bits())),
+                slopes,
+                "seed {seed} {spectrum:?}: slopes changed"
+            );
+        }
+        // The two rails' vertical profile is that realisation, with the cross-level or without.
+        for cross_level in [true, false] {
+            let rails = TrackProfiles::new(&p, cross_level).unwrap();
+            assert!(
+                probe_points().all(|x| rails.vertical_at(x).to_bits() == vertical.at(x).to_bits()),
+                "seed {seed} {spectrum:?}, cross_level {cross_level}"
+            );
+            // And the rails' mean is z_v to round-off (b θ is added and taken away).
+            let rms = vertical.variance().sqrt();
+            assert!(probe_points()
+                .step_by(7)
+                .all(|x| (0.5 * (rails.left_at(x) + rails.right_at(x)) - vertical.at(x)).abs() <= 1e-15 * rms));
+        }
+    }
+}
+
+#[test]
+fn cross_level_phases_follow_the_documented_second_stream() {
+    // ψ_k = 2π (next_u64 >> 11) 2⁻⁵³ from PCG-64 at the documented state and stream, in
+    // increasing k: every phase of seeds 1 and −17, redrawn here.
+    for seed in [1, -17] {
+        let p = IrregularityParameters { seed, ..parameters(Spectrum::GermanHigh, 6) };
+        let theta = TrackIrregularity::cross_level(&p).unwrap();
+        let mut rng = Pcg64::new(0x853c_49e6_748f_ea9b ^ u128::from(seed as u32), 0x9e37_79b9_7f4a_7c15_f39c_c060_5ced_c835);
+        for c in theta.components() {
+            let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+            assert_eq!(c.phase.to_bits(), (2.0 * PI * u).to_bits(), "seed {seed}: Ω = {} rad/m", c.wavenumber);
+        }
+        // The same wavenumbers as the vertical profile: the same band and discretisation.
+        let vertical = TrackIrregularity::new(&p).unwrap();
+        assert_eq!(theta.period(), vertical.period());
+        assert_eq!(theta.spacing(), vertical.spacing());
+        assert!(theta.components().iter().zip(vertical.components()).all(|(a, b)| a.wavenumber == b.wavenumber));
+        assert_eq!(theta.components().len(), vertical.components().len());
+    }
+}
+
+#[test]
+fn cross_level_psd_by_hand() {
+    // German high at Ω = 1 rad/m, b = 0.75 m: (A_v/b²) Ω_c² / ((1 + Ω_r²)(1 + Ω_c²)(1 + Ω_s²)).
+    let expected =
+        1.080e-6 / 0.5625 * 0.8246f64.powi(2) / ((1.0 + 0.0206f64.powi(2)) * (1.0 + 0.8246f64.powi(2)) * (1.0 + 0.4380f64.powi(2)));
+    assert!((cross_level_psd(Spectrum::GermanHigh, 1.0, 0.75) / expected - 1.0).abs() < 1e-14);
+    assert_eq!(HALF_GAUGE, 0.75);
+    assert_eq!(GERMAN_CROSS_LEVEL_CORNER, 0.4380);
+    // Low / high: the ratio of A_v; b² S_θ independent of b; S_θ/S = Ω²/(b²(Ω² + Ω_s²)).
+    for omega in [0.06, 0.3, 1.0, 5.0] {
+        let (low, high) = (cross_level_psd(Spectrum::GermanLow, omega, 0.75), cross_level_psd(Spectrum::GermanHigh, omega, 0.75));
+        assert!((high / low - GERMAN_HIGH_AV / GERMAN_LOW_AV).abs() < 1e-12);
+        assert!((cross_level_psd(Spectrum::GermanHigh, omega, 0.7175) * 0.7175f64.powi(2) / (high * 0.5625) - 1.0).abs() < 1e-14);
+        let ratio = omega * omega / (0.5625 * (omega * omega + 0.4380f64.powi(2)));
+        assert!((high / psd(Spectrum::GermanHigh, 6, omega) / ratio - 1.0).abs() < 1e-14);
+    }
+    // No cross-level: none, and FRA (no cited constants).
+    assert!(!has_cross_level(Spectrum::Fra) && !has_cross_level(Spectrum::None));
+    assert!(has_cross_level(Spectrum::GermanLow) && has_cross_level(Spectrum::GermanHigh));
+    assert_eq!(cross_level_psd(Spectrum::Fra, 1.0, 0.75), 0.0);
+    assert_eq!(cross_level_psd(Spectrum::None, 1.0, 0.75), 0.0);
+}
+
+/// The rails' height difference z_left − z_right = 2 b θ of a 3 km realisation, sampled as the
+/// vertical spectrum test samples r.
+fn rail_difference(p: &IrregularityParameters) -> Vec<f64> {
+    let rails = TrackProfiles::new(p, true).unwrap();
+    let n = (RECORD_LENGTH / RECORD_SPACING) as usize;
+    (0..n).map(|j| j as f64 * RECORD_SPACING).map(|x| rails.left_at(x) - rails.right_at(x)).collect()
+}
+
+fn difference_errors(p: &IrregularityParameters) -> Vec<f64> {
+    let b = HALF_GAUGE;
+    octave_errors(&rail_difference(p), |omega| p.scale * p.scale * 4.0 * b * b * cross_level_psd(p.spectrum, omega, b))
+}
+
+#[test]
+fn cross_level_rail_difference_follows_4_b2_s_theta_in_every_octave_band() {
+    eprintln!("Welch PSD of z_left − z_right, 3 km (band 1–120 m) against 4 b² S_θ, band-averaged, error in dB:");
+    eprintln!("{:>20} {}", "spectrum", OCTAVES.map(|(s, l)| format!("{s:>5}-{l:<3} m")).join(" "));
+    let mut worst = 0.0f64;
+    for (name, p) in [
+        ("germanHigh seed 1", parameters(Spectrum::GermanHigh, 6)),
+        ("germanLow seed 1", parameters(Spectrum::GermanLow, 6)),
+        ("germanHigh seed -17", IrregularityParameters { seed: -17, ..parameters(Spectrum::GermanHigh, 6) }),
+    ] {
+        let errors = difference_errors(&p);
+        eprintln!("{name:>20} {}", errors.iter().map(|e| format!("{e:>+9.2} dB")).collect::<Vec<_>>().join(" "));
+        for (&error, band) in errors.iter().zip(OCTAVES) {
+            assert!(error.abs() <= 1.5, "{name}: octave {band:?} m is {error:+.2} dB off 4b²S_θ");
+            worst = worst.max(error.abs());
+        }
+    }
+    eprintln!("worst |error| {worst:.2} dB (limit 1.5 dB)");
+    // The scatter over seeds 1–20 of germanHigh, for scale.
+    let mut scatter = [0.0f64; 5];
+    for seed in 1..=20 {
+        let errors = difference_errors(&IrregularityParameters { seed, ..parameters(Spectrum::GermanHigh, 6) });
+        for (w, e) in scatter.iter_mut().zip(&errors) {
+            *w = w.max(e.abs());
+        }
+        assert!(errors.iter().all(|e| e.abs() <= 2.5), "seed {seed}: {errors:?}");
+    }
+    eprintln!("germanHigh seeds 1–20, worst |error| per octave 2-4…32-64 m: {} dB", scatter.map(|w| format!("{w:.2}")).join(", "));
+}
+
+/// ∫ S_θ dΩ over [from, to] [rad²] in closed form: with u = Ω², Ω² /((u + r²)(u + c²)(u + s²))
+/// = Σ_i α_i/(u + p_i), α_i = −p_i / Π_{j≠i}(p_j − p_i), and ∫ dΩ/(Ω² + p) = atan(Ω/√p)/√p.
+fn cross_level_closed_form(av: f64, from: f64, to: f64) -> f64 {
+    let b = HALF_GAUGE;
+    let poles = [GERMAN_ROLL_OFF.powi(2), GERMAN_CUTOFF.powi(2), GERMAN_CROSS_LEVEL_CORNER.powi(2)];
+    let mut sum = 0.0;
+    for (i, &p) in poles.iter().enumerate() {
+        let others: f64 = poles.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, &q)| q - p).product();
+        let alpha = -p / others;
+        let root = p.sqrt();
+        sum += alpha * ((to / root).atan() - (from / root).atan()) / root;
+    }
+    av / (b * b) * GERMAN_CUTOFF.powi(2) * sum
+}
+
+#[test]
+fn cross_level_variance_is_the_integral_of_s_theta_over_the_band() {
+    eprintln!("variance of θ [rad²] against ∫ S_θ dΩ over the band (closed form by partial fractions):");
+    let narrow = IrregularityParameters { min_wavelength: 10.0, max_wavelength: 20.0, scale: 0.5, ..parameters(Spectrum::GermanHigh, 6) };
+    for (name, p, av) in [
+        ("germanHigh 1–120 m", parameters(Spectrum::GermanHigh, 6), GERMAN_HIGH_AV),
+        ("germanLow 1–120 m", parameters(Spectrum::GermanLow, 6), GERMAN_LOW_AV),
+        ("germanHigh 10–20 m ×0.5", narrow, GERMAN_HIGH_AV),
+    ] {
+        let theta = TrackIrregularity::cross_level(&p).unwrap();
+        let (low, high) = (2.0 * PI / p.max_wavelength, 2.0 * PI / p.min_wavelength);
+        let expected = p.scale * p.scale * cross_level_closed_form(av, low, high);
+        // The closed form against Simpson in ln Ω of the library's S_θ.
+        let n = 20_000;
+        let (a, z) = (low.ln(), high.ln());
+        let step = (z - a) / n as f64;
+        let f = |u: f64| u.exp() * cross_level_psd(p.spectrum, u.exp(), HALF_GAUGE);
+        let simpson = p.scale * p.scale * step / 3.0
+            * (f(a) + f(z) + (1..n).map(|i| f(a + i as f64 * step) * if i % 2 == 1 { 4.0 } else { 2.0 }).sum::<f64>());
+        assert!((simpson / expected - 1.0).abs() < 1e-9, "{name}: Simpson {simpson:e} vs closed form {expected:e}");
+        // Σ b_k²/2: the cells' Gauss–Legendre integrals add up to the band's.
+        let sum = theta.variance();
+        assert!((sum / expected - 1.0).abs() < 1e-9, "{name}: Σb²/2 = {sum:e} vs {expected:e}");
+        // One whole period at the table's points: exactly Σ b_k²/2 (discrete orthogonality).
+        let (h, period) = (theta.spacing().unwrap(), theta.period().unwrap());
+        let points = (period / h) as usize;
+        let at_grid = sample_variance(&record(&theta, h, points));
+        assert!((at_grid / expected - 1.0).abs() < 1e-9, "{name}: at the grid {at_grid:e} vs {expected:e}");
+        // Between the points the interpolation adds at most its error bound.
+        let between: Vec<f64> = (0..points).map(|j| theta.at((j as f64 + 0.37) * h)).collect();
+        let off_grid = sample_variance(&between);
+        let tolerance = 2.0 * theta.interpolation_error_bound() / expected.sqrt() + 1e-12;
+        assert!((off_grid / expected - 1.0).abs() < tolerance, "{name}: off the grid {off_grid:e} vs {expected:e}");
+        eprintln!(
+            "{name:>24}: ∫S_θ dΩ {expected:.6e} rad² (rms θ {:.3e} rad, rms bθ {:.3} mm); Simpson {:+.1e}, Σb²/2 {:+.1e}, full period at the grid {:+.1e}, off the grid {:+.1e} (relative); interpolation bound {:.1e} rad",
+            expected.sqrt(),
+            HALF_GAUGE * expected.sqrt() * 1e3,
+            simpson / expected - 1.0,
+            sum / expected - 1.0,
+            at_grid / expected - 1.0,
+            off_grid / expected - 1.0,
+            theta.interpolation_error_bound()
+        );
+    }
+}
+
+#[test]
+fn without_cross_level_both_rails_are_the_vertical_profile_exactly() {
+    let xs: Vec<f64> = (0..30_000).map(|j| -5000.0 + j as f64 * 0.3917).chain([0.0, -0.0, 4096.0, 1e12, f64::NAN]).collect();
+    let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+    for (name, p, cross_level) in [
+        ("germanHigh, crossLevel false", parameters(Spectrum::GermanHigh, 6), false),
+        ("germanLow seed 9, crossLevel false", IrregularityParameters { seed: 9, ..parameters(Spectrum::GermanLow, 6) }, false),
+        ("fra 4, crossLevel true (no FRA cross-level)", parameters(Spectrum::Fra, 4), true),
+        ("none, crossLevel true", IrregularityParameters::default(), true),
+        ("germanHigh scale 0, crossLevel true", IrregularityParameters { scale: 0.0, ..parameters(Spectrum::GermanHigh, 6) }, true),
+    ] {
+        let rails = TrackProfiles::new(&p, cross_level).unwrap();
+        let vertical = TrackIrregularity::new(&p).unwrap();
+        assert!(!rails.has_cross_level() && rails.cross_level().is_zero(), "{name}");
+        for &x in &xs {
+            let z = vertical.at(x);
+            assert!(same(rails.left_at(x), z) && same(rails.right_at(x), z) && same(rails.vertical_at(x), z), "{name}: x = {x}");
+            assert_eq!(rails.cross_level_at(x), 0.0, "{name}: x = {x}");
+        }
+    }
+    // The flag matters: with it, the rails differ by a cross-level of the expected size.
+    let p = parameters(Spectrum::GermanHigh, 6);
+    let rails = TrackProfiles::new(&p, true).unwrap();
+    assert!(rails.has_cross_level() && rails.half_gauge() == HALF_GAUGE);
+    let rms = (xs[..30_000].iter().map(|&x| (rails.left_at(x) - rails.right_at(x)).powi(2)).sum::<f64>() / 30_000.0).sqrt();
+    let expected = 2.0 * HALF_GAUGE * rails.cross_level().variance().sqrt();
+    assert!((rms / expected - 1.0).abs() < 0.2, "rms of z_left − z_right {rms:e} m vs 2b·rms θ {expected:e} m");
+    for &x in &xs[..1000] {
+        let (z, t) = (rails.vertical_at(x), rails.cross_level_at(x));
+        assert!(same(rails.left_at(x), z + HALF_GAUGE * t) && same(rails.right_at(x), z - HALF_GAUGE * t), "x = {x}");
+    }
+    assert!(TrackProfiles::default().left_at(3.0) == 0.0 && TrackProfiles::none().right_at(-3.0) == 0.0);
+    // Bad parameters are refused as the vertical profile refuses them.
+    let bad = IrregularityParameters { min_wavelength: -1.0, ..p };
+    for cross_level in [true, false] {
+        let error = TrackProfiles::new(&bad, cross_level).err().map(|e| e.to_string());
+        assert_eq!(error, Some(bad.validate().unwrap_err().to_string()));
+    }
+    assert_eq!(TrackIrregularity::cross_level(&bad).err().map(|e| e.to_string()), Some(bad.validate().unwrap_err().to_string()));
+}
+
+/// Normalised cross-correlation at lag 0 of two records (each with its mean removed).
+fn correlation(a: &[f64], b: &[f64]) -> f64 {
+    let (ma, mb) = (a.iter().sum::<f64>() / a.len() as f64, b.iter().sum::<f64>() / b.len() as f64);
+    let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        ab += (x - ma) * (y - mb);
+        aa += (x - ma) * (x - ma);
+        bb += (y - mb) * (y - mb);
+    }
+    ab / (aa * bb).sqrt()
+}
+
+#[test]
+fn cross_level_and_vertical_profile_are_uncorrelated() {
+    // Independent phases: the sample correlation ρ̂ of z_v and θ over a record of length L has
+    // mean 0 and, for two independent Gaussian processes, variance
+    //     σ_ρ² ≈ π ∫ S S_θ dΩ / (L σ_z² σ_θ²)
+    // (Bartlett: (1/L) ∫ ρ_z(τ) ρ_θ(τ) dτ). On the components, π ∫ S S_θ dΩ = (L_p/8) Σ a_k² b_k²
+    // (a_k² = 2 S ΔΩ, ΔΩ = 2π/L_p). Both spectra are red (z_v ∝ Ω⁻² down to the band's 120 m),
+    // so 3 km holds few independent samples and σ_ρ is 0.047: the bound 0.1 is 2.1 σ_ρ (seed 1
+    // gives 0.013; about one seed in 30 exceeds 0.1),
+    // while phases shared with z_v would give Σ a_k b_k / (2 σ_z σ_θ), far above it.
+    let n = (RECORD_LENGTH / RECORD_SPACING) as usize;
+    let predicted = |p: &IrregularityParameters| {
+        let (z, t) = (TrackIrregularity::new(p).unwrap(), TrackIrregularity::cross_level(p).unwrap());
+        let period = z.period().unwrap();
+        let cross: f64 = z.components().iter().zip(t.components()).map(|(a, b)| (a.amplitude * b.amplitude).powi(2)).sum();
+        let shared: f64 = z.components().iter().zip(t.components()).map(|(a, b)| a.amplitude * b.amplitude).sum::<f64>() / 2.0;
+        let norm = (z.variance() * t.variance()).sqrt();
+        ((period / 8.0 * cross / RECORD_LENGTH).sqrt() / norm, shared / norm)
+    };
+    let measured = |p: &IrregularityParameters| {
+        let rails = TrackProfiles::new(p, true).unwrap();
+        let xs: Vec<f64> = (0..n).map(|j| j as f64 * RECORD_SPACING).collect();
+        let z: Vec<f64> = xs.iter().map(|&x| rails.vertical_at(x)).collect();
+        let t: Vec<f64> = xs.iter().map(|&x| rails.cross_level_at(x)).collect();
+        correlation(&z, &t)
+    };
+    let p = parameters(Spectrum::GermanHigh, 6);
+    let (sigma, shared) = predicted(&p);
+    let rho = measured(&p);
+    eprintln!("cross-level vs vertical profile, germanHigh seed 1, 3 km: ρ = {rho:+.4}; σ_ρ predicted {sigma:.4}; shared phases would give {shared:.3}");
+    assert!(0.1 >= 2.0 * sigma && shared > 0.3, "the bound 0.1 must be well above σ_ρ = {sigma} and well below {shared}");
+    assert!(rho.abs() < 0.1, "ρ = {rho}");
+    // Over seeds 1–20 of both German spectra: the mean square of ρ̂ is σ_ρ² (a sum of
+    // 40 χ²-like terms: within a factor 2 either way), nothing systematic.
+    let mut squares = Vec::new();
+    for spectrum in [Spectrum::GermanHigh, Spectrum::GermanLow] {
+        for seed in 1..=20 {
+            let rho = measured(&IrregularityParameters { seed, ..parameters(spectrum, 6) });
+            squares.push(rho * rho);
+        }
+    }
+    let mean_square = squares.iter().sum::<f64>() / squares.len() as f64;
+    let largest = squares.iter().cloned().fold(0.0, f64::max).sqrt();
+    eprintln!("seeds 1–20 of germanHigh and germanLow: rms ρ {:.4} (predicted {sigma:.4}), largest |ρ| {largest:.4}", mean_square.sqrt());
+    assert!(mean_square > 0.25 * sigma * sigma && mean_square < 4.0 * sigma * sigma, "rms ρ {} vs σ_ρ {sigma}", mean_square.sqrt());
 }
