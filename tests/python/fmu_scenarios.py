@@ -558,7 +558,7 @@ def scenario_illegal_calls():
         expect_error("getRealOutputDerivatives", a.fmu.getRealOutputDerivatives, [force.valueReference], [1])
     expect_error("cancelStep", a.fmu.cancelStep)
     same(a.run(STEPS - 10), expected[11:], "run after the derivative calls")
-    finish(a, "derivatives and cancelStep")
+    a.free()
 
     # After terminate: no more steps or inputs; reset brings it back
     a = Instance()
