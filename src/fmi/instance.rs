@@ -93,6 +93,9 @@ pub struct Instance<M: FmuModel> {
     input_rates: Vec<(usize, f64)>,
     /// Whether the model's warning ([`FmuModel::warning`]) has been logged.
     warned: bool,
+    /// Whether the warning is to be asked for after the next step: the inputs changed since it
+    /// was last asked (it depends on nothing else that changes).
+    warning_due: bool,
 }
 
 /// The value references of the last fmi2Get call, once checked, with their rows' positions in
@@ -152,6 +155,7 @@ impl<M: FmuModel> Instance<M> {
             outputs: M::Outputs::default(),
             input_rates: Vec::new(),
             warned: false,
+            warning_due: true,
         }
     }
 
@@ -376,6 +380,7 @@ impl<M: FmuModel> Instance<M> {
         self.watched = M::Watched::default();
         self.input_rates.clear();
         self.warned = false;
+        self.warning_due = true;
         self.transition(MachineState::Instantiated);
         fmi2OK
     }
@@ -576,6 +581,7 @@ impl<M: FmuModel> Instance<M> {
         }
         if let Some(inputs) = inputs {
             self.inputs = inputs;
+            self.warning_due = true;
         }
         fmi2OK
     }
@@ -681,12 +687,14 @@ impl<M: FmuModel> Instance<M> {
         Ok(Some(end))
     }
 
-    /// Logs the model's warning about the run, once per run.
+    /// Logs the model's warning about the run, once per run (asked only when the inputs
+    /// changed since it was last asked).
     fn check_warning(&mut self) {
-        if self.warned {
+        if self.warned || !self.warning_due {
             return;
         }
         let Some(sim) = &self.simulation else { return };
+        self.warning_due = false;
         if let Some(message) = self.model().warning(sim, &self.inputs) {
             self.warned = true;
             if let Some(logger) = &self.logger {
@@ -934,6 +942,7 @@ impl<M: FmuModel> Instance<M> {
         self.start_time = state.start_time;
         self.watched = state.watched;
         self.input_rates.clear();
+        self.warning_due = true;
         self.transition(state.machine);
         fmi2OK
     }
