@@ -49,6 +49,30 @@ fn random_call_sequences_on(case: fuzz_harness::fmus::Case, sequences: u64) {
     for (f, counts) in stats.outcomes.iter().enumerate() {
         assert!(counts.iter().sum::<u64>() > sequences / 1000, "function #{f} barely called: {counts:?}");
     }
+    // The derivative functions the FMU declares were accepted in quantity (those it does not
+    // declare never were: every call's status is checked against the declaration), and its
+    // inputs ramped through accepted steps, and out of their range in refused ones.
+    let capabilities = case.fmu.identity().capabilities;
+    let directional = case.fmu.dependencies().iter().any(|d| !d.is_empty());
+    for (name, provided) in [
+        ("fmi2SetRealInputDerivatives", capabilities.interpolates_inputs),
+        ("fmi2GetRealOutputDerivatives", capabilities.output_derivatives),
+        ("fmi2GetDirectionalDerivative", directional),
+    ] {
+        let accepted = stats.outcome(name)[0];
+        assert!(
+            if provided { accepted > sequences / 100 } else { accepted == 0 },
+            "{name} (provided: {provided}) accepted {accepted} times"
+        );
+    }
+    if capabilities.interpolates_inputs {
+        assert!(
+            stats.ramped_steps > sequences / 100 && stats.ramps_refused > sequences / 1000,
+            "{} ramped steps, {} ramps refused",
+            stats.ramped_steps,
+            stats.ramps_refused
+        );
+    }
 }
 
 #[test]

@@ -24,10 +24,27 @@
 //! by exactly the accepted steps and not at all on a refused one, that outputs stay finite, and
 //! that a state fmi2GetFMUstate hands out right after fmi2ExitInitializationMode (accepted or
 //! refused) or after a step that became non-finite is taken back by fmi2SetFMUstate.
+//!
 //! Periodically, and at the end, a legal sequence (reset or instantiate → small track →
 //! setup → initialize → 50 steps) must reproduce, bit for bit, a reference run of the model
 //! through its adapter alone (`AnyFmu::run_direct`, for WheelRail `wheelrail::Simulation`'s
-//! own run), on a fuzzed instance and on a fresh one.
+//! own run), on a fuzzed instance and on a fresh one; where the FMU interpolates inputs, with
+//! input derivatives 0 set before every other step.
+//!
+//! The three derivative functions are predicted from what the FMU declares (its identity's
+//! capabilities, and `AnyFmu::dependencies` for fmi2GetDirectionalDerivative), never from its
+//! name: where not declared, refused; where declared, accepted exactly when the call is legal,
+//! no array is NULL with a count > 0, every value reference is of the right kind (a continuous
+//! Real input, a Real output; knowns Real inputs), every order is 1, every derivative or seed
+//! finite, and, for the two getters, a simulation exists (not in Initialization Mode, not in
+//! Error). The input derivatives are modelled, not only set to 0: the next accepted fmi2DoStep
+//! ramps the inputs through it (value + rate · H) and clears them, a step whose ramp ends outside
+//! an input's [min, max] is refused and keeps them, and fmi2Reset and fmi2SetFMUstate clear
+//! them; fmi2Get of an input still returns the value set. Accepted getters return finite values
+//! (nominal parameters), write nothing past the count (and a refused one nothing at all), and a
+//! directional derivative is exactly 0 for an unknown declaring no dependency on a seeded known
+//! and changes sign with the seed (a non-finite one is noted, not failed, where a nonlinear
+//! dependency's input sits on a bound of its range: see `directional_derivative`).
 //!
 //! A fuzzer drives one FMU of the registry (`Fuzzer::new(case, …)`); the bounded run fuzzes
 //! each in turn, and the FMU's test profile (`tests/fmi_host/fmus.rs`) gives its small track,
@@ -48,8 +65,9 @@ use std::ptr;
 use std::sync::{Mutex, OnceLock};
 
 use wheelrail::exports::*;
+use wheelrail::fmi::adapter::DependencyKind;
 use wheelrail::fmi::raw::*;
-use wheelrail::fmi::table::{Causality, Value, VarType, VariableInfo as Variable};
+use wheelrail::fmi::table::{Causality, Value, VarType, Variability, VariableInfo as Variable};
 
 #[path = "../fmi_host/fmus.rs"]
 pub mod fmus;
@@ -205,6 +223,22 @@ struct Table {
     cheap: Vec<(u32, f64)>,
     /// Every Real output.
     real_outputs: Vec<u32>,
+    /// Every Real input (the knowns fmi2GetDirectionalDerivative takes).
+    real_inputs: Vec<u32>,
+    /// The continuous Real inputs (those fmi2SetRealInputDerivatives takes).
+    continuous_inputs: Vec<u32>,
+    /// What the FMU declares beyond inputs held over a step (its identity's capabilities):
+    /// fmi2SetRealInputDerivatives (`canInterpolateInputs`) and fmi2GetRealOutputDerivatives
+    /// (`maxOutputDerivativeOrder` 1).
+    interpolates_inputs: bool,
+    output_derivatives: bool,
+    /// The declared direct dependencies (`AnyFmu::dependencies`), as (output, input) value
+    /// references, each with whether it is nonlinear (`dependenciesKind="dependent"`);
+    /// fmi2GetDirectionalDerivative is provided when there is one. Only looked up (never
+    /// iterated: the run may not depend on hash order).
+    dependencies: HashMap<(u32, u32), bool>,
+    /// The Real outputs that declare a dependency.
+    dependent_outputs: Vec<u32>,
     /// Value references that name no variable of this FMU.
     invalid_vrs: Vec<u32>,
     /// The legal check's step [s] (the default internal step).
@@ -237,6 +271,20 @@ fn table_of(case: Case) -> &'static Table {
     let of = |c: Causality| variables.iter().filter(|v| v.causality == c).collect::<Vec<_>>();
     let profile = case.profile;
     let vr_time_step = case.vr(profile.time_step);
+    // Dependencies are indexed by position in the FMU's variables.
+    let dependencies: Vec<((u32, u32), bool)> = case
+        .fmu
+        .dependencies()
+        .iter()
+        .enumerate()
+        .flat_map(|(row, inputs)| {
+            inputs.iter().map(move |&(input, kind)| {
+                ((variables[row].value_reference, variables[input].value_reference), kind == DependencyKind::Dependent)
+            })
+        })
+        .collect();
+    let dependent_outputs: Vec<u32> =
+        case.real_outputs().into_iter().filter(|&vr| dependencies.iter().any(|&((output, _), _)| output == vr)).collect();
     let table: &'static Table = Box::leak(Box::new(Table {
         case,
         parameters: of(Causality::Parameter),
@@ -249,12 +297,33 @@ fn table_of(case: Case) -> &'static Table {
         tiny: profile.tiny.iter().map(|&(n, v)| (case.vr(n), v)).collect(),
         cheap: profile.cheap.iter().map(|&(n, v)| (case.vr(n), v)).collect(),
         real_outputs: case.real_outputs(),
+        real_inputs: variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+            .map(|v| v.value_reference)
+            .collect(),
+        continuous_inputs: variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real && v.variability == Variability::Continuous)
+            .map(|v| v.value_reference)
+            .collect(),
+        interpolates_inputs: case.fmu.identity().capabilities.interpolates_inputs,
+        output_derivatives: case.fmu.identity().capabilities.output_derivatives,
+        dependencies: dependencies.iter().copied().collect(),
+        dependent_outputs,
         invalid_vrs: INVALID_VRS.iter().copied().filter(|&vr| variables.iter().all(|v| v.value_reference != vr)).collect(),
         dt: case.variable(profile.time_step).start.unwrap().as_f64(),
         reference: OnceLock::new(),
     }));
     tables.push(table);
     table
+}
+
+impl Table {
+    /// Whether fmi2GetDirectionalDerivative is provided (some output declares a dependency).
+    fn directional(&self) -> bool {
+        !self.dependencies.is_empty()
+    }
 }
 
 fn variable(vr: u32) -> Option<&'static Variable> {
@@ -529,6 +598,10 @@ struct Model {
     nominal: bool,
     /// A simulation exists (after a successful fmi2ExitInitializationMode).
     simulated: bool,
+    /// Input derivatives set for the next step [unit/s], parallel to `table().inputs` (0: none):
+    /// the next accepted fmi2DoStep ramps the inputs by them and clears them, as do fmi2Reset
+    /// and fmi2SetFMUstate.
+    rates: Vec<f64>,
 }
 
 impl Model {
@@ -542,7 +615,22 @@ impl Model {
             host_time: 0.0,
             nominal: true,
             simulated: false,
+            rates: vec![0.0; table().inputs.len()],
         }
+    }
+
+    /// Whether some input derivative is set (the next step ramps).
+    fn ramps(&self) -> bool {
+        self.rates.iter().any(|&r| r != 0.0)
+    }
+
+    /// Whether the inputs, ramped by their derivatives through a step of `h` [s], end inside
+    /// their [min, max]: the FMU's own arithmetic (value + rate · h) and check.
+    fn ramp_in_range(&self, h: f64) -> bool {
+        table().inputs.iter().zip(&self.inputs).zip(&self.rates).all(|((v, &u), &rate)| {
+            let end = u + rate * h;
+            end.is_finite() && !v.min.is_some_and(|min| end < min) && !v.max.is_some_and(|max| end > max)
+        })
     }
 
     fn time_step(&self) -> f64 {
@@ -629,6 +717,10 @@ pub struct Stats {
     pub notes: HashMap<String, u64>,
     /// FNV-1a digest of the sequence of (function, status) of the checked calls.
     pub digest: u64,
+    /// Accepted fmi2DoStep calls whose inputs ramped (input derivatives set), and steps the
+    /// model expected refused because a ramp left an input's range.
+    pub ramped_steps: u64,
+    pub ramps_refused: u64,
 }
 
 impl Default for Stats {
@@ -642,11 +734,22 @@ impl Default for Stats {
             states_visited: [0; 6],
             notes: HashMap::new(),
             digest: 0xcbf2_9ce4_8422_2325,
+            ramped_steps: 0,
+            ramps_refused: 0,
         }
     }
 }
 
 impl Stats {
+    /// The calls of the function called `name` (e.g. "fmi2DoStep") by status (OK … Pending).
+    ///
+    /// # Panics
+    /// When no fmi2 function has that name.
+    pub fn outcome(&self, name: &str) -> [u64; 6] {
+        let f = ALL_FUNCTIONS.iter().position(|f| format!("fmi2{f:?}") == name).unwrap_or_else(|| panic!("no function {name}"));
+        self.outcomes[f]
+    }
+
     pub fn summary(&self) -> String {
         let mut s = format!(
             "{} sequences, {} fmi2 calls, {} legal check runs, {} instances created; digest {:016x}\n",
@@ -657,6 +760,7 @@ impl Stats {
             let name = format!("fmi2{f:?}");
             s.push_str(&format!("  {name:32} {:>8} {:>3} {:>3} {:>8} {:>3} {:>3}\n", c[0], c[1], c[2], c[3], c[4], c[5]));
         }
+        s.push_str(&format!("ramped steps accepted {}, refused for a ramp out of range {}\n", self.ramped_steps, self.ramps_refused));
         let names = ["Instantiated", "InitializationMode", "StepComplete", "Terminated", "Error", "Fatal"];
         let states: Vec<String> = names.iter().zip(self.states_visited).map(|(n, c)| format!("{n} {c}")).collect();
         s.push_str(&format!("sequence calls begun per model state: {}\n", states.join(", ")));
@@ -1081,12 +1185,14 @@ impl<S: Source> Fuzzer<S> {
         let r = self.d().below(100);
         match self.pool[i].model.state {
             St::Instantiated => match r {
+                0..=2 if table().interpolates_inputs => F::SetRealInputDerivatives,
                 0..=29 => F::SetReal,
                 30..=44 => F::SetupExperiment,
                 45..=54 => F::GetFMUstate,
                 _ => F::EnterInitializationMode,
             },
             St::InitializationMode => match r {
+                0..=2 if table().interpolates_inputs => F::SetRealInputDerivatives,
                 0..=24 => F::SetReal,
                 25..=39 => F::GetReal,
                 40..=44 => F::GetFMUstate,
@@ -1094,8 +1200,10 @@ impl<S: Source> Fuzzer<S> {
             },
             St::StepComplete => match r {
                 0..=44 => F::DoStep,
+                45..=49 if table().interpolates_inputs => F::SetRealInputDerivatives,
                 45..=54 => F::SetReal,
-                55..=64 => F::GetReal,
+                55..=58 => self.derivative_getter().unwrap_or(F::GetReal),
+                59..=64 => F::GetReal,
                 65..=71 => F::GetFMUstate,
                 72..=78 => F::SetFMUstate,
                 79..=82 => F::SerializeFMUstate,
@@ -1106,7 +1214,8 @@ impl<S: Source> Fuzzer<S> {
                 _ => F::Reset,
             },
             St::Terminated => match r {
-                0..=29 => F::GetReal,
+                0..=4 => self.derivative_getter().unwrap_or(F::GetReal),
+                5..=29 => F::GetReal,
                 30..=49 => F::SetFMUstate,
                 50..=59 => F::GetFMUstate,
                 60..=69 => F::GetBooleanStatus,
@@ -1118,6 +1227,17 @@ impl<S: Source> Fuzzer<S> {
                 _ => F::Reset,
             },
             St::Fatal => F::FreeInstance,
+        }
+    }
+
+    /// fmi2GetDirectionalDerivative or fmi2GetRealOutputDerivatives, of those the FMU provides.
+    fn derivative_getter(&mut self) -> Option<F> {
+        let t = table();
+        match (t.directional(), t.output_derivatives) {
+            (true, true) => Some(if self.d().percent(50) { F::GetDirectionalDerivative } else { F::GetRealOutputDerivatives }),
+            (true, false) => Some(F::GetDirectionalDerivative),
+            (false, true) => Some(F::GetRealOutputDerivatives),
+            (false, false) => None,
         }
     }
 
@@ -1195,7 +1315,9 @@ impl<S: Source> Fuzzer<S> {
             F::FreeFMUstate => self.free_fmu_state(i, guided),
             F::SerializedFMUstateSize | F::SerializeFMUstate => self.serialize(i, guided),
             F::DeSerializeFMUstate => self.deserialize(i, guided),
-            F::GetDirectionalDerivative | F::SetRealInputDerivatives | F::GetRealOutputDerivatives => self.unsupported(i, f),
+            F::SetRealInputDerivatives => self.set_input_derivatives(i, guided),
+            F::GetRealOutputDerivatives => self.get_output_derivatives(i, guided),
+            F::GetDirectionalDerivative => self.directional_derivative(i, guided),
             F::DoStep => self.do_step(i, guided),
             F::CancelStep => {
                 let target = self.target(i);
@@ -1539,7 +1661,15 @@ impl<S: Source> Fuzzer<S> {
                         let item = if self.d().percent(80) { 0 } else { self.d().below(e.items.len()) };
                         let value = e.items[item].value;
                         let listed = nominal(table().case.profile.nominal_integers, v.name);
-                        (Value::Integer(value), listed.is_none_or(|values| values.contains(&value)))
+                        // With a design, an item the profile does not list is nominal only as
+                        // the table's start or the design's own value: a design describes a
+                        // track for the default model, which another item may not carry (the
+                        // analytical track of WheelRail, track.model = 2, has the paper's two
+                        // support layers only; a floating slab has three).
+                        let t = table();
+                        let designed = t.design_integers.iter().any(|&(vr, d)| vr == v.value_reference && d == Value::Integer(value));
+                        let plain = t.case.design.is_none() || v.start == Some(Value::Integer(value)) || designed;
+                        (Value::Integer(value), listed.map_or(plain, |values| values.contains(&value)))
                     }
                     _ => {
                         let profile = table().case.profile;
@@ -1708,24 +1838,6 @@ impl<S: Source> Fuzzer<S> {
         self.check(target, f, status, expect, before, "strings");
     }
 
-    fn unsupported(&mut self, i: usize, f: F) {
-        let target = self.target(i);
-        let c = self.c(target);
-        let vr = [self.pick_vr(Family::Real, false)];
-        let order = [1];
-        let mut x = [0.0];
-        let before = self.errors(target);
-        let status = unsafe {
-            match f {
-                F::GetDirectionalDerivative => fmi2GetDirectionalDerivative(c, vr.as_ptr(), 1, vr.as_ptr(), 1, x.as_ptr(), x.as_mut_ptr()),
-                F::SetRealInputDerivatives => fmi2SetRealInputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), x.as_ptr()),
-                _ => fmi2GetRealOutputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null_mut()),
-            }
-        };
-        self.log_call(|| format!("fmi2{f:?} -> {status:?}"));
-        self.check(target, f, status, Expect::Error, before, "not provided");
-    }
-
     fn status(&mut self, i: usize, f: F, guided: bool) {
         let target = if guided { Target::Live(i) } else { self.target(i) };
         let kind = if guided {
@@ -1773,6 +1885,314 @@ impl<S: Source> Fuzzer<S> {
                 if f == F::GetBooleanStatus && b != fmi2False {
                     self.fail(format!("fmi2Terminated = {b}: this FMU never asks to stop"));
                 }
+            }
+        }
+    }
+
+    // ---- derivatives -----------------------------------------------------------------------
+
+    /// A value reference for a derivative call: one of `wanted` (the variables the call is
+    /// about), or, unguided, now and then any variable or one naming none.
+    fn pick_vr_of(&mut self, wanted: &[u32], guided: bool) -> u32 {
+        let t = table();
+        let r = if guided { 99 } else { self.d().below(100) };
+        if r < 8 {
+            return if self.d().percent(70) { self.d().pick(&t.invalid_vrs) } else { self.d().u64() as u32 };
+        }
+        if r < 20 || wanted.is_empty() {
+            return t.all[self.d().below(t.all.len())].value_reference;
+        }
+        wanted[self.d().below(wanted.len())]
+    }
+
+    /// A derivative order: 1 (the only one provided), or, unguided, now and then another.
+    fn pick_order(&mut self, guided: bool) -> i32 {
+        if guided || self.d().percent(75) {
+            1
+        } else {
+            self.d().pick(&[2, 2, 2, 0, -1, 3, i32::MAX, i32::MIN])
+        }
+    }
+
+    /// An input derivative for `vr` [unit/s]: mostly 0 (no ramp) or a change of a fraction of
+    /// the input's range over ten default steps, now and then all of it (a step then ends
+    /// outside the range: refused); unguided, sometimes a special or random value.
+    fn pick_rate(&mut self, vr: u32, guided: bool) -> f64 {
+        if !guided && self.d().percent(30) {
+            return if self.d().percent(70) { self.d().pick(&SPECIAL_REALS) } else { f64::from_bits(self.d().u64()) };
+        }
+        if self.d().percent(40) {
+            return self.d().pick(&[0.0, -0.0]);
+        }
+        let span = variable(vr).and_then(|v| Some(v.max? - v.min?)).filter(|s| s.is_finite() && *s > 0.0).unwrap_or(1.0);
+        let fraction = self.d().pick(&[1e-4, -1e-4, 1e-2, -1e-2, 0.1, -0.1, 0.1, -0.1, 1e-2, -1e-2, 1.0, -1.0]);
+        span * fraction / (10.0 * table().dt)
+    }
+
+    /// nvr for an array of `n`: as [`Fuzzer::pick_nvr`] unguided, else `n`.
+    fn pick_count(&mut self, n: usize, guided: bool) -> (usize, bool) {
+        if guided {
+            (n, false)
+        } else {
+            self.pick_nvr(n)
+        }
+    }
+
+    /// fmi2SetRealInputDerivatives: accepted, when the FMU interpolates inputs and the call is
+    /// legal, exactly when every entry is a continuous Real input with order 1 and a finite
+    /// derivative; the derivatives then hold for the next step (the model ramps it). A refused
+    /// call stores none of them (a later step would show it: a stored derivative may take an
+    /// input out of its range).
+    fn set_input_derivatives(&mut self, i: usize, guided: bool) {
+        let t = table();
+        let target = if guided { Target::Live(i) } else { self.target(i) };
+        let n = if !guided && self.d().percent(10) { 0 } else { 1 + self.d().below(4) };
+        let mut vrs = Vec::with_capacity(n);
+        let mut orders = Vec::with_capacity(n);
+        let mut rates = Vec::with_capacity(n);
+        for _ in 0..n {
+            let vr = self.pick_vr_of(&t.continuous_inputs, guided);
+            vrs.push(vr);
+            orders.push(self.pick_order(guided));
+            rates.push(self.pick_rate(vr, guided));
+        }
+        let (nvr, absurd) = self.pick_count(n, guided);
+        let null_vr = !guided && self.d().percent(4);
+        let null_order = !guided && self.d().percent(4);
+        let null_value = !guided && self.d().percent(4);
+        let c = self.c(target);
+        let before = self.errors(target);
+        let status = unsafe {
+            fmi2SetRealInputDerivatives(
+                c,
+                if null_vr { ptr::null() } else { vrs.as_ptr() },
+                nvr,
+                if null_order { ptr::null() } else { orders.as_ptr() },
+                if null_value { ptr::null() } else { rates.as_ptr() },
+            )
+        };
+        let used = nvr.min(n);
+        self.log_call(|| {
+            format!(
+                "fmi2SetRealInputDerivatives(vr={:?}, order={:?}, value={:?}, nvr={nvr}, nulls={null_vr},{null_order},{null_value}) -> {status:?}",
+                &vrs[..used],
+                &orders[..used],
+                &rates[..used]
+            )
+        });
+        let mut valid = t.interpolates_inputs && !absurd && !(nvr > 0 && (null_vr || null_order || null_value));
+        for k in 0..used {
+            valid &= t.continuous_inputs.contains(&vrs[k]) && orders[k] == 1 && rates[k].is_finite();
+        }
+        let expect = self.gate(target, F::SetRealInputDerivatives, if valid { Expect::Ok } else { Expect::Error });
+        self.check(target, F::SetRealInputDerivatives, status, expect, before, "input derivatives");
+        let Target::Live(j) = target else { return };
+        if status != fmi2OK {
+            return;
+        }
+        // In order: a value reference given twice keeps its last derivative.
+        for k in 0..used {
+            let p = t.inputs.iter().position(|v| v.value_reference == vrs[k]).unwrap();
+            self.pool[j].model.rates[p] = rates[k];
+        }
+    }
+
+    /// fmi2GetRealOutputDerivatives: accepted, when the FMU gives output derivatives and the
+    /// call is legal, exactly when every entry is a Real output with order 1 and a simulation
+    /// exists (not in Error after a failed initialization or a broken step); the values are
+    /// then finite (for nominal parameters), the same for a value reference asked twice, and
+    /// nothing is written past nvr. A refused call writes nothing.
+    fn get_output_derivatives(&mut self, i: usize, guided: bool) {
+        let t = table();
+        let target = if guided { Target::Live(i) } else { self.target(i) };
+        let n = if !guided && self.d().percent(10) { 0 } else { 1 + self.d().below(6) };
+        let mut vrs = Vec::with_capacity(n);
+        let mut orders = Vec::with_capacity(n);
+        for _ in 0..n {
+            vrs.push(self.pick_vr_of(&t.real_outputs, guided));
+            orders.push(self.pick_order(guided));
+        }
+        let (nvr, absurd) = self.pick_count(n, guided);
+        let null_vr = !guided && self.d().percent(4);
+        let null_order = !guided && self.d().percent(4);
+        let null_value = !guided && self.d().percent(4);
+        const SENTINEL: u64 = 0x7ff8_dead_beef_0002;
+        let mut out = vec![f64::from_bits(SENTINEL); n];
+        let c = self.c(target);
+        let before = self.errors(target);
+        let status = unsafe {
+            fmi2GetRealOutputDerivatives(
+                c,
+                if null_vr { ptr::null() } else { vrs.as_ptr() },
+                nvr,
+                if null_order { ptr::null() } else { orders.as_ptr() },
+                if null_value { ptr::null_mut() } else { out.as_mut_ptr() },
+            )
+        };
+        let used = nvr.min(n);
+        self.log_call(|| {
+            format!(
+                "fmi2GetRealOutputDerivatives(vr={:?}, order={:?}, nvr={nvr}, nulls={null_vr},{null_order},{null_value}) -> {status:?}",
+                &vrs[..used],
+                &orders[..used]
+            )
+        });
+        let simulated = self.model(target).is_some_and(|m| m.simulated);
+        let mut valid = t.output_derivatives && simulated && !absurd && !(nvr > 0 && (null_vr || null_order || null_value));
+        for k in 0..used {
+            valid &= t.real_outputs.contains(&vrs[k]) && orders[k] == 1;
+        }
+        let expect = self.gate(target, F::GetRealOutputDerivatives, if valid { Expect::Ok } else { Expect::Error });
+        self.check(target, F::GetRealOutputDerivatives, status, expect, before, "output derivatives");
+        let written = out.iter().position(|x| x.to_bits() != SENTINEL);
+        if status != fmi2OK {
+            if written.is_some() {
+                self.fail("a refused fmi2GetRealOutputDerivatives wrote values".into());
+            }
+            return;
+        }
+        if out[used..].iter().any(|x| x.to_bits() != SENTINEL) {
+            self.fail(format!("fmi2GetRealOutputDerivatives wrote past nvr = {nvr}"));
+        }
+        let nominal = self.model(target).is_some_and(|m| m.nominal);
+        for k in 0..used {
+            let name = variable(vrs[k]).map_or("?", |v| v.name);
+            if !out[k].is_finite() {
+                if nominal {
+                    self.fail(format!("fmi2GetRealOutputDerivatives: d{name}/dt = {} with nominal parameters", out[k]));
+                } else {
+                    self.note("non-finite output derivative with wild (in-range) parameters");
+                }
+            }
+            if let Some(first) = vrs[..k].iter().position(|&vr| vr == vrs[k]) {
+                if out[first].to_bits() != out[k].to_bits() {
+                    self.fail(format!("fmi2GetRealOutputDerivatives: d{name}/dt asked twice in one call: {} and {}", out[first], out[k]));
+                }
+            }
+        }
+    }
+
+    /// fmi2GetDirectionalDerivative: accepted, when the FMU provides it (some output declares a
+    /// dependency) and the call is legal, exactly when every unknown is a Real output, every
+    /// known a Real input with a finite seed, and a simulation exists (not in Initialization
+    /// Mode, not in Error). The result is finite (nominal parameters, moderate seeds), exactly
+    /// 0 for an unknown that declares no dependency on a known with a non-zero seed, and a
+    /// negated seed gives the negated result (J·(−v) = −(J·v): the sum of exactly negated
+    /// products). A refused call writes nothing.
+    fn directional_derivative(&mut self, i: usize, guided: bool) {
+        let t = table();
+        let target = if guided { Target::Live(i) } else { self.target(i) };
+        let nu = if !guided && self.d().percent(10) { 0 } else { 1 + self.d().below(4) };
+        let nk = if !guided && self.d().percent(10) { 0 } else { 1 + self.d().below(4) };
+        let prefer = if !t.dependent_outputs.is_empty() && self.d().percent(60) { &t.dependent_outputs } else { &t.real_outputs };
+        let unknowns: Vec<u32> = (0..nu).map(|_| self.pick_vr_of(prefer, guided)).collect();
+        let knowns: Vec<u32> = (0..nk).map(|_| self.pick_vr_of(&t.real_inputs, guided)).collect();
+        let moderate = [1.0, -1.0, 0.5, 2.0, 1e-3, -1e3, 0.0];
+        let seed: Vec<f64> = (0..nk)
+            .map(|_| {
+                if !guided && self.d().percent(25) {
+                    if self.d().percent(70) {
+                        self.d().pick(&SPECIAL_REALS)
+                    } else {
+                        f64::from_bits(self.d().u64())
+                    }
+                } else {
+                    self.d().pick(&moderate)
+                }
+            })
+            .collect();
+        let (nu_passed, absurd_u) = self.pick_count(nu, guided);
+        let (nk_passed, absurd_k) = self.pick_count(nk, guided);
+        let nulls: [bool; 4] = std::array::from_fn(|_| !guided && self.d().percent(3));
+        const SENTINEL: u64 = 0x7ff8_dead_beef_0003;
+        let mut out = vec![f64::from_bits(SENTINEL); nu];
+        let c = self.c(target);
+        let before = self.errors(target);
+        let call = |c: fmi2Component, seed: &[f64], out: &mut [f64]| unsafe {
+            fmi2GetDirectionalDerivative(
+                c,
+                if nulls[0] { ptr::null() } else { unknowns.as_ptr() },
+                nu_passed,
+                if nulls[1] { ptr::null() } else { knowns.as_ptr() },
+                nk_passed,
+                if nulls[2] { ptr::null() } else { seed.as_ptr() },
+                if nulls[3] { ptr::null_mut() } else { out.as_mut_ptr() },
+            )
+        };
+        let status = call(c, &seed, &mut out);
+        let (used_u, used_k) = (nu_passed.min(nu), nk_passed.min(nk));
+        self.log_call(|| {
+            format!(
+                "fmi2GetDirectionalDerivative(unknowns={:?}, knowns={:?}, dv={:?}, n={nu_passed},{nk_passed}, nulls={nulls:?}) -> {status:?}",
+                &unknowns[..used_u],
+                &knowns[..used_k],
+                &seed[..used_k]
+            )
+        });
+        let simulated = self.model(target).is_some_and(|m| m.simulated);
+        let null_refused = (nu_passed > 0 && (nulls[0] || nulls[3])) || (nk_passed > 0 && (nulls[1] || nulls[2]));
+        let mut valid = t.directional() && simulated && !absurd_u && !absurd_k && !null_refused;
+        for &vr in &unknowns[..used_u] {
+            valid &= t.real_outputs.contains(&vr);
+        }
+        for k in 0..used_k {
+            valid &= t.real_inputs.contains(&knowns[k]) && seed[k].is_finite();
+        }
+        let expect = self.gate(target, F::GetDirectionalDerivative, if valid { Expect::Ok } else { Expect::Error });
+        self.check(target, F::GetDirectionalDerivative, status, expect, before, "directional derivative");
+        let written = out.iter().position(|x| x.to_bits() != SENTINEL);
+        if status != fmi2OK {
+            if written.is_some() {
+                self.fail("a refused fmi2GetDirectionalDerivative wrote values".into());
+            }
+            return;
+        }
+        if out[used_u..].iter().any(|x| x.to_bits() != SENTINEL) {
+            self.fail(format!("fmi2GetDirectionalDerivative wrote past nUnknown = {nu_passed}"));
+        }
+        let nominal = self.model(target).is_some_and(|m| m.nominal);
+        let inputs_now = self.model(target).map(|m| m.inputs.clone()).unwrap_or_default();
+        let moderate_seed = seed[..used_k].iter().all(|x| x.abs() <= 1e3);
+        for k in 0..used_u {
+            let name = variable(unknowns[k]).map_or("?", |v| v.name);
+            let seeded = |m: usize| seed[m] != 0.0 && t.dependencies.contains_key(&(unknowns[k], knowns[m]));
+            if !(0..used_k).any(seeded) && out[k] != 0.0 {
+                self.fail(format!("fmi2GetDirectionalDerivative: d{name} = {} though it declares no dependency on a known seeded", out[k]));
+            }
+            // A nonlinear dependency on an input at a bound of its range may have no finite
+            // slope there (the track FMUs: ∂suspensionForce/∂staticLoad at staticLoad = 0,
+            // where the Hertz compression's slope ~ Q^(-1/3) is unbounded; the layer answers
+            // fmi2OK and NaN, reported): noted, not failed.
+            let at_bound = |m: usize| {
+                let Some(p) = t.inputs.iter().position(|v| v.value_reference == knowns[m]) else { return false };
+                let (v, x) = (t.inputs[p], inputs_now[p]);
+                v.min == Some(x) || v.max == Some(x)
+            };
+            let singular = (0..used_k).any(|m| seeded(m) && t.dependencies[&(unknowns[k], knowns[m])] && at_bound(m));
+            if !out[k].is_finite() {
+                if singular {
+                    self.note("non-finite directional derivative: a nonlinear dependency on an input at a bound of its range");
+                } else if nominal && moderate_seed {
+                    self.fail(format!("fmi2GetDirectionalDerivative: d{name} = {} with nominal parameters and seeds", out[k]));
+                } else {
+                    self.note("non-finite directional derivative (wild parameters or seed)");
+                }
+            }
+        }
+        // The negated seed, now and then (and on every guided call): the negated result.
+        if guided || self.d().percent(25) {
+            let negated: Vec<f64> = seed.iter().map(|x| -x).collect();
+            let mut again = vec![f64::from_bits(SENTINEL); nu];
+            let status = call(c, &negated, &mut again);
+            self.count(F::GetDirectionalDerivative, status);
+            let mismatch = (0..used_u).find(|&k| out[k].is_finite() && again[k] != -out[k]);
+            if status != fmi2OK || mismatch.is_some() {
+                let k = mismatch.unwrap_or(0);
+                self.fail(format!(
+                    "fmi2GetDirectionalDerivative with the seed negated: {status:?}, {:?} for {:?}",
+                    again.get(k),
+                    out.get(k).map(|x| -x)
+                ));
             }
         }
     }
@@ -1844,11 +2264,19 @@ impl<S: Source> Fuzzer<S> {
         } else {
             Expect::Ok
         };
+        // Input derivatives set for this step: the inputs ramp through it, and a ramp that ends
+        // outside an input's [min, max] is refused (after the checks of H and the time, which
+        // refuse alike, before the model runs).
+        let ramp_ok = !m.ramps() || m.ramp_in_range(h);
         let legal_expect = match (time_ok, h_ok) {
             (Expect::Error, _) | (_, Expect::Error) => Expect::Error,
+            _ if !ramp_ok => Expect::Error,
             (Expect::Ok, Expect::Ok) => Expect::Ok,
             _ => Expect::Either,
         };
+        if !ramp_ok && time_ok != Expect::Error && h_ok != Expect::Error && legal(F::DoStep, m.state) {
+            self.stats.ramps_refused += 1;
+        }
         let expect = self.gate(target, F::DoStep, legal_expect);
         self.check(target, F::DoStep, status, expect, before, &format!("cp - t = {:e}, H/dt = {:e}", cp - t, h / dt));
         let Target::Live(j) = target else { return };
@@ -1892,6 +2320,11 @@ impl<S: Source> Fuzzer<S> {
         let model = &mut self.pool[j].model;
         model.time = now;
         model.host_time = cp + h;
+        // The derivatives held for this step only.
+        if model.ramps() {
+            self.stats.ramped_steps += 1;
+        }
+        model.rates.fill(0.0);
         if model.nominal {
             // Also after a sub-step far below Δt.
             self.outputs_finite(j, &format!("after fmi2DoStep(H = {h:e})"));
@@ -1912,6 +2345,10 @@ impl<S: Source> Fuzzer<S> {
         self.count(F::SetFMUstate, set);
         let free = unsafe { fmi2FreeFMUstate(c, &mut h) };
         self.count(F::FreeFMUstate, free);
+        if set == fmi2OK {
+            // fmi2SetFMUstate clears the input derivatives set for the next step.
+            self.pool[j].model.rates.fill(0.0);
+        }
         if (get, set, free) != (fmi2OK, fmi2OK, fmi2OK) {
             let last = self.pool[j].sink.borrow().last.clone();
             self.fail(format!("{context}: fmi2GetFMUstate {get:?}, fmi2SetFMUstate {set:?}, fmi2FreeFMUstate {free:?}; last log: {last}"));
@@ -2035,7 +2472,8 @@ impl<S: Source> Fuzzer<S> {
         }
         match own.unwrap() {
             Some(model) => {
-                self.pool[j].model = model;
+                // The restored state has no input derivatives (fmi2SetFMUstate clears them).
+                self.pool[j].model = Model { rates: vec![0.0; model.rates.len()], ..model };
                 if self.pool[j].model.state == St::StepComplete {
                     self.expect_time(j, "after fmi2SetFMUstate");
                 }
@@ -2397,7 +2835,19 @@ impl<S: Source> Fuzzer<S> {
         let reference = reference_outputs(t);
         let mut host_time = 0.0;
         let mut values = vec![f64::NAN; t.real_outputs.len()];
+        // Input derivatives 0 (and −0) before every other step, where the FMU interpolates
+        // inputs: no ramp, the same run bit for bit.
+        let inputs = &t.continuous_inputs;
+        let orders = vec![1; inputs.len()];
         for (k, expected) in reference.iter().enumerate() {
+            if t.interpolates_inputs && k % 2 == 1 {
+                let zeros = vec![if k % 4 == 1 { 0.0 } else { -0.0 }; inputs.len()];
+                let status = unsafe { fmi2SetRealInputDerivatives(c, inputs.as_ptr(), inputs.len(), orders.as_ptr(), zeros.as_ptr()) };
+                self.stats.calls += 1;
+                if status != fmi2OK {
+                    self.fail(format!("legal check, step {}: fmi2SetRealInputDerivatives of zeros returned {status:?}", k + 1));
+                }
+            }
             let status = unsafe { fmi2DoStep(c, host_time, dt, fmi2True) };
             host_time += dt;
             let status2 = unsafe { fmi2GetReal(c, t.real_outputs.as_ptr(), t.real_outputs.len(), values.as_mut_ptr()) };
