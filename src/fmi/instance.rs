@@ -830,15 +830,25 @@ impl<M: FmuModel> Instance<M> {
             return self.refuse(f, format!("derivatives are not available in state {} (no simulation)", self.machine));
         };
         let (model, rows, dependencies) = (self.model(), table.rows(), self.fmu.dependencies());
-        for (o, &output) in out.iter_mut().zip(&outputs) {
+        let mut results = Vec::with_capacity(outputs.len());
+        for &output in &outputs {
             let mut sum = 0.0;
             for &(input, dv) in &inputs {
                 if dv != 0.0 && dependencies[output].iter().any(|&(j, _)| j == input) {
-                    sum += model.partial_derivative(sim, &self.inputs, &rows[output].info(), &rows[input].info()) * dv;
+                    let partial = model.partial_derivative(sim, &self.inputs, &rows[output].info(), &rows[input].info());
+                    if !partial.is_finite() {
+                        // E.g. the Hertz compression's slope at a static load of 0: unbounded.
+                        return self.refuse(
+                            f,
+                            format!("d{}/d{} = {partial} here: no finite derivative at these inputs", rows[output].name, rows[input].name),
+                        );
+                    }
+                    sum += partial * dv;
                 }
             }
-            *o = sum;
+            results.push(sum);
         }
+        out[..results.len()].copy_from_slice(&results);
         fmi2OK
     }
 

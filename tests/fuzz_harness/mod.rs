@@ -43,8 +43,8 @@
 //! them; fmi2Get of an input still returns the value set. Accepted getters return finite values
 //! (nominal parameters), write nothing past the count (and a refused one nothing at all), and a
 //! directional derivative is exactly 0 for an unknown declaring no dependency on a seeded known
-//! and changes sign with the seed (a non-finite one is noted, not failed, where a nonlinear
-//! dependency's input sits on a bound of its range: see `directional_derivative`).
+//! and changes sign with the seed (where a nonlinear dependency's input sits on a bound of its
+//! range the layer may refuse it, having no finite slope: see `directional_derivative`).
 //!
 //! A fuzzer drives one FMU of the registry (`Fuzzer::new(case, …)`); the bounded run fuzzes
 //! each in turn, and the FMU's test profile (`tests/fmi_host/fmus.rs`) gives its small track,
@@ -2138,7 +2138,24 @@ impl<S: Source> Fuzzer<S> {
         for k in 0..used_k {
             valid &= t.real_inputs.contains(&knowns[k]) && seed[k].is_finite();
         }
-        let expect = self.gate(target, F::GetDirectionalDerivative, if valid { Expect::Ok } else { Expect::Error });
+        // A nonlinear dependency on an input at a bound of its range may have no finite slope
+        // there (the track FMUs: ∂suspensionForce/∂staticLoad at staticLoad = 0, where the
+        // Hertz compression's slope ~ Q^(-1/3) is unbounded): the layer refuses it.
+        let inputs_now = self.model(target).map(|m| m.inputs.clone()).unwrap_or_default();
+        let at_bound = |m: usize| {
+            let Some(p) = t.inputs.iter().position(|v| v.value_reference == knowns[m]) else { return false };
+            let (Some(v), Some(&x)) = (t.inputs.get(p), inputs_now.get(p)) else { return false };
+            v.min == Some(x) || v.max == Some(x)
+        };
+        let singular = (0..used_u).any(|k| {
+            (0..used_k).any(|m| seed[m] != 0.0 && t.dependencies.get(&(unknowns[k], knowns[m])).copied().unwrap_or(false) && at_bound(m))
+        });
+        let expect = match (valid, singular) {
+            (false, _) => Expect::Error,
+            (true, false) => Expect::Ok,
+            (true, true) => Expect::Either,
+        };
+        let expect = self.gate(target, F::GetDirectionalDerivative, expect);
         self.check(target, F::GetDirectionalDerivative, status, expect, before, "directional derivative");
         let written = out.iter().position(|x| x.to_bits() != SENTINEL);
         if status != fmi2OK {
@@ -2151,7 +2168,6 @@ impl<S: Source> Fuzzer<S> {
             self.fail(format!("fmi2GetDirectionalDerivative wrote past nUnknown = {nu_passed}"));
         }
         let nominal = self.model(target).is_some_and(|m| m.nominal);
-        let inputs_now = self.model(target).map(|m| m.inputs.clone()).unwrap_or_default();
         let moderate_seed = seed[..used_k].iter().all(|x| x.abs() <= 1e3);
         for k in 0..used_u {
             let name = variable(unknowns[k]).map_or("?", |v| v.name);
@@ -2159,20 +2175,8 @@ impl<S: Source> Fuzzer<S> {
             if !(0..used_k).any(seeded) && out[k] != 0.0 {
                 self.fail(format!("fmi2GetDirectionalDerivative: d{name} = {} though it declares no dependency on a known seeded", out[k]));
             }
-            // A nonlinear dependency on an input at a bound of its range may have no finite
-            // slope there (the track FMUs: ∂suspensionForce/∂staticLoad at staticLoad = 0,
-            // where the Hertz compression's slope ~ Q^(-1/3) is unbounded; the layer answers
-            // fmi2OK and NaN, reported): noted, not failed.
-            let at_bound = |m: usize| {
-                let Some(p) = t.inputs.iter().position(|v| v.value_reference == knowns[m]) else { return false };
-                let (v, x) = (t.inputs[p], inputs_now[p]);
-                v.min == Some(x) || v.max == Some(x)
-            };
-            let singular = (0..used_k).any(|m| seeded(m) && t.dependencies[&(unknowns[k], knowns[m])] && at_bound(m));
             if !out[k].is_finite() {
-                if singular {
-                    self.note("non-finite directional derivative: a nonlinear dependency on an input at a bound of its range");
-                } else if nominal && moderate_seed {
+                if nominal && moderate_seed {
                     self.fail(format!("fmi2GetDirectionalDerivative: d{name} = {} with nominal parameters and seeds", out[k]));
                 } else {
                     self.note("non-finite directional derivative (wild parameters or seed)");
