@@ -705,7 +705,7 @@ impl Simulation {
                 None => start_distance + inputs.speed * (h * k as f64),
                 Some(end) => {
                     let (tau, fraction) = (h * k as f64, k as f64 / steps as f64);
-                    current = inputs.lerp(end, fraction);
+                    current = if k == steps { *end } else { inputs.lerp(end, fraction) };
                     for (i, suspension) in suspensions.iter_mut().enumerate().take(n) {
                         *suspension = self.suspension_input(i, &current);
                     }

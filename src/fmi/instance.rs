@@ -642,7 +642,14 @@ impl<M: FmuModel> Instance<M> {
             Some(end) => model.advance_ramped(sim, step, &self.inputs, end),
         };
         match result {
-            Ok(()) => self.input_rates.clear(),
+            Ok(()) => {
+                // The inputs now are where their ramps took them (a direct feedthrough reads
+                // them; the next step holds them unless the host sets others).
+                if let Some(end) = end {
+                    self.inputs = end;
+                }
+                self.input_rates.clear();
+            }
             Err(StepError::Refused(reason)) => return self.fail_step(reason),
             Err(StepError::Broken(reason)) => {
                 // The step ran and overflowed: nothing to continue from (FMI 2.0: Error state).
@@ -676,7 +683,7 @@ impl<M: FmuModel> Instance<M> {
         }
         let rows = self.fmu.variables().rows();
         let mut end = self.inputs.clone();
-        for &(position, rate) in &self.input_rates {
+        for &(position, rate) in self.input_rates.iter().filter(|&&(_, rate)| rate != 0.0) {
             let v = &rows[position];
             let Access::Input { get, set } = v.access else { unreachable!("only inputs have rates") };
             let value = get(&self.inputs, v.index) + rate * step;
@@ -727,7 +734,8 @@ impl<M: FmuModel> Instance<M> {
 
     /// fmi2SetRealInputDerivatives: the first derivatives [unit/s] of continuous Real inputs for
     /// the next fmi2DoStep, which then ramps each input linearly from its value through the
-    /// step (`canInterpolateInputs`); the derivatives hold for that one step. Order 1 only.
+    /// step (`canInterpolateInputs`) and leaves it at the ramp's end; the derivatives hold for
+    /// that one step. Order 1 only.
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> fmi2Status {
         let f = Function::SetRealInputDerivatives;
         if let Err(s) = self.enter(f) {

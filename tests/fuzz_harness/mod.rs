@@ -2324,9 +2324,15 @@ impl<S: Source> Fuzzer<S> {
         let model = &mut self.pool[j].model;
         model.time = now;
         model.host_time = cp + h;
-        // The derivatives held for this step only.
+        // The derivatives held for this step only; the inputs are where their ramps took them,
+        // u + rate·H (the layer's arithmetic).
         if model.ramps() {
             self.stats.ramped_steps += 1;
+            for (u, &rate) in model.inputs.iter_mut().zip(&model.rates) {
+                if rate != 0.0 {
+                    *u += rate * h;
+                }
+            }
         }
         model.rates.fill(0.0);
         if model.nominal {
