@@ -8,7 +8,7 @@ use wheelrail::params::VehicleModel;
 use wheelrail::{Inputs, Parameters, Simulation};
 
 /// Moves one input by a step h.
-type Nudge = dyn Fn(&mut Inputs, f64);
+type Nudge<'a> = dyn Fn(&mut Inputs, f64) + 'a;
 
 /// Four moving wheels at 30 m/s on the random track, 0.2 s on: a state where every wheel
 /// moves.
@@ -43,7 +43,7 @@ fn the_suspension_force_follows_the_inputs_set_now_and_its_partials_are_exact() 
                 (sim.suspension_force_with(i, &plus) - sim.suspension_force_with(i, &minus)) / (2.0 * h)
             };
             // (input, exact, difference step, the largest partial of its kind: k_r, c_r, ~1)
-            let cases: [(&str, f64, f64, f64, &Nudge); 3] = [
+            let cases: [(&str, f64, f64, f64, &Nudge<'_>); 3] = [
                 ("bogieDisplacement", partials.bogie_displacement, 1e-7, 2.21e6, &|x: &mut Inputs, h| x.wheels[j].bogie_displacement += h),
                 ("bogieVelocity", partials.bogie_velocity, 1e-5, 165.96e3, &|x: &mut Inputs, h| x.wheels[j].bogie_velocity += h),
                 ("staticLoad", partials.static_load, 1.0, 1.0, &|x: &mut Inputs, h| x.wheels[j].static_load += h),
