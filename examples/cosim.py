@@ -709,14 +709,7 @@ def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
         if component.get("name") == VEHICLE:
             for old in component.findall(f"{{{SSD_NS}}}ParameterBindings"):
                 component.remove(old)
-            bindings = ET.SubElement(component, f"{{{SSD_NS}}}ParameterBindings")
-            binding = ET.SubElement(bindings, f"{{{SSD_NS}}}ParameterBinding")
-            inline = ET.SubElement(binding, f"{{{SSD_NS}}}ParameterValues")
-            parameter_set = ET.SubElement(inline, f"{{{SSV_NS}}}ParameterSet", {"version": "1.0", "name": "run"})
-            parameters = ET.SubElement(parameter_set, f"{{{SSV_NS}}}Parameters")
-            for name, value in vehicle_values.items():
-                parameter = ET.SubElement(parameters, f"{{{SSV_NS}}}Parameter", {"name": name})
-                ET.SubElement(parameter, f"{{{SSV_NS}}}Real", {"value": repr(value)})
+            run_parameter_set(component, {name: ("Real", value) for name, value in vehicle_values.items()})
             continue
         if component.get("name") != TRACK:
             continue
@@ -726,15 +719,8 @@ def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
             if enum is not None and connector.get("name") in values:
                 enum.tag = f"{{{SSC_NS}}}Integer"
                 enum.attrib.pop("name", None)
-        bindings = ET.SubElement(component, f"{{{SSD_NS}}}ParameterBindings")
-        binding = ET.SubElement(bindings, f"{{{SSD_NS}}}ParameterBinding")
-        inline = ET.SubElement(binding, f"{{{SSD_NS}}}ParameterValues")
-        parameter_set = ET.SubElement(inline, f"{{{SSV_NS}}}ParameterSet", {"version": "1.0", "name": "run"})
-        parameters = ET.SubElement(parameter_set, f"{{{SSV_NS}}}Parameters")
-        for name, value in values.items():
-            kind = "Real" if track_variables[name].kind == "Real" else "Integer"
-            parameter = ET.SubElement(parameters, f"{{{SSV_NS}}}Parameter", {"name": name})
-            ET.SubElement(parameter, f"{{{SSV_NS}}}{kind}", {"value": repr(value)})
+        kinds = {name: "Real" if track_variables[name].kind == "Real" else "Integer" for name in values}
+        run_parameter_set(component, {name: (kinds[name], value) for name, value in values.items()})
     ssd = run_dir / "SystemStructure.ssd"
     tree.write(ssd, encoding="utf-8", xml_declaration=True)
     path = run_dir / "coach.ssp"
@@ -743,6 +729,19 @@ def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
         archive.write(track_copy, f"resources/{TRACK}.fmu")
         archive.write(fmus[VEHICLE], f"resources/{VEHICLE}.fmu")
     return path
+
+
+def run_parameter_set(component: ET.Element, values: dict[str, tuple[str, float | int]]) -> None:
+    """Binds to an SSD component the inline parameter set "run" of `values` (name: (SSV type,
+    value)), which ecos applies at init(parameter_set="run")."""
+    bindings = ET.SubElement(component, f"{{{SSD_NS}}}ParameterBindings")
+    binding = ET.SubElement(bindings, f"{{{SSD_NS}}}ParameterBinding")
+    inline = ET.SubElement(binding, f"{{{SSD_NS}}}ParameterValues")
+    parameter_set = ET.SubElement(inline, f"{{{SSV_NS}}}ParameterSet", {"version": "1.0", "name": "run"})
+    parameters = ET.SubElement(parameter_set, f"{{{SSV_NS}}}Parameters")
+    for name, (kind, value) in values.items():
+        parameter = ET.SubElement(parameters, f"{{{SSV_NS}}}Parameter", {"name": name})
+        ET.SubElement(parameter, f"{{{SSV_NS}}}{kind}", {"value": repr(value)})
 
 
 def run_ecos(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
