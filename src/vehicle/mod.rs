@@ -69,6 +69,7 @@ use crate::io::{BogieOutputs, CarBodyOutputs};
 pub use crate::params::vehicle::{static_wheel_loads, VehicleParameters, BOGIE_OF_WHEEL, WHEELS};
 use crate::params::{non_negative, positive};
 
+pub mod coach;
 pub mod wheel;
 
 use wheel::Wheel;
