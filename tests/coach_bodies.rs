@@ -259,3 +259,30 @@ fn bad_values_are_refused_by_name() {
     let json: WholeCoachParameters = serde_json::from_str(r#"{"carBodyRollInertia": 7e4, "primaryLateralSemiSpacing": 0.9}"#).unwrap();
     assert_eq!((json.car_body_roll_inertia, json.primary_lateral_semi_spacing, json.bogie_mass), (7e4, 0.9, 2800.0));
 }
+
+#[test]
+fn opposite_sides_roll_only_and_a_bad_force_is_refused_by_name() {
+    let mut coach = WholeCoachBodies::with_defaults(&WholeCoachParameters::default()).unwrap();
+    let q = coach.static_loads();
+    // Left +1 kN, right −1 kN at wheelset 2: a pure roll moment on bogie 1.
+    let mut forces = q;
+    forces[2 + LEFT] -= 1e3;
+    forces[2 + RIGHT] += 1e3;
+    for _ in 0..500 {
+        coach.step(1e-4, &forces).unwrap();
+    }
+    let x = *coach.displacement();
+    for body in [CAR, BOGIE[0], BOGIE[1]] {
+        assert!(x[body + BOUNCE].abs() < 1e-18 && x[body + PITCH].abs() < 1e-18, "{x}");
+    }
+    // Left down (positive roll) on bogie 1, the car body following, bogie 2 after it.
+    assert!(x[BOGIE[0] + ROLL] > x[CAR + ROLL] && x[CAR + ROLL] > x[BOGIE[1] + ROLL] && x[BOGIE[1] + ROLL] > 0.0, "{x}");
+    let saved = coach.state();
+    forces[5] = f64::NAN;
+    let error = coach.step(1e-4, &forces).unwrap_err().to_string();
+    assert!(error.contains("wheelset[3].right.suspensionForce"), "{error}");
+    assert_eq!(coach.state(), saved);
+    let mut other = WholeCoachBodies::with_defaults(&WholeCoachParameters::default()).unwrap();
+    other.restore(&saved).unwrap();
+    assert_eq!(other.state(), saved);
+}
