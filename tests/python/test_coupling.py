@@ -74,11 +74,20 @@ def _logger(environment, instance, status, category, message):
     LOG.append((status, (category or b"").decode(), (message or b"").decode()))
 
 
-CALLBACKS = fmi2CallbackFunctions()
-CALLBACKS.logger = fmi2CallbackLoggerTYPE(_logger)
-CALLBACKS.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-CALLBACKS.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-addLoggerProxy(byref(CALLBACKS))  # formats the variadic message before it reaches _logger
+LOGGER = fmi2CallbackLoggerTYPE(_logger)
+
+
+def callbacks() -> fmi2CallbackFunctions:
+    """Callbacks whose logger reaches _logger. fmpy's native proxy, which formats the variadic
+    message, keeps one target for the whole process (the last registered: other tests in the
+    same process register theirs), so each instance registers ours again, on fresh callbacks
+    (registering twice on one struct would make the proxy its own target)."""
+    functions = fmi2CallbackFunctions()
+    functions.logger = LOGGER
+    functions.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    functions.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(functions))
+    return functions
 
 
 class Slave:
@@ -91,7 +100,8 @@ class Slave:
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        self.fmu.instantiate(callbacks=CALLBACKS, loggingOn=False)
+        self.callbacks = callbacks()  # kept alive as long as the instance
+        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=False)
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
         for n, v in start.items():
