@@ -41,7 +41,7 @@
 use nalgebra::{Cholesky, SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
-use super::{check_step, predictors, Gains, AVERAGE_ACCELERATION};
+use super::{check_step, corrected, predictors, Gains, AVERAGE_ACCELERATION};
 use crate::error::{InputError, ModelError, ParameterError};
 use crate::integrators::newmark::{Newmark, StepCache};
 use crate::params::vehicle::{static_wheel_loads as half_coach_wheel_loads, VehicleParameters, BOGIE_OF_WHEEL};
@@ -408,8 +408,7 @@ impl WholeCoachBodies {
         let primary = SVector::<f64, COACH_WHEELS>::from_fn(|k, _| self.static_loads[k] - suspension_forces[k]);
         let (x, v) = predictors(&self.displacement, &self.velocity, &self.acceleration, h, self.scheme);
         let acceleration = step.acceleration(&primary, &x, &v);
-        self.displacement = x + acceleration * (self.scheme.beta * h * h);
-        self.velocity = v + acceleration * (self.scheme.gamma * h);
+        (self.displacement, self.velocity) = corrected((x, v), &acceleration, h, self.scheme);
         self.acceleration = acceleration;
         Ok(())
     }

@@ -168,6 +168,18 @@ impl Bodies {
 
 // --- Newmark in acceleration form ----------------------------------------------------------
 
+/// Newmark's correction of a step of h [s] from the predictors x̃, ṽ and the end-of-step
+/// acceleration ẍ: x = x̃ + βh² ẍ, ẋ = ṽ + γh ẍ.
+fn corrected<const N: usize>(
+    predicted: (SVector<f64, N>, SVector<f64, N>),
+    acceleration: &SVector<f64, N>,
+    h: f64,
+    scheme: Newmark,
+) -> (SVector<f64, N>, SVector<f64, N>) {
+    let (x, v) = predicted;
+    (x + acceleration * (scheme.beta * h * h), v + acceleration * (scheme.gamma * h))
+}
+
 /// Newmark predictors of a step of size h [s]: x̃ = x + h ẋ + h²(½ − β) ẍ, ṽ = ẋ + h(1 − γ) ẍ.
 fn predictors<const N: usize>(
     x: &SVector<f64, N>,
@@ -377,8 +389,7 @@ impl VehicleBodies {
         }
         let (x, v) = predictors(&self.displacement, &self.velocity, &self.acceleration, h, self.scheme);
         let acceleration = step.acceleration(&primary, &x, &v);
-        self.displacement = x + acceleration * (self.scheme.beta * h * h);
-        self.velocity = v + acceleration * (self.scheme.gamma * h);
+        (self.displacement, self.velocity) = corrected((x, v), &acceleration, h, self.scheme);
         self.acceleration = acceleration;
         Ok(())
     }
