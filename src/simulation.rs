@@ -15,13 +15,16 @@ use crate::integrators::modal::ModalNewmark;
 use crate::integrators::newmark::Newmark;
 use crate::integrators::sparse::SparseNewmark;
 use crate::integrators::truncated::{TruncatedModal, CUTOFF as TRUNCATION_CUTOFF};
+use crate::integrators::two_rails::{Combination, TwoRails};
 use crate::integrators::{dof as dof_observation, Observation, TrackIntegrator};
 pub use crate::integrators::{Integrator, TrackState};
 use crate::io::{Inputs, Outputs, WheelInputs};
-use crate::irregularity::TrackIrregularity;
+use crate::irregularity::{TrackIrregularity, TrackProfiles};
+use crate::params::complete::CompleteParameters;
 use crate::params::{Parameters, TrackModel, VehicleModel, MAX_WHEELS};
 use crate::track::{ContactWindow, PointVector, Track};
 use crate::vehicle::wheel::{SuspensionInput, Wheel, WheelPrediction, WheelState};
+use crate::vehicle::wheelset::{Wheelset, WheelsetPrediction};
 use crate::vehicle::{static_wheel_loads, CarOnWheels, CarOnWheelsState, WHEELS as CAR_WHEELS};
 
 /// ∂P_i/∂(input of wheel j) of a suspension force (see
@@ -116,8 +119,11 @@ pub struct Simulation {
     count: usize,
     wheels: Vec<Wheel>,
     flats: Vec<WheelFlat>,
-    /// The rail's random vertical irregularity r(x), x along the rail from wheel 1's start.
+    /// The rail's random vertical irregularity r(x), x along the rail from wheel 1's start
+    /// (none on the complete track, whose rails are in `rails`).
     rail: TrackIrregularity,
+    /// The complete track's wheelsets and rails (None: one rail).
+    rails: Option<Rails>,
     /// Offset of each wheel behind wheel 1 [m].
     offsets: Vec<f64>,
     /// Contact position of each wheel at the start, x_i(0) [m] along the track window.
@@ -153,7 +159,55 @@ struct Work {
     forces: [f64; MAX_WHEELS],
     deflections: [f64; MAX_WHEELS],
     predictions: [Option<WheelPrediction>; MAX_WHEELS],
+    wheelsets: [Option<WheelsetPrediction>; MAX_WHEELS / 2],
     contacts: [PointVector; MAX_WHEELS],
+}
+
+/// Which integrator a run's track gets.
+enum Choice {
+    Modal,
+    Truncated,
+    Sparse,
+}
+
+/// What every half track's integrator is built from: the contacts (one per wheel on a rail),
+/// the moving contacts' window, the observations and the extra DOFs a truncated modal
+/// integrator keeps exactly.
+struct HalfTrack<'a> {
+    contacts: &'a [PointVector],
+    window: Option<&'a ContactWindow>,
+    observed: &'a [Observation],
+    extra: &'a [usize],
+    scheme: Newmark,
+    cutoff: f64,
+}
+
+impl HalfTrack<'_> {
+    /// The integrator `choice` of `track` (its step Δt [s] sets the truncation's ω_c = cutoff/Δt).
+    fn integrator(&self, choice: &Choice, track: &Track, time_step: f64) -> Result<Box<dyn TrackIntegrator>, ModelError> {
+        Ok(match choice {
+            Choice::Modal => Box::new(ModalNewmark::new(track, self.contacts, self.observed)?),
+            Choice::Truncated => {
+                Box::new(TruncatedModal::new(track, self.contacts, self.window, self.observed, self.extra, self.cutoff / time_step)?)
+            }
+            Choice::Sparse => {
+                let mut sparse = SparseNewmark::new(track, self.contacts.to_vec(), self.observed, self.scheme)?;
+                if let Some(window) = self.window {
+                    sparse.allow_moving_contacts(window.clone())?;
+                }
+                Box::new(sparse)
+            }
+        })
+    }
+}
+
+/// What the complete track (two rails) adds to a run.
+#[derive(Debug)]
+struct Rails {
+    /// Each wheelset's halves ([`Wheelset`]).
+    wheelsets: Vec<Wheelset>,
+    /// Both rails' irregularities.
+    profiles: TrackProfiles,
 }
 
 impl Simulation {
@@ -176,12 +230,37 @@ impl Simulation {
     /// the modes up to ω_c = `cutoff`/Δt (the default is [`crate::integrators::truncated::CUTOFF`]); for
     /// measuring the truncation against the exact integrators.
     pub fn with_truncation(params: &Parameters, inputs: &Inputs, options: Options, cutoff: f64) -> Result<Self, ModelError> {
-        let Options { integrator, contact_bays, support_forces } = options;
         params.validate()?;
+        Self::build(params, None, inputs, options, cutoff)
+    }
+
+    /// A run of the complete track (SPEC §9): N wheelsets on two rails, wheelset i's left wheel
+    /// the run's wheel 2i, its right wheel 2i + 1, in static equilibrium under the inputs'
+    /// static loads ([`crate::params::complete`] for how the two rails are computed).
+    pub fn complete(params: &CompleteParameters, inputs: &Inputs, options: Options) -> Result<Self, ModelError> {
+        params.validate()?;
+        Self::build(&params.rail, Some(params), inputs, options, TRUNCATION_CUTOFF)
+    }
+
+    fn build(
+        params: &Parameters,
+        complete: Option<&CompleteParameters>,
+        inputs: &Inputs,
+        options: Options,
+        cutoff: f64,
+    ) -> Result<Self, ModelError> {
+        let Options { integrator, contact_bays, support_forces } = options;
         let count = params.wheel_count();
         inputs.validate(count)?;
         let scheme = Newmark { gamma: params.solver.newmark_gamma, beta: params.solver.newmark_beta };
-        let track = Track::new(params);
+        let halves = complete.map(|c| (c.symmetric_half(), c.antisymmetric_half()));
+        let track = match &halves {
+            Some((symmetric, _)) => Track::new(symmetric),
+            None => Track::new(params),
+        };
+        // Wheels per half track: each wheelset is one contact of each half.
+        let per_rail = if complete.is_some() { count / 2 } else { count };
+        let step = count / per_rail;
         let moving = params.contact.moving;
         let first = params.leading_support().min(track.support_count - 2);
         let x_leading = track.support_position(first) + params.contact.position * track.support_spacing;
@@ -191,25 +270,40 @@ impl Simulation {
         let reported_supports: Vec<usize> = origins.iter().map(|&x| track.nearest_support(x)).collect();
         // Observed: each wheel's block, then (with ballast masses) the ballast mass under it, the
         // total ground force's sum, and on request every rail seat's lowest body.
-        let mut observed: Vec<Observation> = reported_supports.iter().map(|&j| dof_observation(track.block_dof(j))).collect();
+        let rail_supports: Vec<usize> = reported_supports.iter().step_by(step).copied().collect();
+        let mut observed: Vec<Observation> = rail_supports.iter().map(|&j| dof_observation(track.block_dof(j))).collect();
         if track.has_ballast_masses() {
-            observed.extend(reported_supports.iter().map(|&j| dof_observation(track.ballast_dof(j))));
+            observed.extend(rail_supports.iter().map(|&j| dof_observation(track.ballast_dof(j))));
         }
-        let ground_observation = observed.len();
+        let rail_ground = observed.len();
         observed.push(track.ground_observation());
-        let support_observations = observed.len();
+        let rail_support_observations = observed.len();
         if support_forces {
             let proper = track.absorbing_bays..track.support_count - track.absorbing_bays;
             observed.extend(proper.map(|j| dof_observation(track.lowest_dof(j))));
         }
+        // The run's observations of the two rails: each wheel's own rail, both for the ground,
+        // the left rail's seats.
+        let mut combinations = Vec::new();
+        let side = |k: usize| if k % 2 == 0 { 1.0 } else { -1.0 };
+        let blocks = 0..count;
+        combinations.extend(blocks.clone().map(|k| Combination { index: k / 2, symmetric: 1.0, antisymmetric: side(k) }));
+        if track.has_ballast_masses() {
+            combinations.extend(blocks.map(|k| Combination { index: per_rail + k / 2, symmetric: 1.0, antisymmetric: side(k) }));
+        }
+        let ground_observation = combinations.len();
+        combinations.push(Combination { index: rail_ground, symmetric: 2.0, antisymmetric: 0.0 });
+        let support_observations = combinations.len();
+        combinations.extend((rail_support_observations..observed.len()).map(|index| Combination {
+            index,
+            symmetric: 1.0,
+            antisymmetric: 1.0,
+        }));
+        let (ground_observation, support_observations) =
+            if complete.is_some() { (ground_observation, support_observations) } else { (rail_ground, rail_support_observations) };
         let bays = contact_bays.clamp(1, track.support_count - 1 - first);
         let contact_range_end = track.support_position(first + bays);
         let track_support_first = track.support_position(first);
-        enum Choice {
-            Modal,
-            Truncated,
-            Sparse,
-        }
         let average = scheme.is_average_acceleration();
         let needs_average = |name: &str| -> Result<(), ModelError> {
             if average {
@@ -224,7 +318,7 @@ impl Simulation {
         };
         let choice = match integrator {
             Integrator::Auto if !average => Choice::Sparse,
-            Integrator::Auto if count == 1 && !moving => Choice::Modal,
+            Integrator::Auto if per_rail == 1 && !moving => Choice::Modal,
             Integrator::Auto => Choice::Truncated,
             Integrator::Modal if moving => {
                 return Err(ParameterError::Unsupported {
@@ -271,40 +365,34 @@ impl Simulation {
             dofs.dedup();
             ContactWindow { dofs, groups: track.bay_groups() }
         });
-        let integrator: Box<dyn TrackIntegrator> = if params.track.model == TrackModel::Continuous {
-            Box::new(ContinuousTrack::new(params)?)
-        } else {
-            match choice {
-                Choice::Modal => Box::new(ModalNewmark::new(&track, &contacts, &observed)?),
-                Choice::Truncated => {
-                    let mut extra = Vec::new();
-                    if moving {
-                        for &o in &offsets {
-                            let (from, to) = (track_support_first - o, contact_range_end - o);
-                            let samples = 4 * bays + 1;
-                            for s in 0..=samples {
-                                let x = from + (to - from) * s as f64 / samples as f64;
-                                let j = track.nearest_support(x);
-                                extra.push(track.block_dof(j));
-                                if track.has_ballast_masses() {
-                                    extra.push(track.ballast_dof(j));
-                                }
-                            }
-                        }
-                        extra.sort_unstable();
-                        extra.dedup();
+        let mut extra = Vec::new();
+        if moving && matches!(choice, Choice::Truncated) {
+            for &o in &offsets {
+                let (from, to) = (track_support_first - o, contact_range_end - o);
+                let samples = 4 * bays + 1;
+                for s in 0..=samples {
+                    let x = from + (to - from) * s as f64 / samples as f64;
+                    let j = track.nearest_support(x);
+                    extra.push(track.block_dof(j));
+                    if track.has_ballast_masses() {
+                        extra.push(track.ballast_dof(j));
                     }
-                    let cutoff = cutoff / params.solver.time_step;
-                    Box::new(TruncatedModal::new(&track, &contacts, window.as_ref(), &observed, &extra, cutoff)?)
-                }
-                Choice::Sparse => {
-                    let mut sparse = SparseNewmark::new(&track, contacts, &observed, scheme)?;
-                    if let Some(window) = window {
-                        sparse.allow_moving_contacts(window)?;
-                    }
-                    Box::new(sparse)
                 }
             }
+            extra.sort_unstable();
+            extra.dedup();
+        }
+        let rail_contacts: Vec<PointVector> = contacts.iter().step_by(step).copied().collect();
+        let half = HalfTrack { contacts: &rail_contacts, window: window.as_ref(), observed: &observed, extra: &extra, scheme, cutoff };
+        let integrator: Box<dyn TrackIntegrator> = if params.track.model == TrackModel::Continuous {
+            Box::new(ContinuousTrack::new(params)?)
+        } else if let Some((_, (antisymmetric, grounding))) = &halves {
+            let antisymmetric_track = Track::with_seat_grounding(antisymmetric, *grounding);
+            let symmetric = half.integrator(&choice, &track, params.solver.time_step)?;
+            let antisymmetric = half.integrator(&choice, &antisymmetric_track, params.solver.time_step)?;
+            Box::new(TwoRails::new(symmetric, antisymmetric, per_rail, track.dof_count(), combinations))
+        } else {
+            half.integrator(&choice, &track, params.solver.time_step)?
         };
         let static_flexibility = integrator.static_flexibility();
         let wheels = (0..count).map(|i| wheels_of(params, i)).collect();
@@ -315,7 +403,25 @@ impl Simulation {
                 WheelFlat::new(&p)
             })
             .collect();
-        let rail = TrackIrregularity::new(&params.irregularity)?;
+        let (rail, rails) = match complete {
+            None => (TrackIrregularity::new(&params.irregularity)?, None),
+            Some(c) => {
+                let wheelsets = (0..per_rail)
+                    .map(|i| {
+                        let w = params.wheel_values(2 * i);
+                        Wheelset::new(
+                            c.wheelset.mass,
+                            c.wheelset.roll_inertia,
+                            c.half_gauge(),
+                            w.suspension_stiffness,
+                            w.suspension_damping,
+                            c.lateral_semi_spacing,
+                        )
+                    })
+                    .collect();
+                (TrackIrregularity::none(), Some(Rails { wheelsets, profiles: TrackProfiles::new(&params.irregularity, c.cross_level)? }))
+            }
+        };
         let car = match params.vehicle.model {
             VehicleModel::None => None,
             VehicleModel::Car => {
@@ -341,6 +447,7 @@ impl Simulation {
             wheels,
             flats,
             rail,
+            rails,
             offsets,
             origins,
             static_flexibility,
@@ -368,7 +475,48 @@ impl Simulation {
     /// wheel 1 saw offset_i earlier), plus the `railIrregularity` input.
     fn irregularity(&self, i: usize, distance: f64, input: &WheelInputs) -> f64 {
         let own = distance - self.offsets[i];
-        self.flats[i].irregularity(own) + self.rail.at(own) + input.rail_irregularity
+        let rail = match &self.rails {
+            None => self.rail.at(own),
+            Some(rails) if i % 2 == 0 => rails.profiles.left_at(own),
+            Some(rails) => rails.profiles.right_at(own),
+        };
+        self.flats[i].irregularity(own) + rail + input.rail_irregularity
+    }
+
+    /// Wheel i's own rail's DOF `dof` of the half track's numbering, as the integrator numbers
+    /// it (the complete track's right rail follows the left, [`TwoRails`]).
+    fn sided(&self, i: usize, dof: usize) -> usize {
+        if self.rails.is_some() && i % 2 == 1 {
+            dof + self.track.dof_count()
+        } else {
+            dof
+        }
+    }
+
+    /// Wheel i's static displacement through its suspension when the contact forces are `forces`
+    /// [N] and the inputs `inputs` (its bogie point, its reference, the loads): the half
+    /// track's z_b + z̄ + (Q − F)/k_r; a wheelset's couples its two wheels.
+    fn hanging(&self, i: usize, inputs: &Inputs, forces: &[f64]) -> f64 {
+        let input = &inputs.wheels[i];
+        let suspension = self.suspension_input(i, inputs);
+        match &self.rails {
+            None => {
+                input.bogie_displacement
+                    + suspension.reference
+                    + (input.static_load - forces[i]) / self.wheels[i].stiffness.max(f64::MIN_POSITIVE)
+            }
+            Some(rails) => {
+                let (l, r) = (i & !1, i | 1);
+                let wheelset = &rails.wheelsets[i / 2];
+                let (same, other) = wheelset.static_compliance();
+                let (own, partner) = if i == l { (l, r) } else { (r, l) };
+                let bogie = wheelset.bogie_offsets(inputs.wheels[l].bogie_displacement, inputs.wheels[r].bogie_displacement);
+                bogie[i - l]
+                    + suspension.reference
+                    + same * (inputs.wheels[own].static_load - forces[own])
+                    + other * (inputs.wheels[partner].static_load - forces[partner])
+            }
+        }
     }
 
     /// The inputs as the wheels feel them: with the car (`vehicle.model = 2`), the static
@@ -443,13 +591,11 @@ impl Simulation {
         self.state.wheels = (0..n)
             .map(|i| {
                 let rail = self.integrator.rail_displacement(i);
-                let input = &inputs.wheels[i];
                 let wheel = if loads[i] > 0.0 {
                     rail + hertz_compression(hertz, loads[i]) + irregularities[i]
                 } else {
                     // In the air: hanging on the suspension, P = 0.
-                    let suspension = self.suspension_input(i, inputs);
-                    input.bogie_displacement + suspension.reference + input.static_load / self.wheels[i].stiffness.max(f64::MIN_POSITIVE)
+                    self.hanging(i, inputs, &loads)
                 };
                 WheelRun {
                     wheel: WheelState { displacement: wheel, velocity: 0.0, acceleration: 0.0 },
@@ -515,6 +661,9 @@ impl Simulation {
         let hertz = self.params.contact.hertz_constant;
         let f0 = &self.static_flexibility;
         let mut forces = loads.clone();
+        if let Some(rails) = &self.rails {
+            return self.wheelset_static_contact_forces(rails, inputs, irregularities, forces);
+        }
         for _sweep in 0..200 {
             let mut change: f64 = 0.0;
             for i in 0..n {
@@ -550,6 +699,58 @@ impl Simulation {
                 forces[i] = solved;
             }
             if n == 1 || change <= 1e-12 * loads.iter().fold(1.0, |a: f64, &b| a.max(b)) {
+                break;
+            }
+        }
+        forces
+    }
+
+    /// [`Self::static_contact_forces`] for wheelsets: the same balance, with each wheelset's two
+    /// wheels coupled through its suspensions ([`Wheelset::static_compliance`] W):
+    /// Σ_j (W_ij + f₀_ij)(F_j − Q_j) + (F_i/k_H)^{2/3} − (Q_i/k_H)^{2/3} + ε_i − z_b,i = 0, z_b,i
+    /// the bogie points as wheel i feels them ([`Wheelset::bogie_offsets`]). Again the
+    /// stationarity of a convex potential, solved by Gauss–Seidel with bisection per wheel.
+    fn wheelset_static_contact_forces(&self, rails: &Rails, inputs: &Inputs, irregularities: &[f64], mut forces: Vec<f64>) -> Vec<f64> {
+        let n = self.count;
+        let loads: Vec<f64> = inputs.wheels[..n].iter().map(|w| w.static_load).collect();
+        let mut compliance = vec![0.0; n * n];
+        let mut offsets = vec![0.0; n];
+        for (k, wheelset) in rails.wheelsets.iter().enumerate() {
+            let (l, r) = (2 * k, 2 * k + 1);
+            let (same, other) = wheelset.static_compliance();
+            compliance[l * n + l] = same;
+            compliance[r * n + r] = same;
+            compliance[l * n + r] = other;
+            compliance[r * n + l] = other;
+            let bogie = wheelset.bogie_offsets(inputs.wheels[l].bogie_displacement, inputs.wheels[r].bogie_displacement);
+            offsets[l] = irregularities[l] - bogie[0];
+            offsets[r] = irregularities[r] - bogie[1];
+        }
+        let hertz = self.params.contact.hertz_constant;
+        let f0 = &self.static_flexibility;
+        let scale = loads.iter().fold(1.0, |a: f64, &b| a.max(b));
+        for _sweep in 0..500 {
+            let mut change: f64 = 0.0;
+            for i in 0..n {
+                let load = loads[i];
+                let others: f64 =
+                    (0..n).filter(|&j| j != i).map(|j| (f0[i * n + j] + compliance[i * n + j]) * (forces[j] - loads[j])).sum();
+                let own = f0[i * n + i] + compliance[i * n + i];
+                let residual =
+                    |f: f64| own * (f - load) + others + hertz_compression(hertz, f) - hertz_compression(hertz, load) + offsets[i];
+                let solved = if residual(0.0) >= 0.0 {
+                    0.0
+                } else {
+                    let mut high = load.max(1.0);
+                    while residual(high) < 0.0 {
+                        high *= 2.0;
+                    }
+                    bisect(residual, 0.0, high)
+                };
+                change = change.max((solved - forces[i]).abs());
+                forces[i] = solved;
+            }
+            if change <= 1e-12 * scale {
                 break;
             }
         }
@@ -689,6 +890,7 @@ impl Simulation {
             forces: [0.0; MAX_WHEELS],
             deflections: [0.0; MAX_WHEELS],
             predictions: [None; MAX_WHEELS],
+            wheelsets: [None; MAX_WHEELS / 2],
             contacts: [unit; MAX_WHEELS],
         };
         let mut wheels: [WheelRun; MAX_WHEELS] = [WheelRun::default(); MAX_WHEELS];
@@ -755,6 +957,22 @@ impl Simulation {
                         work.flexibility[i * n + j] += flexibility[(i, j)];
                     }
                 }
+            } else if let Some(rails) = &self.rails {
+                // Each wheelset's two wheels, coupled through its roll.
+                for (k, wheelset) in rails.wheelsets.iter().enumerate() {
+                    let (l, r) = (2 * k, 2 * k + 1);
+                    let prediction =
+                        wheelset.predict(&wheels[l].wheel, &wheels[r].wheel, (&suspensions[l], &suspensions[r]), h, self.scheme);
+                    let [free_l, free_r] = prediction.free();
+                    let (same, other) = prediction.flexibility();
+                    work.free[l] = free_l - work.rail_free[l] - wheels[l].irregularity;
+                    work.free[r] = free_r - work.rail_free[r] - wheels[r].irregularity;
+                    work.flexibility[l * n + l] += same;
+                    work.flexibility[r * n + r] += same;
+                    work.flexibility[l * n + r] += other;
+                    work.flexibility[r * n + l] += other;
+                    work.wheelsets[k] = Some(prediction);
+                }
             } else {
                 for i in 0..n {
                     let prediction = self.wheels[i].predict(&wheels[i].wheel, &suspensions[i], h, self.scheme);
@@ -770,6 +988,13 @@ impl Simulation {
                 let (z, v, a) = (car.wheel_displacements(), car.wheel_velocities(), car.wheel_accelerations());
                 for (i, wheel) in wheels[..n].iter_mut().enumerate() {
                     wheel.wheel = WheelState { displacement: z[i], velocity: v[i], acceleration: a[i] };
+                }
+            } else if self.rails.is_some() {
+                for k in 0..n / 2 {
+                    let prediction = work.wheelsets[k].as_ref().expect("predicted above");
+                    let [left, right] = Wheelset::correct(prediction, [work.forces[2 * k], work.forces[2 * k + 1]], h, self.scheme);
+                    wheels[2 * k].wheel = left;
+                    wheels[2 * k + 1].wheel = right;
                 }
             } else {
                 for (i, wheel) in wheels[..n].iter_mut().enumerate() {
@@ -812,7 +1037,7 @@ impl Simulation {
         }
         let below = if self.params.contact.moving {
             let dof = self.track.ballast_dof(self.track.nearest_support(self.contact_position_of(i)));
-            self.integrator.dof_motion(dof)
+            self.integrator.dof_motion(self.sided(i, dof))
         } else {
             None
         };
@@ -848,7 +1073,7 @@ impl Simulation {
     fn block_motion(&self, i: usize) -> (f64, f64) {
         if self.params.contact.moving {
             let dof = self.track.block_dof(self.track.nearest_support(self.contact_position_of(i)));
-            if let Some(motion) = self.integrator.dof_motion(dof) {
+            if let Some(motion) = self.integrator.dof_motion(self.sided(i, dof)) {
                 return motion;
             }
         }
@@ -908,7 +1133,7 @@ impl Simulation {
             out.wheel_velocity = run.wheel.velocity;
             out.suspension_force = match &car_suspension_forces {
                 Some(forces) => forces[i],
-                None => self.wheels[i].suspension_force(&run.wheel, &self.suspensions[i]),
+                None => self.suspension_force_of(i, &self.suspensions),
             };
             out.block_displacement = block_displacement;
             out.ballast_force = if blocks { self.ballast_force(i, (block_displacement, block_velocity)) } else { 0.0 };
@@ -932,9 +1157,30 @@ impl Simulation {
             a.static_load == b.static_load && a.bogie_displacement == b.bogie_displacement && a.bogie_velocity == b.bogie_velocity
         };
         if (0..n).all(|j| same(&inputs.wheels[j], &self.state.inputs.wheels[j])) {
-            self.wheels[i].suspension_force(wheel, &self.suspensions[i])
+            self.suspension_force_of(i, &self.suspensions)
+        } else if self.rails.is_some() {
+            let mut suspensions = self.suspensions;
+            for (j, suspension) in suspensions.iter_mut().enumerate().take(n) {
+                *suspension = self.suspension_input(j, inputs);
+            }
+            self.suspension_force_of(i, &suspensions)
         } else {
             self.wheels[i].suspension_force(wheel, &self.suspension_input(i, inputs))
+        }
+    }
+
+    /// Wheel i's suspension force [N] with the wheels where they are and the suspension inputs
+    /// `suspensions`: its own spring's on one rail, its side's of its wheelset on two.
+    fn suspension_force_of(&self, i: usize, suspensions: &[SuspensionInput; MAX_WHEELS]) -> f64 {
+        let wheels = &self.state.wheels;
+        match &self.rails {
+            None => self.wheels[i].suspension_force(&wheels[i].wheel, &suspensions[i]),
+            Some(rails) => {
+                let (l, r) = (i & !1, i | 1);
+                let forces =
+                    rails.wheelsets[i / 2].suspension_forces(&wheels[l].wheel, &wheels[r].wheel, (&suspensions[l], &suspensions[r]));
+                forces[i - l]
+            }
         }
     }
 
@@ -949,11 +1195,31 @@ impl Simulation {
         }
         let wheel = &self.wheels[i];
         let n = self.count;
-        let mut reference = self.static_flexibility[i * n + j];
-        if i == j {
-            let load = inputs.wheels[i].static_load;
-            reference += 2.0 / 3.0 * self.hertz_compression_of(i, load) / load;
+        // ∂z̄_m/∂Q_j [m/N].
+        let reference = |m: usize| {
+            let mut r = self.static_flexibility[m * n + j];
+            if m == j {
+                let load = inputs.wheels[m].static_load;
+                r += 2.0 / 3.0 * self.hertz_compression_of(m, load) / load;
+            }
+            r
+        };
+        if let Some(rails) = &self.rails {
+            // P_i = P_s ± P_a/ρ, each half's load and reference the halves of the sides'.
+            let (l, r) = (i & !1, i | 1);
+            let wheelset = &rails.wheelsets[i / 2];
+            let (in_l, in_r) = (f64::from(u8::from(j == l)), f64::from(u8::from(j == r)));
+            let (rs, ra) = crate::vehicle::wheelset::halves(reference(l), reference(r));
+            let symmetric = 0.5 * (in_l + in_r) + wheelset.symmetric.stiffness * rs;
+            let antisymmetric = (0.5 * (in_l - in_r) + wheelset.antisymmetric.stiffness * ra) / wheelset.lever;
+            let sign = if i == l { 1.0 } else { -1.0 };
+            return SuspensionPartials {
+                bogie_displacement: if i == j { wheel.stiffness } else { 0.0 },
+                bogie_velocity: if i == j { wheel.damping } else { 0.0 },
+                static_load: symmetric + sign * antisymmetric,
+            };
         }
+        let reference = reference(i);
         SuspensionPartials {
             bogie_displacement: if i == j { wheel.stiffness } else { 0.0 },
             bogie_velocity: if i == j { wheel.damping } else { 0.0 },
@@ -1024,6 +1290,22 @@ impl Simulation {
         inputs.validate(self.count)?;
         self.set_static(inputs)
     }
+}
+
+/// The root of the increasing `residual` between `low` (< 0) and `high` (≥ 0), to the last bit.
+fn bisect(residual: impl Fn(f64) -> f64, mut low: f64, mut high: f64) -> f64 {
+    for _ in 0..200 {
+        let mid = 0.5 * (low + high);
+        if mid <= low || mid >= high {
+            break;
+        }
+        if residual(mid) < 0.0 {
+            low = mid;
+        } else {
+            high = mid;
+        }
+    }
+    0.5 * (low + high)
 }
 
 /// Wheel i's mass and primary suspension.

@@ -24,6 +24,7 @@ pub mod modal;
 pub mod newmark;
 pub mod sparse;
 pub mod truncated;
+pub mod two_rails;
 
 /// A linear observation of the track's state: Σ w_d u_d over its (DOF, weight) pairs, and
 /// the same of the velocity (a block's motion is one pair of weight 1; the total ground force

@@ -112,6 +112,14 @@ pub struct DofGroup {
 impl Track {
     /// Assembles the track of a (validated) parameter set.
     pub fn new(p: &Parameters) -> Self {
+        Self::with_seat_grounding(p, 0.0)
+    }
+
+    /// The track of `p` with a spring of `grounding` [N/m] from every rail seat's block to the
+    /// ground besides its layers: the antisymmetric half of a bi-block track, whose tie bar
+    /// pulls each block towards the mirror image of the other ([`crate::params::complete`]).
+    /// 0 adds nothing: [`Self::new`] bit for bit.
+    pub fn with_seat_grounding(p: &Parameters, grounding: f64) -> Self {
         let absorbing_bays = p.track.absorbing_bays as usize;
         let support_count = p.track.support_count as usize + 2 * absorbing_bays;
         let elements_per_bay = p.track.elements_per_bay as usize;
@@ -177,6 +185,9 @@ impl Track {
             }
             if track.support == TrackSupport::Discrete {
                 track.mass.push(Entry { row: seat, col: seat, value: p.block.mass });
+            }
+            if grounding > 0.0 {
+                track.stiffness.push(Entry { row: seat, col: seat, value: grounding });
             }
         }
         if ballast_masses {
