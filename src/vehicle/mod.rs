@@ -71,6 +71,7 @@ use crate::params::{non_negative, positive};
 
 pub mod coach;
 pub mod wheel;
+pub mod wheelset;
 
 use wheel::Wheel;
 
