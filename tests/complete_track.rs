@@ -134,3 +134,132 @@ fn with_identical_sides_every_output_is_the_half_tracks() {
         }
     }
 }
+
+/// Runs `c` at `speed` with every wheel loaded by Q for `steps` steps of 0.5 ms; returns each
+/// wheel's largest |F − Q| [N].
+fn swings(c: &CompleteParameters, speed: f64, steps: usize) -> Vec<f64> {
+    let n = 2 * c.wheelset_count();
+    let mut inputs = Inputs { speed, ..Inputs::default() };
+    for w in inputs.wheels.iter_mut() {
+        w.static_load = Q;
+    }
+    let mut run = Simulation::complete(c, &inputs, Options::default()).unwrap();
+    let mut swing = vec![0.0f64; n];
+    for _ in 0..steps {
+        run.advance(5e-4, &inputs).unwrap();
+        for (s, w) in swing.iter_mut().zip(&run.outputs().wheels[..n]) {
+            *s = s.max((w.contact_force - Q).abs());
+        }
+    }
+    swing
+}
+
+/// Every wheel's contact force [N] after each of `steps` steps of 0.5 ms at `speed`, every
+/// wheel loaded by Q.
+fn forces(c: &CompleteParameters, speed: f64, steps: usize) -> Vec<Vec<f64>> {
+    let n = 2 * c.wheelset_count();
+    let mut inputs = Inputs { speed, ..Inputs::default() };
+    for w in inputs.wheels.iter_mut() {
+        w.static_load = Q;
+    }
+    let mut run = Simulation::complete(c, &inputs, Options::default()).unwrap();
+    (0..steps)
+        .map(|_| {
+            run.advance(5e-4, &inputs).unwrap();
+            run.outputs().wheels[..n].iter().map(|w| w.contact_force).collect()
+        })
+        .collect()
+}
+
+/// Independent blocks, a wheelset of roll inertia m b² with its suspensions at its wheels:
+/// the halves are the same system, the sides decouple, and a one-sided flat leaves the other
+/// wheel at its static force.
+#[test]
+fn independent_blocks_and_a_wheelset_of_inertia_m_b2_decouple_the_sides() {
+    for (n, moving) in [(1, false), (4, true)] {
+        let mut c = CompleteParameters::with_wheelsets(n);
+        c.rail.contact.moving = moving;
+        c.sleeper.tie_bar_stiffness = 0.0;
+        c.wheelset.roll_inertia = c.wheelset.mass * 0.75 * 0.75;
+        c.lateral_semi_spacing = 0.75;
+        // The other wheel against the same run without the flat (moving wheels feel the
+        // sleepers pass whatever the flat does).
+        let with_flat = forces(&c, 18.0, 120);
+        let mut round = c;
+        round.rail.wheels.sites[0].flat_depth = Some(0.0);
+        let without = forces(&round, 18.0, 120);
+        let impact = with_flat.iter().zip(&without).map(|(a, b)| (a[0] - b[0]).abs()).fold(0.0, f64::max);
+        let other = with_flat.iter().zip(&without).map(|(a, b)| (a[1] - b[1]).abs()).fold(0.0, f64::max);
+        eprintln!("decoupled n={n} moving={moving}: flat wheel {impact:.0} N, other wheel {other:.3e} N");
+        assert!(impact > 0.5 * Q, "the flat's impact: {impact} N");
+        assert!(other <= 1e-9 * Q, "the other wheel moved by {other} N");
+    }
+}
+
+/// With the defaults (tie bar, the real roll inertia, suspensions at ±1 m) and on monoblock
+/// track the other wheel feels the impact, through the axle and the sleeper; measured here
+/// and quoted in docs/complete-track.md.
+#[test]
+fn with_the_defaults_the_other_wheel_feels_the_flat() {
+    let biblock = CompleteParameters::with_wheelsets(1);
+    let mut monoblock = complete_on(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tracks/monoblock.toml"), 1);
+    monoblock.sleeper.roll_inertia = monoblock.sleeper.mass * 2.6 * 2.6 / 12.0;
+    let mut axle_only = biblock;
+    axle_only.sleeper.tie_bar_stiffness = 0.0;
+    for (name, c) in [("bi-block", biblock), ("bi-block without tie bar", axle_only), ("monoblock", monoblock)] {
+        let swing = swings(&c, 18.0, 120);
+        eprintln!("{name}: flat wheel {:.0} N, other wheel {:.1} N ({:.3} %)", swing[0], swing[1], 100.0 * swing[1] / swing[0]);
+        assert!(swing[1] > 1e-6 * Q && swing[1] < 0.2 * swing[0], "{name}: {swing:?}");
+    }
+}
+
+/// A static cross-level step ±e under a wheelset whose bogie points are held: the wheelset
+/// rolls, and each wheel's load changes by the primary suspension's roll stiffness
+/// k_φ = 2 k_r a² over the lever, ΔF = ∓ k_φ (e/b)/(2b) on a rigid track; exactly, with the
+/// track's and the contacts' compliance in series.
+#[test]
+fn a_static_cross_level_step_changes_the_loads_by_the_roll_stiffness() {
+    let e = 1e-3;
+    for stiff in [false, true] {
+        let mut c = CompleteParameters::with_wheelsets(2);
+        c.rail.flat.depth = 0.0;
+        for site in c.rail.wheels.sites.iter_mut() {
+            site.flat_depth = Some(0.0);
+        }
+        if stiff {
+            c.rail.pad.stiffness *= 100.0;
+            c.rail.ballast.stiffness *= 100.0;
+            c.rail.contact.hertz_constant *= 100.0;
+        }
+        let mut inputs = Inputs::default();
+        for w in inputs.wheels.iter_mut() {
+            w.static_load = Q;
+        }
+        inputs.wheels[0].rail_irregularity = e;
+        inputs.wheels[1].rail_irregularity = -e;
+        let mut run = Simulation::complete(&c, &inputs, Options::default()).unwrap();
+        let start = run.outputs();
+        let k = c.rail.suspension.stiffness;
+        let (a, b) = (c.lateral_semi_spacing, 0.75);
+        let roll_stiffness = 2.0 * k * a * a;
+        let rigid = roll_stiffness * (e / b) / (2.0 * b);
+        let change = start.wheels[0].contact_force - Q;
+        eprintln!("stiff={stiff}: ΔF_left {change:.2} N, ΔF_right {:.2} N, rigid-track closed form {:.2} N", start.wheels[1].contact_force - Q, -rigid);
+        // A dip under the left wheel (irregularity +e) unloads it.
+        assert!((change + rigid).abs() <= if stiff { 0.01 } else { 0.08 } * rigid, "stiff={stiff}: {change} against {}", -rigid);
+        assert!((start.wheels[1].contact_force - Q - rigid).abs() <= 1e-6 * rigid + (change + rigid).abs());
+        // On a stiff track the other wheelset of the bogie is untouched (its bogie points are
+        // held; a soft rail carries a little of the twist 2.5 m along).
+        if stiff {
+            assert!((start.wheels[2].contact_force - Q).abs() < 1e-3 * rigid, "{}", start.wheels[2].contact_force - Q);
+        }
+        // And it is a static equilibrium: nothing moves.
+        for _ in 0..200 {
+            run.advance(1e-3, &inputs).unwrap();
+        }
+        let end = run.outputs();
+        for i in 0..4 {
+            assert!((end.wheels[i].contact_force - start.wheels[i].contact_force).abs() < 1e-6 * Q, "wheel {i} drifted");
+        }
+    }
+}
