@@ -2,8 +2,8 @@
 
     python examples/cosim.py --host {monolithic,libcosim,ecos,fmpy} [--algorithm fixed|ecco]
         --step H --stop-time T --speed V --spectrum {none,germanLow,germanHigh,fra} --seed N
-        [--flat-depth D] [--coupling plain|jacobian] [--input-derivatives] [--solver-time-step DT]
-        --output FILE.csv
+        [--flat-depth D] [--coupling plain|jacobian] [--input-derivatives] [--master jacobi|gauss-seidel]
+        [--solver-time-step DT] --output FILE.csv
 
 The system is SPEC §7.3's half coach over one rail: the car body and two bogie frames (bounce and
 pitch) on the secondary suspension, the four wheels on their primary suspensions, the track under
@@ -16,6 +16,9 @@ them. Hosts:
 - `fmpy`: WheelRail4.fmu (`vehicle.model` = 1, none) coupled to Vehicle.fmu by the fixed-step
   master of this file: Jacobi, at each communication point every output of both FMUs is read,
   then every connected input set, then both FMUs step by H with their inputs held constant.
+  `--master gauss-seidel` runs it in Gauss–Seidel order instead: Vehicle steps first with the
+  track's suspension forces of t_k, then WheelRail4 steps with Vehicle's bogie motion of t_k + H,
+  held over the step (see below).
 - `libcosim`: Open Simulation Platform's libcosim (libcosimpy) from examples/cosim/OspSystemStructure.xml,
   with its fixed-step algorithm (`--algorithm fixed`, Jacobi as well) or ECCO
   (`--algorithm ecco`: the communication step follows the energy residual of the four
@@ -47,12 +50,22 @@ as Vehicle InitialValues in the libcosim run's OSP copy (and in the ECCO executi
 parameter binding on Vehicle in the ecos run's .ssd. `plain` sets them to 0: plain Jacobi, the
 force held over the step, bit for bit the FMUs' default.
 
+`--master gauss-seidel` (fmpy host only, no --input-derivatives): the track's P_k is then
+computed from the bogie motion of t_k itself (its inputs ended there), while Vehicle's coupling
+is anchored for a Jacobi master at t_(k-1); so the master hands Vehicle
+P_k − k_c (z_b,k − z_b,k-1) − c_c (v_b,k − v_b,k-1), and Vehicle integrates exactly
+P_k + k_c (z_b − z_b,k) + c_c (v_b − v_b,k) through the step. Measured (3 s, 30 m/s, German high,
+jacobian): 0.39 % of Q rms at H = 2 ms, 2.1 % at 5 ms, 4.1 % at 10 ms, against Jacobi's 2.3 %,
+5.7 %, 8.5 % (docs/cosimulation.md).
+
 `--input-derivatives` (fmpy host only): at each communication point the master also gives
 WheelRail4's bogieDisplacement and bogieVelocity inputs their first derivatives,
 fmi2SetRealInputDerivatives, from Vehicle's fmi2GetRealOutputDerivatives of the connected
 outputs (the bogie velocity and acceleration), so the bogie inputs ramp through the step. The
-suspension force into Vehicle stays held (a ramp from backward differences of the track's force
-destabilises 5 ms steps).
+track's suspension force after such a step comes from the ramps' end, z_b,k + ż_b,k H, while
+Vehicle anchors at z_b,k: the master hands Vehicle that force less k_c ż_b,k H + c_c z̈_b,k H, the
+force at the anchor's motion. The suspension force into Vehicle stays held (a ramp from backward
+differences of the track's force destabilises 5 ms steps).
 
 `--solver-time-step DT` sets `solver.timeStep` on both FMUs (and on the monolithic run); default
 the FMUs' 1e-4 s. The paper's 25 mm flat at 30 m/s needs DT ≤ 69.4 µs (12 steps across it):
@@ -391,7 +404,8 @@ def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
     forces = track.references(CONTACT_FORCES)
     car_body = vehicle.references(CAR_BODY)
     track.set(settings(args, False))
-    vehicle.set(vehicle_settings(args, fmus, work))
+    vehicle_values = vehicle_settings(args, fmus, work)
+    vehicle.set(vehicle_values)
     # --input-derivatives: Vehicle's outputs that feed WheelRail4's bogie inputs, and those inputs.
     ramped = [c for c in connections() if c.source_element == VEHICLE and c.target_element == TRACK
               and c.target.endswith((".bogieDisplacement", ".bogieVelocity"))]
@@ -409,7 +423,11 @@ def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
 
     recorder = Recorder()
     try:
-        fmpy_steps(args, n, slaves, links, track, vehicle, forces, car_body, ramp_sources, ramp_targets, first_order, recorder)
+        if args.master == "gauss-seidel":
+            fmpy_gauss_seidel_steps(args, n, links, track, vehicle, forces, car_body, vehicle_values, recorder)
+        else:
+            fmpy_steps(args, n, slaves, links, track, vehicle, forces, car_body, ramp_sources, ramp_targets, first_order, vehicle_values,
+                       recorder)
     except Exception as e:  # fmpy's FMICallException: an FMU refused a call (a diverging run's inputs out of range)
         if type(e).__name__ != "FMICallException":
             raise
@@ -420,20 +438,74 @@ def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
     return recorder
 
 
-def fmpy_steps(args, n, slaves, links, track, vehicle, forces, car_body, ramp_sources, ramp_targets, first_order, recorder) -> None:
-    """run_fmpy's n communication steps."""
+def anchored(vehicle_values: dict[str, float], sources: list[str]) -> list[tuple[float, float, int, int]]:
+    """For each of WheelRail4's outputs that feed Vehicle (wheel[i].suspensionForce, in the SSD's
+    order): Vehicle's k_c and c_c of wheel i, and where wheel i's bogie displacement and velocity
+    sit in `sources` (names of Vehicle's outputs)."""
+    found = []
+    for c in connections():
+        if c.source_element != TRACK:
+            continue
+        wheel = c.target.rsplit(".", 1)[0]
+        found.append((vehicle_values[f"{wheel}.couplingStiffness"], vehicle_values[f"{wheel}.couplingDamping"],
+                      sources.index(f"{wheel}.bogieDisplacement"), sources.index(f"{wheel}.bogieVelocity")))
+    return found
+
+
+def fmpy_steps(args, n, slaves, links, track, vehicle, forces, car_body, ramp_sources, ramp_targets, first_order, vehicle_values,
+               recorder) -> None:
+    """run_fmpy's n communication steps.
+
+    With --input-derivatives, WheelRail4 ends each step with its bogie inputs where their ramps
+    took them, z_b,k + ż_b,k H, and its suspension force P_k+1 is computed from that motion; but
+    Vehicle's coupling is anchored at its bogie motion of t_k, the motion a held input leaves.
+    So Vehicle is handed P_k+1 − k_c ż_b,k H − c_c z̈_b,k H: the force at the anchor's motion (P is
+    linear in the bogie inputs), and the coupling adds exactly the rest."""
+    names = [c.source for c in connections() if c.source_element == VEHICLE and c.target_element == TRACK
+             and c.target.endswith((".bogieDisplacement", ".bogieVelocity"))]
+    correction = anchored(vehicle_values, names) if args.input_derivatives else []
+    last = None  # the bogie rates of the last step (ramp_sources' order)
     for k in range(n):
         t = k * args.step
         # Jacobi: all outputs at t_k are read before any input is set.
         values = {name: slaves[name].fmu.getReal(outputs) for name, (_, outputs, _) in links.items()}
+        if last is not None:
+            values[TRACK] = [p - (kc * last[z] + cc * last[v]) * args.step for p, (kc, cc, z, v) in zip(values[TRACK], correction)]
         for name, (target, _, inputs) in links.items():
             target.fmu.setReal(inputs, values[name])
         if args.input_derivatives:
             # Valid for the next doStep only: set before every step, from the outputs' rates at t_k.
-            rates = vehicle.fmu.getRealOutputDerivatives(ramp_sources, first_order)
-            track.fmu.setRealInputDerivatives(ramp_targets, first_order, rates)
+            last = vehicle.fmu.getRealOutputDerivatives(ramp_sources, first_order)
+            track.fmu.setRealInputDerivatives(ramp_targets, first_order, last)
         for slave in slaves.values():
             slave.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=args.step)
+        recorder.add((k + 1) * args.step, track.fmu.getReal(forces), vehicle.fmu.getReal(car_body))
+
+
+def fmpy_gauss_seidel_steps(args, n, links, track, vehicle, forces, car_body, vehicle_values, recorder) -> None:
+    """run_fmpy's n communication steps in Gauss–Seidel order, Vehicle first (`--master
+    gauss-seidel`): at t_k the track's suspension forces P_k go to Vehicle, Vehicle steps to
+    t_k + H, and WheelRail4 then steps with Vehicle's new bogie motion, held over its step.
+
+    P_k is then computed from the bogie motion of t_k itself (WheelRail4's inputs ended there),
+    while Vehicle's interface Jacobian is anchored at the previous communication point (right for
+    a Jacobi master, whose P_k comes from the motion of t_(k-1)). So Vehicle is handed
+    P_k − k_c (z_k − z_(k-1)) − c_c (v_k − v_(k-1)): it then integrates exactly
+    P_k + k_c (z − z_k) + c_c (v − v_k) through the step."""
+    _, v_outputs, v_inputs = links[VEHICLE]  # Vehicle's outputs → WheelRail4's inputs
+    _, t_outputs, t_inputs = links[TRACK]  # WheelRail4's suspension forces → Vehicle's inputs
+    correction = anchored(vehicle_values, [c.source for c in connections() if c.source_element == VEHICLE])
+    previous = vehicle.fmu.getReal(v_outputs)  # the anchor: Vehicle's motion at the previous point
+    for k in range(n):
+        t = k * args.step
+        motion = vehicle.fmu.getReal(v_outputs)
+        suspension = track.fmu.getReal(t_outputs)
+        vehicle.fmu.setReal(t_inputs, [p - kc * (motion[z] - previous[z]) - cc * (motion[v] - previous[v])
+                                       for p, (kc, cc, z, v) in zip(suspension, correction)])
+        vehicle.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=args.step)
+        track.fmu.setReal(v_inputs, vehicle.fmu.getReal(v_outputs))
+        track.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=args.step)
+        previous = motion
         recorder.add((k + 1) * args.step, track.fmu.getReal(forces), vehicle.fmu.getReal(car_body))
 
 
@@ -794,6 +866,8 @@ def parse(argv) -> argparse.Namespace:
                         help="Vehicle's interface Jacobian: jacobian (default; k_c, c_c read from WheelRail4's directional derivatives) or plain (0: held force)")
     parser.add_argument("--input-derivatives", action="store_true",
                         help="fmpy host: set WheelRail4's bogie input derivatives from Vehicle's output derivatives before every step")
+    parser.add_argument("--master", choices=["jacobi", "gauss-seidel"], default="jacobi",
+                        help="fmpy host's order: jacobi (default; every output read before any input is set) or gauss-seidel (Vehicle steps first, then WheelRail4 with its new bogie motion)")
     parser.add_argument("--solver-time-step", type=float, help="solver.timeStep of both FMUs [s] (default: the FMUs', 1e-4)")
     parser.add_argument("--output", type=Path, required=True, help="the CSV to write")
     parser.add_argument("--fmu-dir", type=Path, default=default_fmu_dir(), help="where WheelRail4.fmu and Vehicle.fmu are (default target/fmu)")
@@ -807,6 +881,10 @@ def parse(argv) -> argparse.Namespace:
         parser.error("--algorithm ecco needs --host libcosim")
     if args.input_derivatives and args.host != "fmpy":
         parser.error("--input-derivatives needs --host fmpy (libcosim's and ecos's fixed-step masters set no input derivatives)")
+    if args.master != "jacobi" and args.host != "fmpy":
+        parser.error("--master gauss-seidel needs --host fmpy (libcosim's and ecos's fixed-step masters are Jacobi)")
+    if args.master != "jacobi" and args.input_derivatives:
+        parser.error("--master gauss-seidel takes no --input-derivatives (WheelRail4 gets Vehicle's motion at the step's end, held)")
     if args.solver_time_step is not None and not (args.solver_time_step > 0 and math.isfinite(args.solver_time_step)):
         parser.error("--solver-time-step must be positive")
     if not (args.step > 0 and math.isfinite(args.step)) or not (args.stop_time > 0 and math.isfinite(args.stop_time)):
@@ -836,6 +914,7 @@ def main(argv=None) -> int:
     label = f"{args.host}" + (f" ({args.algorithm})" if args.host == "libcosim" else "")
     if args.host != "monolithic":
         label += f", {args.coupling} coupling" + (" + input derivatives" if args.input_derivatives else "")
+        label += ", Gauss–Seidel" if args.master == "gauss-seidel" else ""
     print(
         f"cosim.py: {label}: wall time {wall:.3f} s for {args.stop_time:g} s simulated, "
         f"{len(recorder.rows)} communication steps (H = {args.step:g} s)",

@@ -14,12 +14,13 @@ For each case: the monolithic reference (WheelRail4.fmu with vehicle.model = 2, 
 solver.timeStep, a row every 0.1 ms), then examples/cosim.py once per run in its own process:
 every host (fmpy, libcosim fixed step, ecos) with the coupling `plain` (Jacobi, the suspension
 force held) and `jacobian` (Vehicle's interface Jacobian read from the track's directional
-derivatives), fmpy also `jacobian` with the bogie input derivatives (`--input-derivatives`), at
-every H; and libcosim's ECCO (jacobian) from the --ecco steps. Each run is compared with the
-reference at its own communication points (ECCO's points interpolated in it): rms over the four
+derivatives), fmpy also `jacobian` with the bogie input derivatives (`--input-derivatives`) and
+`jacobian` in Gauss–Seidel order (`--master gauss-seidel`: Vehicle first, then the track with
+its new bogie motion), at every H; and libcosim's ECCO (jacobian) from the --ecco steps. Each
+run is compared with the reference at its own communication points (ECCO's points interpolated in it): rms over the four
 contact forces [% of Q], the largest error [N], bounded or not (a failed run, or forces beyond
 20 Q, is unstable), and the run's wall time (cosim.py's, start-up included; runs one at a time).
-The default, 3 s, took 253 s on a loaded 2-core machine.
+The default, 3 s, took 259 s on a loaded 2-core machine.
 
 Writes results/cosim-study.csv, the table as Markdown on stdout, and docs/cosim.png: the rms
 error against H (log–log), one line per host and coupling, case A and case B; and wheel 1's
@@ -51,14 +52,15 @@ CASES = {
 }
 UNSTABLE = 20.0 * Q
 WINDOW = (0.080, 0.125)  # the flat's second impact on wheel 1 at 30 m/s (a wheel revolution after the first) [s]
-# (host, algorithm, coupling, input derivatives)
+# (host, algorithm, coupling, input derivatives); algorithm "gauss-seidel" is the fmpy master's --master gauss-seidel
 VARIANTS = [("fmpy", "fixed", "plain", False), ("fmpy", "fixed", "jacobian", False), ("fmpy", "fixed", "jacobian", True),
+            ("fmpy", "gauss-seidel", "jacobian", False),
             ("libcosim", "fixed", "plain", False), ("libcosim", "fixed", "jacobian", False),
             ("ecos", "fixed", "plain", False), ("ecos", "fixed", "jacobian", False)]
 
 
 def variant_name(host: str, algorithm: str, coupling: str, derivatives: bool) -> str:
-    name = host + (" ECCO" if algorithm == "ecco" else "") + " " + coupling
+    name = host + {"ecco": " ECCO", "gauss-seidel": " Gauss–Seidel"}.get(algorithm, "") + " " + coupling
     return name + (" + input derivatives" if derivatives else "")
 
 
@@ -67,7 +69,8 @@ def run(case: str, host: str, algorithm: str, coupling: str, derivatives: bool, 
     """One run of cosim.py: (result or None when it failed, wall time [s], the last stderr line)."""
     c = CASES[case]
     output = work / f"{case}-{host}-{algorithm}-{coupling}-{int(derivatives)}-{step:g}.csv"
-    args = [sys.executable, str(COSIM), "--host", host, "--algorithm", algorithm, "--coupling", coupling, "--step", repr(step),
+    order = ["--master", "gauss-seidel"] if algorithm == "gauss-seidel" else ["--algorithm", algorithm]
+    args = [sys.executable, str(COSIM), "--host", host, *order, "--coupling", coupling, "--step", repr(step),
             "--stop-time", repr(stop_time), "--speed", repr(COMMON["speed"]), "--spectrum", COMMON["spectrum"],
             "--seed", str(COMMON["seed"]), "--flat-depth", repr(c["flat_depth"]),
             "--solver-time-step", repr(c["solver_time_step"]), "--output", str(output)]
@@ -190,7 +193,7 @@ def figure(references, runs, rows, cases, out: Path, stop_time: float) -> None:
     fig = plt.figure(figsize=(12, 9), constrained_layout=True)
     grid = fig.add_gridspec(2, 2)
     styles = {"fmpy": ("o", 9), "libcosim": ("s", 6), "ecos": ("^", 4), "libcosim ECCO": ("D", 5)}
-    colours = {"plain": "tab:red", "jacobian": "tab:blue", "jacobian + input derivatives": "tab:green"}
+    colours = {"plain": "tab:red", "jacobian": "tab:blue", "jacobian + input derivatives": "tab:green", "Gauss–Seidel jacobian": "tab:purple"}
     for k, case in enumerate(cases[:2]):
         ax = fig.add_subplot(grid[0, k])
         for name in dict.fromkeys(r[1] for r in rows if r[0] == case and r[1] != "monolithic"):
@@ -219,7 +222,8 @@ def figure(references, runs, rows, cases, out: Path, stop_time: float) -> None:
     t = reference[:, 0]
     window = (t >= WINDOW[0]) & (t <= WINDOW[1])
     ax.plot(t[window] * 1e3, reference[window, 1] * 1e-3, color="k", lw=1.6, label="monolithic (every 0.1 ms)")
-    for name, colour in (("fmpy plain", "tab:red"), ("fmpy jacobian", "tab:blue"), ("fmpy jacobian + input derivatives", "tab:green")):
+    for name, colour in (("fmpy plain", "tab:red"), ("fmpy jacobian", "tab:blue"), ("fmpy jacobian + input derivatives", "tab:green"),
+                         ("fmpy Gauss–Seidel jacobian", "tab:purple")):
         result = runs.get((case, name, 2e-3))
         if result is None:
             continue

@@ -294,3 +294,76 @@ def test_a_time_step_too_long_for_the_flat_is_warned_of_once(name, tmp_path):
     s.step(1e-3, 20)
     assert [m for m in LOG if m[1] == "logStatusWarning"] == []
     s.free()
+
+
+# --- the fmpy master in Gauss–Seidel order (examples/cosim.py --master gauss-seidel) ----------
+
+COSIM = Path(__file__).resolve().parents[2] / "examples" / "cosim.py"
+Q_COACH = 61_128.5625  # the coach's static wheel load [N]
+WHEEL_FORCES = [f"wheel[{i}].contactForce" for i in range(1, 5)]
+
+
+def cosim(tmp_path: Path, host: str, step: float, stop_time: float, *extra: str, speed: float = 30.0,
+          spectrum: str = "germanHigh") -> np.ndarray:
+    """examples/cosim.py in its own process; the contact forces [N], one row per communication point."""
+    import subprocess
+    import sys
+
+    output = tmp_path / f"{host}-{step:g}-{'-'.join(extra)}.csv"
+    args = [sys.executable, str(COSIM), "--host", host, "--step", repr(step), "--stop-time", repr(stop_time), "--speed", repr(speed),
+            "--spectrum", spectrum, "--seed", "1", "--output", str(output), "--fmu-dir", str(FMU_DIR), *extra]
+    done = subprocess.run(args, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, f"cosim.py {' '.join(args[2:])}: {done.returncode}\n{done.stderr[-2000:]}"
+    data = np.genfromtxt(output, delimiter=",", names=True, deletechars="")
+    return np.column_stack([data["time"], *[data[name] for name in WHEEL_FORCES]])
+
+
+@pytest.mark.parametrize("step", [1e-4, 5e-3])
+def test_the_coach_at_rest_stays_at_rest_in_gauss_seidel_order(step, tmp_path):
+    """2 s on a perfect track, standing: every contact force is Q (|F − Q| ≤ 0.05 N < 1e-6 Q), no drift."""
+    result = cosim(tmp_path, "fmpy", step, 2.0, "--master", "gauss-seidel", speed=0.0, spectrum="none")
+    assert result[-1, 0] == pytest.approx(2.0, abs=1e-9)
+    worst = float(np.max(np.abs(result[:, 1:] - Q_COACH)))
+    drift = float(np.max(np.abs(result[:, 1:] - result[0, 1:])))
+    assert worst <= 0.05 < 1e-6 * Q_COACH, f"max |F - Q| = {worst} N"
+    assert drift <= 1e-9 * Q_COACH, f"the contact forces drift by {drift} N"
+
+
+def test_gauss_seidel_order_holds_the_contact_force_at_coarse_steps(tmp_path):
+    """The coach at 30 m/s on German high track (seed 1), 0.5 s, the interface Jacobian: in
+    Gauss–Seidel order the contact forces stay within 1 % of Q rms of the monolithic run at
+    H = 2 ms and within 3 % at 5 ms (measured over 3 s: 0.39 % and 2.1 %), where Jacobi order is
+    2.3 % and 5.7 % off; and it stays bounded at 10 ms (4.1 %). Jacobi order with the bogie input
+    derivatives: 1.61 % at 2 ms over 3 s."""
+    reference = cosim(tmp_path, "monolithic", 1e-4, 0.5)
+
+    def error(result: np.ndarray) -> float:
+        rows = np.round(result[:, 0] / 1e-4).astype(int) - 1
+        return float(100 * np.sqrt(np.mean((result[:, 1:] - reference[rows, 1:]) ** 2)) / Q_COACH)
+
+    measured = {}
+    for step in (2e-3, 5e-3, 1e-2):
+        measured[("gauss-seidel", step)] = error(cosim(tmp_path, "fmpy", step, 0.5, "--master", "gauss-seidel"))
+    for step in (2e-3, 5e-3):
+        measured[("jacobi", step)] = error(cosim(tmp_path, "fmpy", step, 0.5))
+    # Jacobi with the bogie input derivatives: the track's force comes from the ramps' end, and the
+    # master hands Vehicle the force at its anchor's motion (without that: as bad as held inputs).
+    measured[("jacobi + input derivatives", 2e-3)] = error(cosim(tmp_path, "fmpy", 2e-3, 0.5, "--input-derivatives"))
+    print(", ".join(f"{master} H = {step * 1e3:g} ms: {e:.3f} % of Q" for (master, step), e in measured.items()))
+    assert measured[("gauss-seidel", 2e-3)] <= 1.0
+    assert measured[("gauss-seidel", 5e-3)] <= 3.0
+    assert measured[("gauss-seidel", 1e-2)] <= 10.0
+    for step in (2e-3, 5e-3):
+        assert measured[("gauss-seidel", step)] < 0.5 * measured[("jacobi", step)]
+    assert measured[("jacobi + input derivatives", 2e-3)] < 0.8 * measured[("jacobi", 2e-3)]
+
+
+@pytest.mark.parametrize("extra", [["--host", "libcosim"], ["--host", "fmpy", "--input-derivatives"]])
+def test_gauss_seidel_order_is_refused_where_it_is_not_offered(extra, tmp_path):
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, str(COSIM), *extra, "--master", "gauss-seidel", "--stop-time", "1e-3",
+                           "--output", str(tmp_path / "x.csv"), "--fmu-dir", str(FMU_DIR)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and "--master gauss-seidel" in done.stderr, done.stderr
+    assert not (tmp_path / "x.csv").exists()
