@@ -208,6 +208,8 @@ struct Rails {
     wheelsets: Vec<Wheelset>,
     /// Both rails' irregularities.
     profiles: TrackProfiles,
+    /// The complete track's parameters.
+    parameters: CompleteParameters,
 }
 
 impl Simulation {
@@ -419,7 +421,7 @@ impl Simulation {
                         )
                     })
                     .collect();
-                (TrackIrregularity::none(), Some(Rails { wheelsets, profiles: TrackProfiles::new(&params.irregularity, c.cross_level)? }))
+                (TrackIrregularity::none(), Some(Rails { wheelsets, profiles: TrackProfiles::new(&params.irregularity, c.cross_level)?, parameters: *c }))
             }
         };
         let car = match params.vehicle.model {
@@ -775,6 +777,11 @@ impl Simulation {
     /// The parameters of this run.
     pub fn parameters(&self) -> &Parameters {
         &self.params
+    }
+
+    /// The complete track's parameters (None on one rail).
+    pub fn complete_parameters(&self) -> Option<&CompleteParameters> {
+        self.rails.as_ref().map(|rails| &rails.parameters)
     }
 
     /// The assembled track.

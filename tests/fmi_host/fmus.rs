@@ -126,7 +126,7 @@ pub struct LongRunSignals {
 }
 
 /// Every profile, one per FMU of the registry.
-pub static PROFILES: &[Profile] = &[WHEELRAIL, WHEELRAIL4, VEHICLE];
+pub static PROFILES: &[Profile] = &[WHEELRAIL, WHEELRAIL4, VEHICLE, WHEELSET_TRACK];
 
 /// `WheelRail.fmu`: tracks of few supports and elements, the sparse Newmark integrator for the
 /// fuzzer (γ = 0.6, β = (γ + ½)²/4: a valid unconditionally stable pair whose integrator builds
@@ -388,3 +388,55 @@ impl Case {
         self.of(Causality::Parameter).find(|v| v.ty == VarType::Boolean)
     }
 }
+
+/// `WheelsetTrack.fmu`: four wheelsets on two rails need the four-wheel track proper (42
+/// supports, 2 elements per bay), the cheap sparse integrator for the fuzzer (two half tracks,
+/// both sparse).
+const WHEELSET_TRACK: Profile = Profile {
+    model_identifier: "WheelsetTrack",
+    small: &[("track.supportCount", 42), ("track.elementsPerBay", 2), ("track.absorbingBays", 2)],
+    tiny: &[("track.supportCount", 42), ("track.elementsPerBay", 2), ("track.absorbingBays", 1)],
+    cheap: &[("solver.newmarkGamma", 0.6), ("solver.newmarkBeta", 0.3025)],
+    cheap_percent: 100,
+    time_step: "solver.timeStep",
+    medium: &[("track.supportCount", 42), ("track.elementsPerBay", 2), ("track.absorbingBays", 2)],
+    long_run: &[("track.supportCount", 42), ("track.elementsPerBay", 2), ("track.absorbingBays", 2)],
+    other_inputs: &[("speed", 20.0), ("wheelset[1].right.staticLoad", 55_000.0), ("wheelset[2].left.staticLoad", 65_000.0)],
+    other_parameter: ("wheelset[1].left.flat.depth", 0.3e-3),
+    refused_at_initialization: ("wheelset[2].offset", 0.0),
+    integer_refused_at_initialization: ("track.supportCount", 20),
+    // Speed 10 + 0.2·k m/s, wheelset 1's left flat 0.05–0.40 mm deep, starting 2 cm to 0.1 m ahead.
+    variant: |k| {
+        vec![
+            ("speed", 10.0 + 0.2 * k as f64),
+            ("wheelset[1].left.flat.depth", 0.05e-3 * (1 + k % 8) as f64),
+            ("flat.startDistance", 0.02 + 0.0004 * k as f64),
+        ]
+    },
+    nominal_reals: &[
+        ("speed", &[0.0, 18.0, 30.0, 150.0, 5.5]),
+        (".staticLoad", &[0.0, 61_128.6, 1e5, 1e7, 30_000.0]),
+        ("solver.timeStep", &[1e-4, 5e-5, 2e-4]),
+        // The coach's wheelsets: the offsets keep their order and fit the 42-support track.
+        ("wheelset[2].offset", &[2.5]),
+        ("wheelset[3].offset", &[19.0]),
+        ("wheelset[4].offset", &[21.5]),
+        ("track.supportSpacing", &[0.6, 0.65, 0.75]),
+    ],
+    // Two rails stand on discrete supports of the FE track: slab and the continuous track are refused.
+    nominal_integers: &[
+        ("track.supportCount", &[42, 44, 50]),
+        ("track.absorbingBays", &[0, 1, 2]),
+        ("track.model", &[1]),
+        ("track.support", &[1]),
+    ],
+    other_integers: &[2, 4],
+    long_run_signals: Some(LongRunSignals {
+        force: "wheelset[1].left.contactForce",
+        load: "wheelset[1].left.staticLoad",
+        speed: "speed",
+        distance: "distance",
+    }),
+    builds_track: true,
+    designs: Designs { threads: &["monoblock"], long_run: &["monoblock"], fuzz: &["monoblock"] },
+};

@@ -215,4 +215,46 @@ FMUS = {
             ("wheel.mass", 0.0),
         ],
     ),
+    "WheelsetTrack": dict(
+        relative_outputs=["wheelset[1].left.contactForce"],
+        # Wheelset 1's left wheel carries the paper's flat; its right wheel is round.
+        peak=("wheelset[1].left.contactForce", 140e3, 155e3),
+        distance=("distance", "speed"),
+        reset_parameters={"wheelset[1].left.flat.depth": 0.3e-3, "suspension.damping": 120e3},
+        foreign_parameters={"track.supportCount": 60},
+        interleaved=(
+            {},
+            {"wheelset[1].left.flat.depth": 0.35e-3, "contact.position": 0.0},
+            {"speed": 25.0, "wheelset[2].right.staticLoad": 70e3},
+        ),
+        bad_inputs=[
+            ("speed", float("nan")),
+            ("speed", 151.0),
+            ("wheelset[1].left.staticLoad", -1.0),
+            ("wheelset[4].right.staticLoad", float("nan")),
+            ("wheelset[2].left.bogieDisplacement", float("nan")),
+            ("wheelset[3].right.bogieVelocity", float("-inf")),
+            ("wheelset[4].left.railIrregularity", 2.0),
+        ],
+        bad_parameters=[
+            ("wheelset.mass", -1.0),
+            ("pad.stiffness", 0.0),
+            ("wheelset[2].offset", 0.0),
+            ("wheelset[4].offset", 500.0),
+            ("track.supportCount", 20),
+            ("track.elementsPerBay", 3),
+            ("track.support", 2),
+            ("sleeper.rollInertia", 0.0),
+        ],
+        at_rest=dict(
+            settings={"speed": 0.0, **{f"wheelset[{i}].{side}.flat.depth": 0.0 for i in range(1, 5) for side in ("left", "right")}},
+            forces=[(f"wheelset[{i}].{side}.contactForce", f"wheelset[{i}].{side}.staticLoad") for i in range(1, 5) for side in ("left", "right")],
+            ground="groundForce",
+        ),
+        designs={
+            scenario: ["ballast-mat", "biblock-paper", "monoblock", "monoblock-usp", "soft-pads"]
+            for scenario in ("at_rest", "model_description")
+        }
+        | {scenario: ["monoblock"] for scenario in ("get_set_state", "serialize", "bad_inputs", "bad_parameters", "importers")},
+    ),
 }
