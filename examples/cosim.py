@@ -1,13 +1,25 @@
 """The coach on the track, monolithic or co-simulated in libcosim, ecos or a plain fmpy master.
 
-    python examples/cosim.py --host {monolithic,libcosim,ecos,fmpy} [--algorithm fixed|ecco]
+    python examples/cosim.py [--system halfcoach|coach] --host {monolithic,libcosim,ecos,fmpy} [--algorithm fixed|ecco]
         --step H --stop-time T --speed V --spectrum {none,germanLow,germanHigh,fra} --seed N
-        [--flat-depth D] [--coupling plain|jacobian] [--input-derivatives] [--master jacobi|gauss-seidel]
-        [--solver-time-step DT] --output FILE.csv
+        [--flat-depth D] [--cross-level on|off] [--moving] [--coupling plain|jacobian] [--input-derivatives]
+        [--master jacobi|gauss-seidel] [--solver-time-step DT] --output FILE.csv
 
-The system is SPEC §7.3's half coach over one rail: the car body and two bogie frames (bounce and
-pitch) on the secondary suspension, the four wheels on their primary suspensions, the track under
-them. Hosts:
+Two systems (`--system`, class System below), each a track FMU under a vehicle FMU, connected name
+to name at the primary suspensions (the ports):
+
+- `halfcoach` (the default): SPEC §7.3's half coach over one rail, WheelRail4.fmu under
+  Vehicle.fmu (the car body and two bogie frames, bounce and pitch, on the secondary suspension),
+  four ports `wheel[1…4]`, files in examples/cosim/. What follows names this system's FMUs.
+- `coach`: SPEC §9's whole coach over both rails, WheelsetTrack.fmu (four wheelsets with bounce
+  and roll on the complete track) under Coach.fmu (car body and two bogie frames, bounce, pitch
+  and roll), eight ports `wheelset[1…4].left|right`, files in examples/cosim/coach/. Every host
+  but `monolithic` (WheelsetTrack carries no bodies), every coupling and master option alike:
+  read WheelsetTrack for WheelRail4 and Coach for Vehicle below, the port for `wheel[i]`.
+  `--flat-depth` goes to wheelset 1's left wheel; `--cross-level` sets
+  `irregularity.crossLevel` (default on, the FMU's default).
+
+Hosts:
 
 - `monolithic`: WheelRail4.fmu alone with `vehicle.model` = 2 (car), the bodies integrated inside
   it with the rest, driven by fmpy's FMU2Slave at communication step H (the FMU's own solver step
@@ -74,7 +86,11 @@ use 5e-5 there, and communication steps that are multiples of DT.
 Every host gets the same settings: the input `speed` = V [m/s]; the parameters
 `irregularity.spectrum` (1 none, 2 germanLow, 3 germanHigh, 4 fra), `irregularity.seed` = N,
 `wheel[1].flat.depth` = D [m] (default 0, a round wheel; the paper's flat is 0.2e-3) and
-`wheel[2…4].flat.depth` = 0; everything else at the FMUs' defaults.
+`wheel[2…4].flat.depth` = 0 (coach: every one of the eight set, as WheelsetTrack's own default
+puts the paper's flat on wheelset 1's left wheel); with `--moving`, `contact.moving` = true (the
+contacts travel along the rails); coach: `irregularity.crossLevel`; everything else at the FMUs'
+defaults. The Boolean parameters reach libcosim as OSP Boolean InitialValues and ecos as SSV
+Booleans.
 
 libcosim 0.11 and ecos 0.7 do not import FMI 2.0 Enumeration variables at all (they drop them
 from the model description, so they can be neither set nor read). FMI 2.0 sets an Enumeration
@@ -86,7 +102,10 @@ are written to a temporary directory, or to --run-dir, which is kept.
 
 Output: a CSV with the columns `time` [s], `wheel[1…4].contactForce` [N],
 `carBody.displacement` [m], `carBody.acceleration` [m/s²] (positive downward), one row per
-communication step from t = H on (ECCO: at each of its communication points). The wall time of
+communication step from t = H on (ECCO: at each of its communication points); coach:
+`wheelset[1…4].left|right.contactForce` [N] (wheelset 1 left, right, wheelset 2 left, …),
+`carBody.displacement` [m], `carBody.acceleration` [m/s²], `carBody.pitch` [rad], `carBody.roll`
+[rad] (positive when the left side goes down). The wall time of
 the run (loading, initialization and stepping; not writing the CSV) goes to stderr.
 
 The FMUs are looked up in target/fmu/ (or $CARGO_TARGET_DIR/fmu/, or --fmu-dir), where
@@ -111,15 +130,67 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 COSIM_DIR = REPO / "examples" / "cosim"
-OSP_FILE = COSIM_DIR / "OspSystemStructure.xml"
-SSD_FILE = COSIM_DIR / "SystemStructure.ssd"
 
-TRACK = "WheelRail4"  # the track-and-wheels FMU, and its instance name in every host
-VEHICLE = "Vehicle"  # the half-coach FMU, and its instance name
-WHEELS = 4
-CONTACT_FORCES = [f"wheel[{i}].contactForce" for i in range(1, WHEELS + 1)]
-CAR_BODY = ["carBody.displacement", "carBody.acceleration"]
-COLUMNS = ["time", *CONTACT_FORCES, *CAR_BODY]
+
+@dataclass(frozen=True)
+class System:
+    """One coupled pair of FMUs of examples/cosim/: a track FMU (rails and wheels) under a vehicle
+    FMU (the bodies above the primary suspensions), connected name to name at `ports`, the
+    primary suspensions (each a name prefix: `<port>.suspensionForce` from the track to the
+    vehicle, `<port>.bogieDisplacement`, `.bogieVelocity`, `.staticLoad` back; the vehicle's
+    interface Jacobian `<port>.couplingStiffness`, `.couplingDamping`)."""
+
+    name: str  # --system
+    track: str  # the track FMU's file stem, and its instance name in every host
+    vehicle: str  # the vehicle FMU's, and its instance name
+    directory: Path  # where its OspSystemStructure.xml, SystemStructure.ssd and *_OspModelDescription.xml are
+    ports: tuple[str, ...]
+    car_body: tuple[str, ...]  # the vehicle's outputs written to the CSV after the contact forces
+    monolithic: bool  # the track FMU carries the bodies itself (`vehicle.model` = 2): --host monolithic
+    cross_level: bool  # the track FMU has `irregularity.crossLevel`
+
+    @property
+    def osp_file(self) -> Path:
+        return self.directory / "OspSystemStructure.xml"
+
+    @property
+    def ssd_file(self) -> Path:
+        return self.directory / "SystemStructure.ssd"
+
+    @property
+    def contact_forces(self) -> list[str]:
+        return [f"{port}.contactForce" for port in self.ports]
+
+    @property
+    def columns(self) -> list[str]:
+        return ["time", *self.contact_forces, *self.car_body]
+
+    @property
+    def coupling_stiffness(self) -> list[str]:
+        return [f"{port}.couplingStiffness" for port in self.ports]
+
+    @property
+    def coupling_damping(self) -> list[str]:
+        return [f"{port}.couplingDamping" for port in self.ports]
+
+
+SYSTEMS = {
+    # SPEC §7.3's half coach over one rail: WheelRail4.fmu under Vehicle.fmu, four wheels.
+    "halfcoach": System("halfcoach", "WheelRail4", "Vehicle", COSIM_DIR, tuple(f"wheel[{i}]" for i in range(1, 5)),
+                        ("carBody.displacement", "carBody.acceleration"), monolithic=True, cross_level=False),
+    # SPEC §9's whole coach over both rails: WheelsetTrack.fmu under Coach.fmu, four wheelsets, eight wheels.
+    "coach": System("coach", "WheelsetTrack", "Coach", COSIM_DIR / "coach",
+                    tuple(f"wheelset[{i}].{side}" for i in range(1, 5) for side in ("left", "right")),
+                    ("carBody.displacement", "carBody.acceleration", "carBody.pitch", "carBody.roll"), monolithic=False, cross_level=True),
+}
+
+
+def system_of(args) -> System:
+    """The run's System (`--system`); arguments without one (callers of the functions below) get
+    the half coach."""
+    return SYSTEMS[getattr(args, "system", "halfcoach")]
+
+
 SPECTRA = {"none": 1, "germanLow": 2, "germanHigh": 3, "fra": 4}
 VEHICLE_MODEL_NONE, VEHICLE_MODEL_CAR = 1, 2
 
@@ -147,25 +218,30 @@ class Connection:
     target: str
 
 
-def connections() -> list[Connection]:
-    """The couplings of examples/cosim/SystemStructure.ssd, in its order (the fmpy master uses the
+def connections(system: System) -> list[Connection]:
+    """The couplings of the system's SystemStructure.ssd, in its order (the fmpy master uses the
     same file as ecos; tests/python/test_cosim.py checks that OspSystemStructure.xml has the same)."""
-    root = ET.parse(SSD_FILE).getroot()
+    root = ET.parse(system.ssd_file).getroot()
     found = []
     for c in root.iter(f"{{{SSD_NS}}}Connection"):
         found.append(Connection(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector")))
     return found
 
 
-def settings(args: argparse.Namespace, monolithic: bool) -> dict[str, float | int]:
-    """WheelRail4's parameters and unconnected inputs for this run, by name."""
-    values: dict[str, float | int] = {
+def settings(args: argparse.Namespace, monolithic: bool) -> dict[str, float | int | bool]:
+    """The track FMU's parameters and unconnected inputs for this run, by name."""
+    system = system_of(args)
+    values: dict[str, float | int | bool] = {
         "speed": float(args.speed),
         "irregularity.spectrum": SPECTRA[args.spectrum],
         "irregularity.seed": int(args.seed),
     }
-    for i in range(1, WHEELS + 1):
-        values[f"wheel[{i}].flat.depth"] = float(args.flat_depth) if i == 1 else 0.0
+    for k, port in enumerate(system.ports):
+        values[f"{port}.flat.depth"] = float(args.flat_depth) if k == 0 else 0.0
+    if system.cross_level:
+        values["irregularity.crossLevel"] = getattr(args, "cross_level", "on") == "on"
+    if getattr(args, "moving", False):
+        values["contact.moving"] = True
     if args.solver_time_step is not None:
         values["solver.timeStep"] = float(args.solver_time_step)
     if monolithic:
@@ -173,46 +249,44 @@ def settings(args: argparse.Namespace, monolithic: bool) -> dict[str, float | in
     return values
 
 
-COUPLING_STIFFNESS = [f"wheel[{i}].couplingStiffness" for i in range(1, WHEELS + 1)]
-COUPLING_DAMPING = [f"wheel[{i}].couplingDamping" for i in range(1, WHEELS + 1)]
-
-
 def track_coupling(args, fmus: dict[str, Path], work: Path) -> tuple[list[float], list[float]]:
-    """(k_c, c_c) per wheel from WheelRail4.fmu itself: an fmpy instance with the run's settings,
-    initialized, asked fmi2GetDirectionalDerivative for ∂ wheel[i].suspensionForce /
-    ∂ wheel[i].bogieDisplacement [N/m] and / ∂ wheel[i].bogieVelocity [N·s/m]."""
+    """(k_c, c_c) per port from the track FMU itself: an fmpy instance with the run's settings,
+    initialized, asked fmi2GetDirectionalDerivative for ∂ <port>.suspensionForce /
+    ∂ <port>.bogieDisplacement [N/m] and / ∂ <port>.bogieVelocity [N·s/m]."""
+    system = system_of(args)
     # Unzipped into a directory of its own: overwriting a loaded binary would crash the process.
-    probe = Slave(fmus[TRACK], f"{TRACK}-coupling", Path(tempfile.mkdtemp(prefix="coupling-", dir=work)))
+    probe = Slave(fmus[system.track], f"{system.track}-coupling", Path(tempfile.mkdtemp(prefix="coupling-", dir=work)))
     probe.set(settings(args, False))
     probe.fmu.setupExperiment(startTime=0.0, stopTime=args.stop_time)
     probe.fmu.enterInitializationMode()
     probe.fmu.exitInitializationMode()
     stiffness, damping = [], []
-    for i in range(1, WHEELS + 1):
-        force, = probe.references([f"wheel[{i}].suspensionForce"])
-        displacement, velocity = probe.references([f"wheel[{i}].bogieDisplacement", f"wheel[{i}].bogieVelocity"])
+    for port in system.ports:
+        force, = probe.references([f"{port}.suspensionForce"])
+        displacement, velocity = probe.references([f"{port}.bogieDisplacement", f"{port}.bogieVelocity"])
         stiffness.append(float(probe.fmu.getDirectionalDerivative([force], [displacement], [1.0])[0]))
         damping.append(float(probe.fmu.getDirectionalDerivative([force], [velocity], [1.0])[0]))
     probe.fmu.terminate()
     probe.fmu.freeInstance()
     if not all(math.isfinite(v) and v >= 0 for v in stiffness + damping):
-        raise CosimError(f"{TRACK}.fmu's directional derivatives are not a usable coupling: k = {stiffness}, c = {damping}")
+        raise CosimError(f"{system.track}.fmu's directional derivatives are not a usable coupling: k = {stiffness}, c = {damping}")
     return stiffness, damping
 
 
 def vehicle_settings(args, fmus: dict[str, Path], work: Path) -> dict[str, float]:
-    """Vehicle.fmu's parameters for this run, by name: the coupling (jacobian: the track's
+    """The vehicle FMU's parameters for this run, by name: the coupling (jacobian: the track's
     directional derivatives; plain: 0) and solver.timeStep when given."""
+    system = system_of(args)
     if args.coupling == "jacobian":
         stiffness, damping = track_coupling(args, fmus, work)
     else:
-        stiffness, damping = [0.0] * WHEELS, [0.0] * WHEELS
-    values: dict[str, float] = {**dict(zip(COUPLING_STIFFNESS, stiffness)), **dict(zip(COUPLING_DAMPING, damping))}
+        stiffness, damping = [0.0] * len(system.ports), [0.0] * len(system.ports)
+    values: dict[str, float] = {**dict(zip(system.coupling_stiffness, stiffness)), **dict(zip(system.coupling_damping, damping))}
     if args.solver_time_step is not None:
         values["solver.timeStep"] = float(args.solver_time_step)
-    check_names(fmus[VEHICLE], values)
+    check_names(fmus[system.vehicle], values)
     if args.coupling == "jacobian":
-        print("cosim.py: coupling from WheelRail4's directional derivatives: "
+        print(f"cosim.py: coupling from {system.track}'s directional derivatives: "
               f"k_c = {', '.join(f'{k:.6g}' for k in stiffness)} N/m, c_c = {', '.join(f'{c:.6g}' for c in damping)} N·s/m", file=sys.stderr)
     return values
 
@@ -246,8 +320,11 @@ def check_names(fmu: Path, names) -> dict[str, Variable]:
 
 
 def check_vehicle_model_default(fmu: Path) -> None:
-    """The co-simulated runs leave `vehicle.model` at its default, which must be 1 (none)."""
-    variables = check_names(fmu, ["vehicle.model"])
+    """The co-simulated runs leave `vehicle.model` at its default, which must be 1 (none); a track
+    FMU without it (WheelsetTrack) carries no bodies."""
+    _, variables = read_model_description(fmu)
+    if "vehicle.model" not in variables:
+        return
     start = variables["vehicle.model"].start
     if start is not None and int(start) != VEHICLE_MODEL_NONE:
         raise CosimError(f"{fmu}: vehicle.model starts at {start}, not 1 (none): the co-simulated runs rely on that default")
@@ -292,22 +369,23 @@ def host_copy(fmu: Path, names, destination: Path) -> Path:
 
 
 class Recorder:
-    """The CSV's rows as the run produces them."""
+    """The CSV's rows as the run produces them, in `columns` (a System's)."""
 
-    def __init__(self):
+    def __init__(self, columns: list[str]):
+        self.columns = columns
         self.rows: list[list[float]] = []
 
     def add(self, t: float, forces, car_body) -> None:
         row = [float(t), *map(float, forces), *map(float, car_body)]
         if not all(math.isfinite(v) for v in row):
-            raise CosimError(f"non-finite output at t = {t} s: {dict(zip(COLUMNS, row))}")
+            raise CosimError(f"non-finite output at t = {t} s: {dict(zip(self.columns, row))}")
         self.rows.append(row)
 
     def write(self, path: Path) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
         with open(path, "w", newline="") as f:
             writer = csv.writer(f)
-            writer.writerow(COLUMNS)
+            writer.writerow(self.columns)
             for row in self.rows:
                 writer.writerow([repr(v) for v in row])
 
@@ -349,32 +427,37 @@ class Slave:
             raise CosimError(f"{self.name} has no variable {', '.join(missing)}")
         return [self.variables[n].valueReference for n in names]
 
-    def set(self, values: dict[str, float | int]) -> None:
+    def set(self, values: dict[str, float | int | bool]) -> None:
         reals = [(self.variables[n].valueReference, float(v)) for n, v in values.items() if self.variables[n].type == "Real"]
         integers = [(self.variables[n].valueReference, int(v)) for n, v in values.items() if self.variables[n].type in ("Integer", "Enumeration")]
-        other = [n for n in values if self.variables[n].type not in ("Real", "Integer", "Enumeration")]
+        booleans = [(self.variables[n].valueReference, bool(v)) for n, v in values.items() if self.variables[n].type == "Boolean"]
+        other = [n for n in values if self.variables[n].type not in ("Real", "Integer", "Enumeration", "Boolean")]
         if other:
             raise CosimError(f"{self.name}: cannot set {other}")
         if reals:
             self.fmu.setReal([r for r, _ in reals], [v for _, v in reals])
         if integers:
             self.fmu.setInteger([r for r, _ in integers], [v for _, v in integers])
+        if booleans:
+            self.fmu.setBoolean([r for r, _ in booleans], [v for _, v in booleans])
 
 
 def run_monolithic(args, fmus: dict[str, Path], work: Path) -> Recorder:
-    check_names(fmus[TRACK], [*settings(args, True), *CONTACT_FORCES, *CAR_BODY])
+    system = system_of(args)
+    check_names(fmus[system.track], [*settings(args, True), *system.contact_forces, *system.car_body])
     n = step_count(args.step, args.stop_time)
-    track = Slave(fmus[TRACK], TRACK, work)
-    outputs = track.references(CONTACT_FORCES + CAR_BODY)
+    track = Slave(fmus[system.track], system.track, work)
+    outputs = track.references(system.contact_forces + list(system.car_body))
     track.set(settings(args, True))
     track.fmu.setupExperiment(startTime=0.0, stopTime=args.stop_time)
     track.fmu.enterInitializationMode()
     track.fmu.exitInitializationMode()
-    recorder = Recorder()
+    recorder = Recorder(system.columns)
+    wheels = len(system.ports)
     for k in range(n):
         track.fmu.doStep(currentCommunicationPoint=k * args.step, communicationStepSize=args.step)
         values = track.fmu.getReal(outputs)
-        recorder.add((k + 1) * args.step, values[:WHEELS], values[WHEELS:])
+        recorder.add((k + 1) * args.step, values[:wheels], values[wheels:])
     track.fmu.terminate()
     track.fmu.freeInstance()
     return recorder
@@ -383,13 +466,14 @@ def run_monolithic(args, fmus: dict[str, Path], work: Path) -> Recorder:
 def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
     """The fixed-step Jacobi master: at each communication point t_k = k H, read every connected
     output of both FMUs, set every connected input, then step both FMUs from t_k by H."""
-    check_vehicle_model_default(fmus[TRACK])
+    system = system_of(args)
+    check_vehicle_model_default(fmus[system.track])
     n = step_count(args.step, args.stop_time)
-    slaves = {TRACK: Slave(fmus[TRACK], TRACK, work), VEHICLE: Slave(fmus[VEHICLE], VEHICLE, work)}
+    slaves = {system.track: Slave(fmus[system.track], system.track, work), system.vehicle: Slave(fmus[system.vehicle], system.vehicle, work)}
     # For each FMU, the FMU its outputs feed and both ends' value references, in the SSD's order.
     links = {}
     for name, slave in slaves.items():
-        group = [c for c in connections() if c.source_element == name]
+        group = [c for c in connections(system) if c.source_element == name]
         targets = {c.target_element for c in group}
         if len(targets) != 1 or not targets <= set(slaves):
             raise CosimError(f"{name}'s outputs feed {sorted(targets)}: this master couples two FMUs both ways")
@@ -400,14 +484,14 @@ def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
         target, outputs, inputs = links[name]
         target.fmu.setReal(inputs, slaves[name].fmu.getReal(outputs))
 
-    track, vehicle = slaves[TRACK], slaves[VEHICLE]
-    forces = track.references(CONTACT_FORCES)
-    car_body = vehicle.references(CAR_BODY)
+    track, vehicle = slaves[system.track], slaves[system.vehicle]
+    forces = track.references(system.contact_forces)
+    car_body = vehicle.references(system.car_body)
     track.set(settings(args, False))
     vehicle_values = vehicle_settings(args, fmus, work)
     vehicle.set(vehicle_values)
-    # --input-derivatives: Vehicle's outputs that feed WheelRail4's bogie inputs, and those inputs.
-    ramped = [c for c in connections() if c.source_element == VEHICLE and c.target_element == TRACK
+    # --input-derivatives: the vehicle's outputs that feed the track's bogie inputs, and those inputs.
+    ramped = [c for c in connections(system) if c.source_element == system.vehicle and c.target_element == system.track
               and c.target.endswith((".bogieDisplacement", ".bogieVelocity"))]
     ramp_sources, ramp_targets = vehicle.references([c.source for c in ramped]), track.references([c.target for c in ramped])
     first_order = [1] * len(ramped)
@@ -417,11 +501,11 @@ def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
     # Initialization: the vehicle's outputs (bogie points at rest, static wheel loads) first, into
     # the wheel model before it computes its static equilibrium; then its suspension forces back.
     vehicle.fmu.exitInitializationMode()
-    transfer(VEHICLE)
+    transfer(system.vehicle)
     track.fmu.exitInitializationMode()
-    transfer(TRACK)
+    transfer(system.track)
 
-    recorder = Recorder()
+    recorder = Recorder(system.columns)
     try:
         if args.master == "gauss-seidel":
             fmpy_gauss_seidel_steps(args, n, links, track, vehicle, forces, car_body, vehicle_values, recorder)
@@ -438,13 +522,13 @@ def run_fmpy(args, fmus: dict[str, Path], work: Path) -> Recorder:
     return recorder
 
 
-def anchored(vehicle_values: dict[str, float], sources: list[str]) -> list[tuple[float, float, int, int]]:
-    """For each of WheelRail4's outputs that feed Vehicle (wheel[i].suspensionForce, in the SSD's
-    order): Vehicle's k_c and c_c of wheel i, and where wheel i's bogie displacement and velocity
-    sit in `sources` (names of Vehicle's outputs)."""
+def anchored(system: System, vehicle_values: dict[str, float], sources: list[str]) -> list[tuple[float, float, int, int]]:
+    """For each of the track's outputs that feed the vehicle (<port>.suspensionForce, in the SSD's
+    order): the vehicle's k_c and c_c of that port, and where the port's bogie displacement and
+    velocity sit in `sources` (names of the vehicle's outputs)."""
     found = []
-    for c in connections():
-        if c.source_element != TRACK:
+    for c in connections(system):
+        if c.source_element != system.track:
             continue
         wheel = c.target.rsplit(".", 1)[0]
         found.append((vehicle_values[f"{wheel}.couplingStiffness"], vehicle_values[f"{wheel}.couplingDamping"],
@@ -461,16 +545,17 @@ def fmpy_steps(args, n, slaves, links, track, vehicle, forces, car_body, ramp_so
     Vehicle's coupling is anchored at its bogie motion of t_k, the motion a held input leaves.
     So Vehicle is handed P_k+1 − k_c ż_b,k H − c_c z̈_b,k H: the force at the anchor's motion (P is
     linear in the bogie inputs), and the coupling adds exactly the rest."""
-    names = [c.source for c in connections() if c.source_element == VEHICLE and c.target_element == TRACK
+    system = system_of(args)
+    names = [c.source for c in connections(system) if c.source_element == system.vehicle and c.target_element == system.track
              and c.target.endswith((".bogieDisplacement", ".bogieVelocity"))]
-    correction = anchored(vehicle_values, names) if args.input_derivatives else []
+    correction = anchored(system, vehicle_values, names) if args.input_derivatives else []
     last = None  # the bogie rates of the last step (ramp_sources' order)
     for k in range(n):
         t = k * args.step
         # Jacobi: all outputs at t_k are read before any input is set.
         values = {name: slaves[name].fmu.getReal(outputs) for name, (_, outputs, _) in links.items()}
         if last is not None:
-            values[TRACK] = [p - (kc * last[z] + cc * last[v]) * args.step for p, (kc, cc, z, v) in zip(values[TRACK], correction)]
+            values[system.track] = [p - (kc * last[z] + cc * last[v]) * args.step for p, (kc, cc, z, v) in zip(values[system.track], correction)]
         for name, (target, _, inputs) in links.items():
             target.fmu.setReal(inputs, values[name])
         if args.input_derivatives:
@@ -492,9 +577,10 @@ def fmpy_gauss_seidel_steps(args, n, links, track, vehicle, forces, car_body, ve
     a Jacobi master, whose P_k comes from the motion of t_(k-1)). So Vehicle is handed
     P_k − k_c (z_k − z_(k-1)) − c_c (v_k − v_(k-1)): it then integrates exactly
     P_k + k_c (z − z_k) + c_c (v − v_k) through the step."""
-    _, v_outputs, v_inputs = links[VEHICLE]  # Vehicle's outputs → WheelRail4's inputs
-    _, t_outputs, t_inputs = links[TRACK]  # WheelRail4's suspension forces → Vehicle's inputs
-    correction = anchored(vehicle_values, [c.source for c in connections() if c.source_element == VEHICLE])
+    system = system_of(args)
+    _, v_outputs, v_inputs = links[system.vehicle]  # Vehicle's outputs → WheelRail4's inputs
+    _, t_outputs, t_inputs = links[system.track]  # WheelRail4's suspension forces → Vehicle's inputs
+    correction = anchored(system, vehicle_values, [c.source for c in connections(system) if c.source_element == system.vehicle])
     previous = vehicle.fmu.getReal(v_outputs)  # the anchor: Vehicle's motion at the previous point
     for k in range(n):
         t = k * args.step
@@ -517,23 +603,35 @@ def model_name(fmu: Path) -> str:
     return root.get("modelName")
 
 
+def host_kind(variable: Variable) -> str:
+    """The type a host that drops Enumerations sets `variable` as (see host_copy): its own, or
+    Integer for an Enumeration."""
+    return "Integer" if variable.kind == "Enumeration" else variable.kind
+
+
+def xml_value(value: float | int | bool) -> str:
+    """A value as the OSP and SSV files write it (xs:double, xs:int, xs:boolean)."""
+    return ("true" if value else "false") if isinstance(value, bool) else repr(value)
+
+
 def osp_run_directory(args, fmus: dict[str, Path], run_dir: Path, bonds: bool) -> Path:
-    """The run's copy of OspSystemStructure.xml in `run_dir`, with the FMUs (WheelRail4's as the
-    host's copy) and the OSP model descriptions (named by each FMU's modelName) beside it.
-    `bonds` = False drops the powerBond attributes: libcosim 0.11 refuses a configuration with
-    more than one bond (its check that bond names are unique runs inside the loop that adds the
-    bonds, after the first one), whatever the algorithm."""
+    """The run's copy of the system's OspSystemStructure.xml in `run_dir`, with the FMUs (the
+    track's as the host's copy) and the OSP model descriptions (named by each FMU's modelName)
+    beside it. `bonds` = False drops the powerBond attributes: libcosim 0.11 refuses a
+    configuration with more than one bond (its check that bond names are unique runs inside the
+    loop that adds the bonds, after the first one), whatever the algorithm."""
+    system = system_of(args)
     values = settings(args, False)
-    track_variables = check_names(fmus[TRACK], values)
-    check_names(fmus[VEHICLE], [c.source for c in connections() if c.source_element == VEHICLE] + CAR_BODY)
-    check_vehicle_model_default(fmus[TRACK])
-    host_copy(fmus[TRACK], values, run_dir / f"{TRACK}.fmu")
-    shutil.copyfile(fmus[VEHICLE], run_dir / f"{VEHICLE}.fmu")
-    for name in (TRACK, VEHICLE):
-        shutil.copyfile(COSIM_DIR / f"{name}_OspModelDescription.xml", run_dir / f"{model_name(fmus[name])}_OspModelDescription.xml")
+    track_variables = check_names(fmus[system.track], values)
+    check_names(fmus[system.vehicle], [c.source for c in connections(system) if c.source_element == system.vehicle] + list(system.car_body))
+    check_vehicle_model_default(fmus[system.track])
+    host_copy(fmus[system.track], values, run_dir / f"{system.track}.fmu")
+    shutil.copyfile(fmus[system.vehicle], run_dir / f"{system.vehicle}.fmu")
+    for name in (system.track, system.vehicle):
+        shutil.copyfile(system.directory / f"{name}_OspModelDescription.xml", run_dir / f"{model_name(fmus[name])}_OspModelDescription.xml")
 
     ET.register_namespace("", OSP_NS)
-    tree = ET.parse(OSP_FILE)
+    tree = ET.parse(system.osp_file)
     root = tree.getroot()
     child(root, "BaseStepSize").text = repr(args.step)
     child(root, "Algorithm").text = "ecco" if args.algorithm == "ecco" else "fixedStep"
@@ -548,14 +646,14 @@ def osp_run_directory(args, fmus: dict[str, Path], run_dir: Path, bonds: bool) -
         initial = simulator.find(f"{{{OSP_NS}}}InitialValues")
         if initial is None:
             initial = ET.SubElement(simulator, f"{{{OSP_NS}}}InitialValues")
-        run_values = values if simulator.get("name") == TRACK else vehicle_values
+        run_values = values if simulator.get("name") == system.track else vehicle_values
         for entry in list(initial):
             if entry.get("variable") in run_values:
                 initial.remove(entry)
         for name, value in run_values.items():
-            kind = "Real" if simulator.get("name") != TRACK or track_variables[name].kind == "Real" else "Integer"
+            kind = "Real" if simulator.get("name") != system.track else host_kind(track_variables[name])
             entry = ET.SubElement(initial, f"{{{OSP_NS}}}InitialValue", {"variable": name})
-            ET.SubElement(entry, f"{{{OSP_NS}}}{kind}", {"value": repr(value)})
+            ET.SubElement(entry, f"{{{OSP_NS}}}{kind}", {"value": xml_value(value)})
     if not bonds:
         for connection in root.iter(f"{{{OSP_NS}}}VariableConnection"):
             connection.attrib.pop("powerBond", None)
@@ -567,14 +665,14 @@ def osp_run_directory(args, fmus: dict[str, Path], run_dir: Path, bonds: bool) -
 def child(parent: ET.Element, tag: str) -> ET.Element:
     found = parent.find(f"{{{OSP_NS}}}{tag}")
     if found is None:
-        raise CosimError(f"{OSP_FILE}: no <{tag}> in <{parent.tag.split('}')[-1]}>")
+        raise CosimError(f"OspSystemStructure.xml: no <{tag}> in <{parent.tag.split('}')[-1]}>")
     return found
 
 
 def ecco_parameters(args) -> dict[str, float]:
     """OspSystemStructure.xml's EccoConfiguration with the run's options: StepSize = H (the first
     step), the bounds widened to include H."""
-    ecco = child(ET.parse(OSP_FILE).getroot(), "EccoConfiguration")
+    ecco = child(ET.parse(system_of(args).osp_file).getroot(), "EccoConfiguration")
     values = {e.tag.split("}")[-1]: float(e.text) for e in ecco}
     overrides = {"MinimumStepSize": args.ecco_min_step, "MaximumStepSize": args.ecco_max_step,
                  "RelativeTolerance": args.ecco_rtol, "AbsoluteTolerance": args.ecco_atol}
@@ -599,13 +697,15 @@ def osp_couplings(path: Path) -> list[tuple[Connection, str | None]]:
 
 def ecco_execution(args, run_dir: Path, values: dict[str, float | int], kinds: dict[str, str]):
     """libcosim's ECCO execution built through libcosimpy from the run's OSP file: its
-    simulators, connections, initial values, EccoConfiguration and its four power bonds (which
+    simulators, connections, initial values, EccoConfiguration and its power bonds (which
     libcosim 0.11 cannot load from the file itself, see osp_run_directory)."""
     from libcosimpy._internal import get_last_error_message
     from libcosimpy.CosimAlgorithm import CosimAlgorithm, EccoParams
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimSlave import CosimLocalSlave
 
+    system = system_of(args)
+    osp_file = system.osp_file
     config = run_dir / "OspSystemStructure.xml"
     p = ecco_parameters(args)
     algorithm = CosimAlgorithm.create_ecco_algorithm(EccoParams(
@@ -621,24 +721,28 @@ def ecco_execution(args, run_dir: Path, values: dict[str, float | int], kinds: d
         if index[name] < 0:
             raise CosimError(f"libcosim refused {name}: {get_last_error_message()}")
         references[name] = {v.name.decode(): v.reference for v in execution.slave_variables(index[name])}
-    couplings = osp_couplings(OSP_FILE)
+    couplings = osp_couplings(osp_file)
     for c, _ in couplings:
         if execution.connect_real_variables(index[c.source_element], references[c.source_element][c.source],
                                             index[c.target_element], references[c.target_element][c.target]) is False:
             raise CosimError(f"libcosim: cannot connect {c}: {get_last_error_message()}")
-    # The run copy's InitialValues, every simulator's: WheelRail4's settings (`values`, `kinds`)
-    # and Vehicle's coupling and solver step, as the fixed-step algorithm gets them from the file.
+    # The run copy's InitialValues, every simulator's: the track's settings (`values`, `kinds`)
+    # and the vehicle's coupling and solver step, as the fixed-step algorithm gets them from the file.
     for simulator in child(ET.parse(config).getroot(), "Simulators"):
         name = simulator.get("name")
         for entry in simulator.iter(f"{{{OSP_NS}}}InitialValue"):
             variable, typed = entry.get("variable"), entry[0]
             kind = typed.tag.split("}")[-1]
-            if name == TRACK and variable in values:
-                kind = "Real" if kinds[variable] == "Real" else "Integer"
+            if name == system.track and variable in values:
+                kind = "Integer" if kinds[variable] == "Enumeration" else kinds[variable]
             reference = references[name][variable]
             value = typed.get("value")
-            ok = (execution.real_initial_value(index[name], reference, float(value)) if kind == "Real"
-                  else execution.integer_initial_value(index[name], reference, int(value)))
+            if kind == "Real":
+                ok = execution.real_initial_value(index[name], reference, float(value))
+            elif kind == "Boolean":
+                ok = execution.boolean_initial_value(index[name], reference, value == "true")
+            else:
+                ok = execution.integer_initial_value(index[name], reference, int(value))
             if not ok:
                 raise CosimError(f"libcosim: cannot set {name}.{variable} = {value}: {get_last_error_message()}")
     bonds: dict[str, list[Connection]] = {}
@@ -646,7 +750,7 @@ def ecco_execution(args, run_dir: Path, values: dict[str, float | int], kinds: d
         if bond:
             bonds.setdefault(bond, []).append(c)
     if not bonds:
-        raise CosimError(f"{OSP_FILE} declares no power bond: ECCO needs them")
+        raise CosimError(f"{osp_file} declares no power bond: ECCO needs them")
     for bond, pair in bonds.items():
         # Each simulator of the bond: the output and the input it has in the bond's two
         # connections; ECCO compares output × input of the one with output × input of the other.
@@ -655,7 +759,7 @@ def ecco_execution(args, run_dir: Path, values: dict[str, float | int], kinds: d
             ends.setdefault(c.source_element, {})["output"] = references[c.source_element][c.source]
             ends.setdefault(c.target_element, {})["input"] = references[c.target_element][c.target]
         if len(pair) != 2 or len(ends) != 2 or any(len(e) != 2 for e in ends.values()):
-            raise CosimError(f"{OSP_FILE}: power bond {bond} is not two opposite connections between two simulators")
+            raise CosimError(f"{osp_file}: power bond {bond} is not two opposite connections between two simulators")
         (a, ea), (b, eb) = ends.items()
         if algorithm.add_power_bond(index[a], ea["output"], ea["input"], index[b], eb["output"], eb["input"]) < 0:
             raise CosimError(f"libcosim: power bond {bond}: {get_last_error_message()}")
@@ -678,6 +782,7 @@ def run_libcosim(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
+    system = system_of(args)
     ecco = args.algorithm == "ecco"
     if ecco:
         # Every ECCO step is at least its minimum step (+ 1: nanosecond rounding).
@@ -688,23 +793,23 @@ def run_libcosim(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
     algorithm = None  # ECCO's: kept alive while its execution runs
     if ecco:
         values = settings(args, False)
-        kinds = {n: v.kind for n, v in check_names(fmus[TRACK], values).items() if n in values}
+        kinds = {n: v.kind for n, v in check_names(fmus[system.track], values).items() if n in values}
         execution, algorithm, index, references = ecco_execution(args, run_dir, values, kinds)
     else:
         execution = CosimExecution.from_osp_config_file(str(config))
-        index = {name: execution.slave_index_from_instance_name(name) for name in (TRACK, VEHICLE)}
+        index = {name: execution.slave_index_from_instance_name(name) for name in (system.track, system.vehicle)}
         if None in index.values():
-            raise CosimError(f"libcosim has simulators {[s.name.decode() for s in execution.slave_infos()]}, not {TRACK} and {VEHICLE}")
+            raise CosimError(f"libcosim has simulators {[s.name.decode() for s in execution.slave_infos()]}, not {system.track} and {system.vehicle}")
         references = {name: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for name, i in index.items()}
     # The CSV's variables, (simulator, variable name), in its column order.
-    recorded = [(TRACK, n) for n in CONTACT_FORCES] + [(VEHICLE, n) for n in CAR_BODY]
+    recorded = [(system.track, n) for n in system.contact_forces] + [(system.vehicle, n) for n in system.car_body]
     observed = list(recorded)
     if ecco:
         # ECCO reads the power bonds' inputs from the simulators, but libcosim 0.11 exposes an
         # input only for setting ("Variable with reference … not found in exposed variables"):
         # a last-value observer exposes every variable for reading, a time-series observer only
         # those it observes, so it observes the bonds' inputs too (they stay out of the CSV).
-        observed += [(c.target_element, c.target) for c, bond in osp_couplings(OSP_FILE) if bond]
+        observed += [(c.target_element, c.target) for c, bond in osp_couplings(system.osp_file) if bond]
     # The buffer holds every sample of the run, step 0 (t = 0) included; a full buffer would drop
     # the oldest, which time_series() refuses.
     observer = CosimObserver.create_time_series(buffer_size=most_steps + 1)
@@ -731,11 +836,12 @@ def run_libcosim(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
 
     times = series[0][0]
     if any(other != times for other, _ in series[1:]):
-        raise CosimError("libcosim: the observer's samples of WheelRail4 and Vehicle are not at the same times")
+        raise CosimError(f"libcosim: the observer's samples of {system.track} and {system.vehicle} are not at the same times")
     columns = [samples for _, samples in series]
-    recorder = Recorder()
+    recorder = Recorder(system.columns)
+    wheels = len(system.ports)
     for k, t in enumerate(times):
-        recorder.add(t * 1e-9, [c[k] for c in columns[:WHEELS]], [c[k] for c in columns[WHEELS:]])
+        recorder.add(t * 1e-9, [c[k] for c in columns[:wheels]], [c[k] for c in columns[wheels:]])
     return recorder
 
 
@@ -764,26 +870,28 @@ def time_series(observer, slave: int, reference: int, name: str, end_ns: int) ->
 
 
 def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
-    """The run's .ssp in `run_dir`: SystemStructure.ssd with the run's parameter set "run" on
-    WheelRail4 and on Vehicle (its coupling and solver step, replacing the file's binding),
-    resources/WheelRail4.fmu (the host's copy) and resources/Vehicle.fmu, all stored without
-    compression (the FMUs are zip archives already)."""
+    """The run's .ssp in `run_dir`: the system's SystemStructure.ssd with the run's parameter set
+    "run" on the track (WheelRail4, WheelsetTrack) and on the vehicle (Vehicle, Coach: its
+    coupling and solver step, replacing the file's binding), resources/<track>.fmu (the host's
+    copy) and resources/<vehicle>.fmu, all stored without compression (the FMUs are zip archives
+    already)."""
+    system = system_of(args)
     values = settings(args, False)
     vehicle_values = vehicle_settings(args, fmus, run_dir)
-    track_variables = check_names(fmus[TRACK], values)
-    check_vehicle_model_default(fmus[TRACK])
-    track_copy = host_copy(fmus[TRACK], values, run_dir / f"{TRACK}.fmu")
+    track_variables = check_names(fmus[system.track], values)
+    check_vehicle_model_default(fmus[system.track])
+    track_copy = host_copy(fmus[system.track], values, run_dir / f"{system.track}.fmu")
     for prefix, uri in (("ssc", SSC_NS), ("ssd", SSD_NS), ("ssv", SSV_NS), ("osp", OSPA_NS)):
         ET.register_namespace(prefix, uri)  # ecos reads the prefixes literally: keep them
-    tree = ET.parse(SSD_FILE)
+    tree = ET.parse(system.ssd_file)
     root = tree.getroot()
     for component in root.iter(f"{{{SSD_NS}}}Component"):
-        if component.get("name") == VEHICLE:
+        if component.get("name") == system.vehicle:
             for old in component.findall(f"{{{SSD_NS}}}ParameterBindings"):
                 component.remove(old)
             run_parameter_set(component, {name: ("Real", value) for name, value in vehicle_values.items()})
             continue
-        if component.get("name") != TRACK:
+        if component.get("name") != system.track:
             continue
         # Connectors of the parameters the host sees as Integer (see host_copy).
         for connector in component.iter(f"{{{SSD_NS}}}Connector"):
@@ -791,19 +899,19 @@ def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
             if enum is not None and connector.get("name") in values:
                 enum.tag = f"{{{SSC_NS}}}Integer"
                 enum.attrib.pop("name", None)
-        kinds = {name: "Real" if track_variables[name].kind == "Real" else "Integer" for name in values}
+        kinds = {name: host_kind(track_variables[name]) for name in values}
         run_parameter_set(component, {name: (kinds[name], value) for name, value in values.items()})
     ssd = run_dir / "SystemStructure.ssd"
     tree.write(ssd, encoding="utf-8", xml_declaration=True)
     path = run_dir / "coach.ssp"
     with zipfile.ZipFile(path, "w", zipfile.ZIP_STORED) as archive:
         archive.write(ssd, "SystemStructure.ssd")
-        archive.write(track_copy, f"resources/{TRACK}.fmu")
-        archive.write(fmus[VEHICLE], f"resources/{VEHICLE}.fmu")
+        archive.write(track_copy, f"resources/{system.track}.fmu")
+        archive.write(fmus[system.vehicle], f"resources/{system.vehicle}.fmu")
     return path
 
 
-def run_parameter_set(component: ET.Element, values: dict[str, tuple[str, float | int]]) -> None:
+def run_parameter_set(component: ET.Element, values: dict[str, tuple[str, float | int | bool]]) -> None:
     """Binds to an SSD component the inline parameter set "run" of `values` (name: (SSV type,
     value)), which ecos applies at init(parameter_set="run")."""
     bindings = ET.SubElement(component, f"{{{SSD_NS}}}ParameterBindings")
@@ -813,7 +921,7 @@ def run_parameter_set(component: ET.Element, values: dict[str, tuple[str, float 
     parameters = ET.SubElement(parameter_set, f"{{{SSV_NS}}}Parameters")
     for name, (kind, value) in values.items():
         parameter = ET.SubElement(parameters, f"{{{SSV_NS}}}Parameter", {"name": name})
-        ET.SubElement(parameter, f"{{{SSV_NS}}}{kind}", {"value": repr(value)})
+        ET.SubElement(parameter, f"{{{SSV_NS}}}{kind}", {"value": xml_value(value)})
 
 
 def run_ecos(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
@@ -822,9 +930,10 @@ def run_ecos(args, fmus: dict[str, Path], run_dir: Path) -> Recorder:
     EcosLib.set_log_level("warn")
     path = ssp_file(args, fmus, run_dir)
     n = step_count(args.step, args.stop_time)
-    forces = [f"{TRACK}::{name}" for name in CONTACT_FORCES]
-    car_body = [f"{VEHICLE}::{name}" for name in CAR_BODY]
-    recorder = Recorder()
+    system = system_of(args)
+    forces = [f"{system.track}::{name}" for name in system.contact_forces]
+    car_body = [f"{system.vehicle}::{name}" for name in system.car_body]
+    recorder = Recorder(system.columns)
     with EcosSimulation(ssp_path=str(path), step_size=args.step) as sim:
         if not sim.init(parameter_set="run"):
             raise CosimError(f"ecos: init failed: {EcosLib.get_last_error()}")
@@ -855,13 +964,18 @@ def default_fmu_dir() -> Path:
 def parse(argv) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--host", choices=list(HOSTS), required=True)
+    parser.add_argument("--system", choices=list(SYSTEMS), default="halfcoach",
+                        help="halfcoach (default): WheelRail4 + Vehicle, examples/cosim/; coach: WheelsetTrack + Coach, examples/cosim/coach/")
     parser.add_argument("--algorithm", choices=["fixed", "ecco"], default="fixed", help="libcosim's master algorithm (the other hosts: fixed only)")
     parser.add_argument("--step", type=float, default=1e-4, help="communication step H [s] (ECCO: the first one); default 1e-4")
     parser.add_argument("--stop-time", type=float, required=True, help="T [s]")
     parser.add_argument("--speed", type=float, default=18.0, help="train speed V [m/s]; default 18")
     parser.add_argument("--spectrum", choices=list(SPECTRA), default="none", help="track irregularity spectrum; default none")
     parser.add_argument("--seed", type=int, default=1, help="irregularity.seed; default 1")
-    parser.add_argument("--flat-depth", type=float, default=0.0, help="wheel 1's flat depth D [m] (the others: 0); default 0, the paper's flat is 0.2e-3")
+    parser.add_argument("--flat-depth", type=float, default=0.0,
+                        help="the flat depth D [m] of wheel 1 (coach: wheelset 1's left wheel; the others: 0); default 0, the paper's flat is 0.2e-3")
+    parser.add_argument("--cross-level", choices=["on", "off"], default="on", help="coach: irregularity.crossLevel; default on")
+    parser.add_argument("--moving", action="store_true", help="contact.moving = true on the track FMU (the wheels roll along the rails)")
     parser.add_argument("--coupling", choices=["plain", "jacobian"], default="jacobian",
                         help="Vehicle's interface Jacobian: jacobian (default; k_c, c_c read from WheelRail4's directional derivatives) or plain (0: held force)")
     parser.add_argument("--input-derivatives", action="store_true",
@@ -870,13 +984,17 @@ def parse(argv) -> argparse.Namespace:
                         help="fmpy host's order: jacobi (default; every output read before any input is set) or gauss-seidel (Vehicle steps first, then WheelRail4 with its new bogie motion)")
     parser.add_argument("--solver-time-step", type=float, help="solver.timeStep of both FMUs [s] (default: the FMUs', 1e-4)")
     parser.add_argument("--output", type=Path, required=True, help="the CSV to write")
-    parser.add_argument("--fmu-dir", type=Path, default=default_fmu_dir(), help="where WheelRail4.fmu and Vehicle.fmu are (default target/fmu)")
+    parser.add_argument("--fmu-dir", type=Path, default=default_fmu_dir(), help="where the system's two FMUs are (default target/fmu)")
     parser.add_argument("--run-dir", type=Path, help="write the host's run files here and keep them (default: a temporary directory)")
     parser.add_argument("--ecco-min-step", type=float, help="ECCO's minimum step [s] (default: OspSystemStructure.xml's)")
     parser.add_argument("--ecco-max-step", type=float, help="ECCO's maximum step [s] (default: OspSystemStructure.xml's)")
     parser.add_argument("--ecco-rtol", type=float, help="ECCO's relative tolerance (default: OspSystemStructure.xml's)")
     parser.add_argument("--ecco-atol", type=float, help="ECCO's absolute tolerance on the energy residual [J] (default: OspSystemStructure.xml's)")
     args = parser.parse_args(argv)
+    if args.host == "monolithic" and not SYSTEMS[args.system].monolithic:
+        parser.error(f"--system {args.system} has no monolithic run ({SYSTEMS[args.system].track}.fmu carries no bodies)")
+    if args.cross_level == "off" and not SYSTEMS[args.system].cross_level:
+        parser.error(f"--cross-level needs --system coach ({SYSTEMS[args.system].track}.fmu has one rail)")
     if args.algorithm == "ecco" and args.host != "libcosim":
         parser.error("--algorithm ecco needs --host libcosim")
     if args.input_derivatives and args.host != "fmpy":
@@ -894,7 +1012,8 @@ def parse(argv) -> argparse.Namespace:
 
 def main(argv=None) -> int:
     args = parse(sys.argv[1:] if argv is None else argv)
-    names = [TRACK] if args.host == "monolithic" else [TRACK, VEHICLE]
+    system = SYSTEMS[args.system]
+    names = [system.track] if args.host == "monolithic" else [system.track, system.vehicle]
     fmus = {name: args.fmu_dir / f"{name}.fmu" for name in names}
     missing = [str(p) for p in fmus.values() if not p.is_file()]
     if missing:
@@ -911,7 +1030,7 @@ def main(argv=None) -> int:
             print(f"cosim.py: {e}", file=sys.stderr)
             return 1
     recorder.write(args.output)
-    label = f"{args.host}" + (f" ({args.algorithm})" if args.host == "libcosim" else "")
+    label = f"{system.name}, {args.host}" + (f" ({args.algorithm})" if args.host == "libcosim" else "")
     if args.host != "monolithic":
         label += f", {args.coupling} coupling" + (" + input derivatives" if args.input_derivatives else "")
         label += ", Gauss–Seidel" if args.master == "gauss-seidel" else ""
