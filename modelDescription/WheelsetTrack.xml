@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelsetTrack"
-  guid="{b119613b-79f0-dc32-6172-46405cbcf929}"
+  guid="{0db69711-4fb6-b945-93cb-0b565d731a1d}"
   description="Four wheelsets with bounce and roll on the complete track: two UIC 54 rails on bi-block or monoblock sleepers, a Hertz contact and a flat per wheel, every contact solved together every Newmark step"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -301,474 +301,482 @@
       <Real unit="kg.m2" min="2.2250738585072014e-308" start="384"/>
     </ScalarVariable>
     <!-- 55 -->
+    <ScalarVariable name="slab.width" valueReference="88" description="Slab track: width B of the slab under both rails [m]; its roll inertia and its bending in roll scale by B^2/(12 b^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1.5" start="2.8"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="slab.torsionalStiffness" valueReference="89" description="Slab track: torsional stiffness G J of the slab under both rails [N.m2] (default: the 2.8 m x 0.3 m concrete slab)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m2" min="0" start="3.33e8"/>
+    </ScalarVariable>
+    <!-- 57 -->
     <ScalarVariable name="suspension.lateralSemiSpacing" valueReference="86" description="Lateral semi-spacing a of the primary suspensions, each at +-a from the track centre [m] (the wheels run at +-0.75 m)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" start="1"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 58 -->
     <ScalarVariable name="irregularity.crossLevel" valueReference="87" description="Whether the rails carry the German cross-level spectrum besides the vertical profile (left z_v + b theta, right z_v - b theta; German spectra only)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 59 -->
     <ScalarVariable name="wheelset[1].offset" valueReference="1050" description="Distance of wheelset 1 behind wheelset 1 along the direction of travel [m] (wheelset 1: 0; increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 60 -->
     <ScalarVariable name="wheelset[1].left.flat.depth" valueReference="1019" description="Rounded flat depth d of wheelset 1&apos;s left wheel [m] (0 = a round wheel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="2e-4"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 61 -->
     <ScalarVariable name="wheelset[1].right.flat.depth" valueReference="2019" description="Rounded flat depth d of wheelset 1&apos;s right wheel [m] (0 = a round wheel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 62 -->
     <ScalarVariable name="wheelset[1].displacement" valueReference="1060" description="Bounce z of wheelset 1, the mean of its wheels&apos; displacements, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 63 -->
     <ScalarVariable name="wheelset[1].roll" valueReference="1061" description="Roll phi of wheelset 1, positive when its left wheel is lower: (z_left - z_right)/(2 b), b = 0.75 m [rad]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 64 -->
     <ScalarVariable name="wheelset[2].offset" valueReference="3050" description="Distance of wheelset 2 behind wheelset 1 along the direction of travel [m] (wheelset 1: 0; increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="2.5"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 65 -->
     <ScalarVariable name="wheelset[2].left.flat.depth" valueReference="3019" description="Rounded flat depth d of wheelset 2&apos;s left wheel [m] (0 = a round wheel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 66 -->
     <ScalarVariable name="wheelset[2].right.flat.depth" valueReference="4019" description="Rounded flat depth d of wheelset 2&apos;s right wheel [m] (0 = a round wheel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 67 -->
     <ScalarVariable name="wheelset[2].displacement" valueReference="3060" description="Bounce z of wheelset 2, the mean of its wheels&apos; displacements, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 68 -->
     <ScalarVariable name="wheelset[2].roll" valueReference="3061" description="Roll phi of wheelset 2, positive when its left wheel is lower: (z_left - z_right)/(2 b), b = 0.75 m [rad]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 69 -->
     <ScalarVariable name="wheelset[3].offset" valueReference="5050" description="Distance of wheelset 3 behind wheelset 1 along the direction of travel [m] (wheelset 1: 0; increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="19"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 70 -->
     <ScalarVariable name="wheelset[3].left.flat.depth" valueReference="5019" description="Rounded flat depth d of wheelset 3&apos;s left wheel [m] (0 = a round wheel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 71 -->
     <ScalarVariable name="wheelset[3].right.flat.depth" valueReference="6019" description="Rounded flat depth d of wheelset 3&apos;s right wheel [m] (0 = a round wheel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 72 -->
     <ScalarVariable name="wheelset[3].displacement" valueReference="5060" description="Bounce z of wheelset 3, the mean of its wheels&apos; displacements, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 73 -->
     <ScalarVariable name="wheelset[3].roll" valueReference="5061" description="Roll phi of wheelset 3, positive when its left wheel is lower: (z_left - z_right)/(2 b), b = 0.75 m [rad]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 74 -->
     <ScalarVariable name="wheelset[4].offset" valueReference="7050" description="Distance of wheelset 4 behind wheelset 1 along the direction of travel [m] (wheelset 1: 0; increasing)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="21.5"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 75 -->
     <ScalarVariable name="wheelset[4].left.flat.depth" valueReference="7019" description="Rounded flat depth d of wheelset 4&apos;s left wheel [m] (0 = a round wheel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 76 -->
     <ScalarVariable name="wheelset[4].right.flat.depth" valueReference="8019" description="Rounded flat depth d of wheelset 4&apos;s right wheel [m] (0 = a round wheel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 77 -->
     <ScalarVariable name="wheelset[4].displacement" valueReference="7060" description="Bounce z of wheelset 4, the mean of its wheels&apos; displacements, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 78 -->
     <ScalarVariable name="wheelset[4].roll" valueReference="7061" description="Roll phi of wheelset 4, positive when its left wheel is lower: (z_left - z_right)/(2 b), b = 0.75 m [rad]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 79 -->
     <ScalarVariable name="wheelset[1].left.staticLoad" valueReference="1101" description="Static load Q of wheelset 1&apos;s left wheel on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 80 -->
     <ScalarVariable name="wheelset[1].left.bogieDisplacement" valueReference="1102" description="Vertical displacement of the bogie point at wheelset 1&apos;s left wheel&apos;s primary suspension (+-suspension.lateralSemiSpacing), downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 81 -->
     <ScalarVariable name="wheelset[1].left.bogieVelocity" valueReference="1103" description="Vertical velocity of the bogie point at wheelset 1&apos;s left wheel&apos;s primary suspension, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 82 -->
     <ScalarVariable name="wheelset[1].left.railIrregularity" valueReference="1104" description="External irregularity r at wheelset 1&apos;s left wheel&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 83 -->
     <ScalarVariable name="wheelset[1].left.contactForce" valueReference="1200" description="Vertical contact force F_c of wheelset 1&apos;s left wheel, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 84 -->
     <ScalarVariable name="wheelset[1].left.wheelDisplacement" valueReference="1201" description="Displacement z_w of wheelset 1&apos;s left wheel, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 85 -->
     <ScalarVariable name="wheelset[1].left.railDisplacement" valueReference="1202" description="Rail displacement under wheelset 1&apos;s left wheel, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 86 -->
     <ScalarVariable name="wheelset[1].left.contactDeflection" valueReference="1203" description="Hertz deflection delta of wheelset 1&apos;s left wheel, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 87 -->
     <ScalarVariable name="wheelset[1].left.wheelVelocity" valueReference="1204" description="Vertical velocity of wheelset 1&apos;s left wheel, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 88 -->
     <ScalarVariable name="wheelset[1].left.suspensionForce" valueReference="1205" description="Force P of static load and primary suspension on wheelset 1&apos;s left wheel&apos;s side of the wheelset, in its spring at +-lateralSemiSpacing, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 89 -->
     <ScalarVariable name="wheelset[1].left.irregularity" valueReference="1208" description="Irregularity seen at wheelset 1&apos;s left wheel&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 90 -->
     <ScalarVariable name="wheelset[1].left.contactLost" valueReference="1210" description="True while wheelset 1&apos;s left wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 91 -->
     <ScalarVariable name="wheelset[1].right.staticLoad" valueReference="2101" description="Static load Q of wheelset 1&apos;s right wheel on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 92 -->
     <ScalarVariable name="wheelset[1].right.bogieDisplacement" valueReference="2102" description="Vertical displacement of the bogie point at wheelset 1&apos;s right wheel&apos;s primary suspension (+-suspension.lateralSemiSpacing), downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 93 -->
     <ScalarVariable name="wheelset[1].right.bogieVelocity" valueReference="2103" description="Vertical velocity of the bogie point at wheelset 1&apos;s right wheel&apos;s primary suspension, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 94 -->
     <ScalarVariable name="wheelset[1].right.railIrregularity" valueReference="2104" description="External irregularity r at wheelset 1&apos;s right wheel&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 95 -->
     <ScalarVariable name="wheelset[1].right.contactForce" valueReference="2200" description="Vertical contact force F_c of wheelset 1&apos;s right wheel, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 96 -->
     <ScalarVariable name="wheelset[1].right.wheelDisplacement" valueReference="2201" description="Displacement z_w of wheelset 1&apos;s right wheel, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 97 -->
     <ScalarVariable name="wheelset[1].right.railDisplacement" valueReference="2202" description="Rail displacement under wheelset 1&apos;s right wheel, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 98 -->
     <ScalarVariable name="wheelset[1].right.contactDeflection" valueReference="2203" description="Hertz deflection delta of wheelset 1&apos;s right wheel, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 99 -->
     <ScalarVariable name="wheelset[1].right.wheelVelocity" valueReference="2204" description="Vertical velocity of wheelset 1&apos;s right wheel, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 100 -->
     <ScalarVariable name="wheelset[1].right.suspensionForce" valueReference="2205" description="Force P of static load and primary suspension on wheelset 1&apos;s right wheel&apos;s side of the wheelset, in its spring at +-lateralSemiSpacing, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 101 -->
     <ScalarVariable name="wheelset[1].right.irregularity" valueReference="2208" description="Irregularity seen at wheelset 1&apos;s right wheel&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 102 -->
     <ScalarVariable name="wheelset[1].right.contactLost" valueReference="2210" description="True while wheelset 1&apos;s right wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 103 -->
     <ScalarVariable name="wheelset[2].left.staticLoad" valueReference="3101" description="Static load Q of wheelset 2&apos;s left wheel on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 104 -->
     <ScalarVariable name="wheelset[2].left.bogieDisplacement" valueReference="3102" description="Vertical displacement of the bogie point at wheelset 2&apos;s left wheel&apos;s primary suspension (+-suspension.lateralSemiSpacing), downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 105 -->
     <ScalarVariable name="wheelset[2].left.bogieVelocity" valueReference="3103" description="Vertical velocity of the bogie point at wheelset 2&apos;s left wheel&apos;s primary suspension, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 106 -->
     <ScalarVariable name="wheelset[2].left.railIrregularity" valueReference="3104" description="External irregularity r at wheelset 2&apos;s left wheel&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 107 -->
     <ScalarVariable name="wheelset[2].left.contactForce" valueReference="3200" description="Vertical contact force F_c of wheelset 2&apos;s left wheel, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 108 -->
     <ScalarVariable name="wheelset[2].left.wheelDisplacement" valueReference="3201" description="Displacement z_w of wheelset 2&apos;s left wheel, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 109 -->
     <ScalarVariable name="wheelset[2].left.railDisplacement" valueReference="3202" description="Rail displacement under wheelset 2&apos;s left wheel, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 110 -->
     <ScalarVariable name="wheelset[2].left.contactDeflection" valueReference="3203" description="Hertz deflection delta of wheelset 2&apos;s left wheel, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 111 -->
     <ScalarVariable name="wheelset[2].left.wheelVelocity" valueReference="3204" description="Vertical velocity of wheelset 2&apos;s left wheel, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 112 -->
     <ScalarVariable name="wheelset[2].left.suspensionForce" valueReference="3205" description="Force P of static load and primary suspension on wheelset 2&apos;s left wheel&apos;s side of the wheelset, in its spring at +-lateralSemiSpacing, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 113 -->
     <ScalarVariable name="wheelset[2].left.irregularity" valueReference="3208" description="Irregularity seen at wheelset 2&apos;s left wheel&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 112 -->
+    <!-- 114 -->
     <ScalarVariable name="wheelset[2].left.contactLost" valueReference="3210" description="True while wheelset 2&apos;s left wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 113 -->
+    <!-- 115 -->
     <ScalarVariable name="wheelset[2].right.staticLoad" valueReference="4101" description="Static load Q of wheelset 2&apos;s right wheel on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 114 -->
+    <!-- 116 -->
     <ScalarVariable name="wheelset[2].right.bogieDisplacement" valueReference="4102" description="Vertical displacement of the bogie point at wheelset 2&apos;s right wheel&apos;s primary suspension (+-suspension.lateralSemiSpacing), downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 115 -->
+    <!-- 117 -->
     <ScalarVariable name="wheelset[2].right.bogieVelocity" valueReference="4103" description="Vertical velocity of the bogie point at wheelset 2&apos;s right wheel&apos;s primary suspension, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 118 -->
     <ScalarVariable name="wheelset[2].right.railIrregularity" valueReference="4104" description="External irregularity r at wheelset 2&apos;s right wheel&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 119 -->
     <ScalarVariable name="wheelset[2].right.contactForce" valueReference="4200" description="Vertical contact force F_c of wheelset 2&apos;s right wheel, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 120 -->
     <ScalarVariable name="wheelset[2].right.wheelDisplacement" valueReference="4201" description="Displacement z_w of wheelset 2&apos;s right wheel, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 121 -->
     <ScalarVariable name="wheelset[2].right.railDisplacement" valueReference="4202" description="Rail displacement under wheelset 2&apos;s right wheel, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 122 -->
     <ScalarVariable name="wheelset[2].right.contactDeflection" valueReference="4203" description="Hertz deflection delta of wheelset 2&apos;s right wheel, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 123 -->
     <ScalarVariable name="wheelset[2].right.wheelVelocity" valueReference="4204" description="Vertical velocity of wheelset 2&apos;s right wheel, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 124 -->
     <ScalarVariable name="wheelset[2].right.suspensionForce" valueReference="4205" description="Force P of static load and primary suspension on wheelset 2&apos;s right wheel&apos;s side of the wheelset, in its spring at +-lateralSemiSpacing, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 123 -->
+    <!-- 125 -->
     <ScalarVariable name="wheelset[2].right.irregularity" valueReference="4208" description="Irregularity seen at wheelset 2&apos;s right wheel&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 124 -->
+    <!-- 126 -->
     <ScalarVariable name="wheelset[2].right.contactLost" valueReference="4210" description="True while wheelset 2&apos;s right wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 125 -->
+    <!-- 127 -->
     <ScalarVariable name="wheelset[3].left.staticLoad" valueReference="5101" description="Static load Q of wheelset 3&apos;s left wheel on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 126 -->
+    <!-- 128 -->
     <ScalarVariable name="wheelset[3].left.bogieDisplacement" valueReference="5102" description="Vertical displacement of the bogie point at wheelset 3&apos;s left wheel&apos;s primary suspension (+-suspension.lateralSemiSpacing), downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 127 -->
+    <!-- 129 -->
     <ScalarVariable name="wheelset[3].left.bogieVelocity" valueReference="5103" description="Vertical velocity of the bogie point at wheelset 3&apos;s left wheel&apos;s primary suspension, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 128 -->
+    <!-- 130 -->
     <ScalarVariable name="wheelset[3].left.railIrregularity" valueReference="5104" description="External irregularity r at wheelset 3&apos;s left wheel&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 129 -->
+    <!-- 131 -->
     <ScalarVariable name="wheelset[3].left.contactForce" valueReference="5200" description="Vertical contact force F_c of wheelset 3&apos;s left wheel, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 130 -->
+    <!-- 132 -->
     <ScalarVariable name="wheelset[3].left.wheelDisplacement" valueReference="5201" description="Displacement z_w of wheelset 3&apos;s left wheel, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 131 -->
+    <!-- 133 -->
     <ScalarVariable name="wheelset[3].left.railDisplacement" valueReference="5202" description="Rail displacement under wheelset 3&apos;s left wheel, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 132 -->
+    <!-- 134 -->
     <ScalarVariable name="wheelset[3].left.contactDeflection" valueReference="5203" description="Hertz deflection delta of wheelset 3&apos;s left wheel, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 133 -->
+    <!-- 135 -->
     <ScalarVariable name="wheelset[3].left.wheelVelocity" valueReference="5204" description="Vertical velocity of wheelset 3&apos;s left wheel, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 134 -->
+    <!-- 136 -->
     <ScalarVariable name="wheelset[3].left.suspensionForce" valueReference="5205" description="Force P of static load and primary suspension on wheelset 3&apos;s left wheel&apos;s side of the wheelset, in its spring at +-lateralSemiSpacing, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 135 -->
+    <!-- 137 -->
     <ScalarVariable name="wheelset[3].left.irregularity" valueReference="5208" description="Irregularity seen at wheelset 3&apos;s left wheel&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 136 -->
+    <!-- 138 -->
     <ScalarVariable name="wheelset[3].left.contactLost" valueReference="5210" description="True while wheelset 3&apos;s left wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 137 -->
+    <!-- 139 -->
     <ScalarVariable name="wheelset[3].right.staticLoad" valueReference="6101" description="Static load Q of wheelset 3&apos;s right wheel on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 138 -->
+    <!-- 140 -->
     <ScalarVariable name="wheelset[3].right.bogieDisplacement" valueReference="6102" description="Vertical displacement of the bogie point at wheelset 3&apos;s right wheel&apos;s primary suspension (+-suspension.lateralSemiSpacing), downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 139 -->
+    <!-- 141 -->
     <ScalarVariable name="wheelset[3].right.bogieVelocity" valueReference="6103" description="Vertical velocity of the bogie point at wheelset 3&apos;s right wheel&apos;s primary suspension, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 140 -->
+    <!-- 142 -->
     <ScalarVariable name="wheelset[3].right.railIrregularity" valueReference="6104" description="External irregularity r at wheelset 3&apos;s right wheel&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 141 -->
+    <!-- 143 -->
     <ScalarVariable name="wheelset[3].right.contactForce" valueReference="6200" description="Vertical contact force F_c of wheelset 3&apos;s right wheel, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 142 -->
+    <!-- 144 -->
     <ScalarVariable name="wheelset[3].right.wheelDisplacement" valueReference="6201" description="Displacement z_w of wheelset 3&apos;s right wheel, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 143 -->
+    <!-- 145 -->
     <ScalarVariable name="wheelset[3].right.railDisplacement" valueReference="6202" description="Rail displacement under wheelset 3&apos;s right wheel, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 144 -->
+    <!-- 146 -->
     <ScalarVariable name="wheelset[3].right.contactDeflection" valueReference="6203" description="Hertz deflection delta of wheelset 3&apos;s right wheel, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 145 -->
+    <!-- 147 -->
     <ScalarVariable name="wheelset[3].right.wheelVelocity" valueReference="6204" description="Vertical velocity of wheelset 3&apos;s right wheel, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 146 -->
+    <!-- 148 -->
     <ScalarVariable name="wheelset[3].right.suspensionForce" valueReference="6205" description="Force P of static load and primary suspension on wheelset 3&apos;s right wheel&apos;s side of the wheelset, in its spring at +-lateralSemiSpacing, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 147 -->
+    <!-- 149 -->
     <ScalarVariable name="wheelset[3].right.irregularity" valueReference="6208" description="Irregularity seen at wheelset 3&apos;s right wheel&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 148 -->
+    <!-- 150 -->
     <ScalarVariable name="wheelset[3].right.contactLost" valueReference="6210" description="True while wheelset 3&apos;s right wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 149 -->
+    <!-- 151 -->
     <ScalarVariable name="wheelset[4].left.staticLoad" valueReference="7101" description="Static load Q of wheelset 4&apos;s left wheel on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 150 -->
+    <!-- 152 -->
     <ScalarVariable name="wheelset[4].left.bogieDisplacement" valueReference="7102" description="Vertical displacement of the bogie point at wheelset 4&apos;s left wheel&apos;s primary suspension (+-suspension.lateralSemiSpacing), downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 151 -->
+    <!-- 153 -->
     <ScalarVariable name="wheelset[4].left.bogieVelocity" valueReference="7103" description="Vertical velocity of the bogie point at wheelset 4&apos;s left wheel&apos;s primary suspension, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 152 -->
+    <!-- 154 -->
     <ScalarVariable name="wheelset[4].left.railIrregularity" valueReference="7104" description="External irregularity r at wheelset 4&apos;s left wheel&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 153 -->
+    <!-- 155 -->
     <ScalarVariable name="wheelset[4].left.contactForce" valueReference="7200" description="Vertical contact force F_c of wheelset 4&apos;s left wheel, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 154 -->
+    <!-- 156 -->
     <ScalarVariable name="wheelset[4].left.wheelDisplacement" valueReference="7201" description="Displacement z_w of wheelset 4&apos;s left wheel, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 155 -->
+    <!-- 157 -->
     <ScalarVariable name="wheelset[4].left.railDisplacement" valueReference="7202" description="Rail displacement under wheelset 4&apos;s left wheel, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 156 -->
+    <!-- 158 -->
     <ScalarVariable name="wheelset[4].left.contactDeflection" valueReference="7203" description="Hertz deflection delta of wheelset 4&apos;s left wheel, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 157 -->
+    <!-- 159 -->
     <ScalarVariable name="wheelset[4].left.wheelVelocity" valueReference="7204" description="Vertical velocity of wheelset 4&apos;s left wheel, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 158 -->
+    <!-- 160 -->
     <ScalarVariable name="wheelset[4].left.suspensionForce" valueReference="7205" description="Force P of static load and primary suspension on wheelset 4&apos;s left wheel&apos;s side of the wheelset, in its spring at +-lateralSemiSpacing, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 159 -->
+    <!-- 161 -->
     <ScalarVariable name="wheelset[4].left.irregularity" valueReference="7208" description="Irregularity seen at wheelset 4&apos;s left wheel&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 160 -->
+    <!-- 162 -->
     <ScalarVariable name="wheelset[4].left.contactLost" valueReference="7210" description="True while wheelset 4&apos;s left wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 161 -->
+    <!-- 163 -->
     <ScalarVariable name="wheelset[4].right.staticLoad" valueReference="8101" description="Static load Q of wheelset 4&apos;s right wheel on the rail, wheel weight included [N]" causality="input" variability="continuous">
       <Real unit="N" min="0" max="1e7" start="61128.6"/>
     </ScalarVariable>
-    <!-- 162 -->
+    <!-- 164 -->
     <ScalarVariable name="wheelset[4].right.bogieDisplacement" valueReference="8102" description="Vertical displacement of the bogie point at wheelset 4&apos;s right wheel&apos;s primary suspension (+-suspension.lateralSemiSpacing), downward positive [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 163 -->
+    <!-- 165 -->
     <ScalarVariable name="wheelset[4].right.bogieVelocity" valueReference="8103" description="Vertical velocity of the bogie point at wheelset 4&apos;s right wheel&apos;s primary suspension, downward positive [m/s]" causality="input" variability="continuous">
       <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
-    <!-- 164 -->
+    <!-- 166 -->
     <ScalarVariable name="wheelset[4].right.railIrregularity" valueReference="8104" description="External irregularity r at wheelset 4&apos;s right wheel&apos;s contact, positive = dip [m]" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 165 -->
+    <!-- 167 -->
     <ScalarVariable name="wheelset[4].right.contactForce" valueReference="8200" description="Vertical contact force F_c of wheelset 4&apos;s right wheel, compression positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 166 -->
+    <!-- 168 -->
     <ScalarVariable name="wheelset[4].right.wheelDisplacement" valueReference="8201" description="Displacement z_w of wheelset 4&apos;s right wheel, downward positive from the unloaded touching position [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 167 -->
+    <!-- 169 -->
     <ScalarVariable name="wheelset[4].right.railDisplacement" valueReference="8202" description="Rail displacement under wheelset 4&apos;s right wheel, downward positive [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 168 -->
+    <!-- 170 -->
     <ScalarVariable name="wheelset[4].right.contactDeflection" valueReference="8203" description="Hertz deflection delta of wheelset 4&apos;s right wheel, negative while separated [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 169 -->
+    <!-- 171 -->
     <ScalarVariable name="wheelset[4].right.wheelVelocity" valueReference="8204" description="Vertical velocity of wheelset 4&apos;s right wheel, downward positive [m/s]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 170 -->
+    <!-- 172 -->
     <ScalarVariable name="wheelset[4].right.suspensionForce" valueReference="8205" description="Force P of static load and primary suspension on wheelset 4&apos;s right wheel&apos;s side of the wheelset, in its spring at +-lateralSemiSpacing, downward positive [N]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 171 -->
+    <!-- 173 -->
     <ScalarVariable name="wheelset[4].right.irregularity" valueReference="8208" description="Irregularity seen at wheelset 4&apos;s right wheel&apos;s contact now: its flat plus its railIrregularity [m]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 172 -->
+    <!-- 174 -->
     <ScalarVariable name="wheelset[4].right.contactLost" valueReference="8210" description="True while wheelset 4&apos;s right wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -777,154 +785,154 @@
     <Outputs>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies="77 78 79 89 101 113 125 137 149 161" dependenciesKind="dependent fixed fixed fixed fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
+      <Unknown index="88" dependencies="79 80 81 91 103 115 127 139 151 163" dependenciesKind="dependent fixed fixed fixed fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies="77 89 90 91 101 113 125 137 149 161" dependenciesKind="fixed dependent fixed fixed fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
+      <Unknown index="100" dependencies="79 91 92 93 103 115 127 139 151 163" dependenciesKind="fixed dependent fixed fixed fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
       <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies="77 89 101 102 103 113 125 137 149 161" dependenciesKind="fixed fixed dependent fixed fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
+      <Unknown index="112" dependencies="79 91 103 104 105 115 127 139 151 163" dependenciesKind="fixed fixed dependent fixed fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
       <Unknown index="119" dependencies=""/>
       <Unknown index="120" dependencies=""/>
       <Unknown index="121" dependencies=""/>
-      <Unknown index="122" dependencies="77 89 101 113 114 115 125 137 149 161" dependenciesKind="fixed fixed fixed dependent fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
-      <Unknown index="130" dependencies=""/>
+      <Unknown index="124" dependencies="79 91 103 115 116 117 127 139 151 163" dependenciesKind="fixed fixed fixed dependent fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
       <Unknown index="131" dependencies=""/>
       <Unknown index="132" dependencies=""/>
       <Unknown index="133" dependencies=""/>
-      <Unknown index="134" dependencies="77 89 101 113 125 126 127 137 149 161" dependenciesKind="fixed fixed fixed fixed dependent fixed fixed fixed fixed fixed"/>
+      <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
+      <Unknown index="136" dependencies="79 91 103 115 127 128 129 139 151 163" dependenciesKind="fixed fixed fixed fixed dependent fixed fixed fixed fixed fixed"/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
       <Unknown index="143" dependencies=""/>
       <Unknown index="144" dependencies=""/>
       <Unknown index="145" dependencies=""/>
-      <Unknown index="146" dependencies="77 89 101 113 125 137 138 139 149 161" dependenciesKind="fixed fixed fixed fixed fixed dependent fixed fixed fixed fixed"/>
+      <Unknown index="146" dependencies=""/>
       <Unknown index="147" dependencies=""/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="153" dependencies=""/>
-      <Unknown index="154" dependencies=""/>
+      <Unknown index="148" dependencies="79 91 103 115 127 139 140 141 151 163" dependenciesKind="fixed fixed fixed fixed fixed dependent fixed fixed fixed fixed"/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
       <Unknown index="155" dependencies=""/>
       <Unknown index="156" dependencies=""/>
       <Unknown index="157" dependencies=""/>
-      <Unknown index="158" dependencies="77 89 101 113 125 137 149 150 151 161" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent fixed fixed fixed"/>
+      <Unknown index="158" dependencies=""/>
       <Unknown index="159" dependencies=""/>
-      <Unknown index="160" dependencies=""/>
-      <Unknown index="165" dependencies=""/>
-      <Unknown index="166" dependencies=""/>
+      <Unknown index="160" dependencies="79 91 103 115 127 139 151 152 153 163" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent fixed fixed fixed"/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
       <Unknown index="167" dependencies=""/>
       <Unknown index="168" dependencies=""/>
       <Unknown index="169" dependencies=""/>
-      <Unknown index="170" dependencies="77 89 101 113 125 137 149 161 162 163" dependenciesKind="fixed fixed fixed fixed fixed fixed fixed dependent fixed fixed"/>
+      <Unknown index="170" dependencies=""/>
       <Unknown index="171" dependencies=""/>
-      <Unknown index="172" dependencies=""/>
+      <Unknown index="172" dependencies="79 91 103 115 127 139 151 163 164 165" dependenciesKind="fixed fixed fixed fixed fixed fixed fixed dependent fixed fixed"/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="47"/>
       <Unknown index="48"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
       <Unknown index="88"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
       <Unknown index="99"/>
       <Unknown index="100"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
       <Unknown index="112"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
       <Unknown index="119"/>
       <Unknown index="120"/>
       <Unknown index="121"/>
       <Unknown index="122"/>
       <Unknown index="123"/>
       <Unknown index="124"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
       <Unknown index="131"/>
       <Unknown index="132"/>
       <Unknown index="133"/>
       <Unknown index="134"/>
       <Unknown index="135"/>
       <Unknown index="136"/>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
       <Unknown index="143"/>
       <Unknown index="144"/>
       <Unknown index="145"/>
       <Unknown index="146"/>
       <Unknown index="147"/>
       <Unknown index="148"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
       <Unknown index="155"/>
       <Unknown index="156"/>
       <Unknown index="157"/>
       <Unknown index="158"/>
       <Unknown index="159"/>
       <Unknown index="160"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
       <Unknown index="167"/>
       <Unknown index="168"/>
       <Unknown index="169"/>
       <Unknown index="170"/>
       <Unknown index="171"/>
       <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

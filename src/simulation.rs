@@ -388,8 +388,8 @@ impl Simulation {
         let half = HalfTrack { contacts: &rail_contacts, window: window.as_ref(), observed: &observed, extra: &extra, scheme, cutoff };
         let integrator: Box<dyn TrackIntegrator> = if params.track.model == TrackModel::Continuous {
             Box::new(ContinuousTrack::new(params)?)
-        } else if let Some((_, (antisymmetric, grounding))) = &halves {
-            let antisymmetric_track = Track::with_seat_grounding(antisymmetric, *grounding);
+        } else if let Some((_, (antisymmetric, ties))) = &halves {
+            let antisymmetric_track = Track::with_ties(antisymmetric, *ties);
             let symmetric = half.integrator(&choice, &track, params.solver.time_step)?;
             let antisymmetric = half.integrator(&choice, &antisymmetric_track, params.solver.time_step)?;
             Box::new(TwoRails::new(symmetric, antisymmetric, per_rail, track.dof_count(), combinations))

@@ -115,10 +115,8 @@ fn with_identical_sides_every_output_is_the_half_tracks() {
         for n in [1, 4] {
             for moving in [false, true] {
                 let mut c = complete_on(&path, n);
-                if c.rail.track.support == TrackSupport::Slab {
-                    let e = Simulation::complete(&c, &Inputs::default(), Options::default()).unwrap_err();
-                    assert!(e.to_string().contains("slab"), "{e}");
-                    continue;
+                if moving && c.rail.track.support == TrackSupport::Slab && c.rail.slab.length > 0.0 {
+                    continue; // (a jointed slab does not repeat bay by bay: stationary contacts only)
                 }
                 c.rail.contact.moving = moving;
                 // The same flat on both wheels of wheelset 1, the vertical profile without a cross-level.
@@ -262,4 +260,58 @@ fn a_static_cross_level_step_changes_the_loads_by_the_roll_stiffness() {
             assert!((end.wheels[i].contact_force - start.wheels[i].contact_force).abs() < 1e-6 * Q, "wheel {i} drifted");
         }
     }
+}
+
+/// Every integrator that serves one rail serves two: the modal one (one wheelset, stationary)
+/// against the sparse reference to round-off, the truncated modal one (four wheelsets moving,
+/// the antisymmetric modes its own) within its truncation's 10⁻³ Q of the half track.
+#[test]
+fn every_integrator_serves_two_rails() {
+    use wheelrail::Integrator;
+    let run = |c: &CompleteParameters, integrator: Integrator, speed: f64, steps: usize| {
+        let n = 2 * c.wheelset_count();
+        let mut inputs = Inputs { speed, ..Inputs::default() };
+        for w in inputs.wheels.iter_mut() {
+            w.static_load = Q;
+        }
+        let mut sim = Simulation::complete(c, &inputs, Options { integrator, ..Options::default() }).unwrap();
+        assert_eq!(sim.integrator().0, if integrator == Integrator::Auto { sim.integrator().0 } else { integrator });
+        (0..steps)
+            .map(|_| {
+                sim.advance(5e-4, &inputs).unwrap();
+                sim.outputs().wheels[..n].iter().map(|w| w.contact_force).collect::<Vec<f64>>()
+            })
+            .collect::<Vec<_>>()
+    };
+    let worst = |a: &[Vec<f64>], b: &[Vec<f64>]| {
+        a.iter().zip(b).flat_map(|(x, y)| x.iter().zip(y).map(|(p, q)| (p - q).abs())).fold(0.0, f64::max)
+    };
+    let one = CompleteParameters::with_wheelsets(1);
+    let (modal, sparse) = (run(&one, Integrator::Modal, 18.0, 60), run(&one, Integrator::Sparse, 18.0, 60));
+    let off = worst(&modal, &sparse);
+    eprintln!("one wheelset, modal against sparse: {off:.3e} N");
+    assert!(off <= 1e-6 * Q, "{off} N");
+    let mut four = CompleteParameters::with_wheelsets(4);
+    four.rail.contact.moving = true;
+    let (truncated, sparse) = (run(&four, Integrator::Truncated, 30.0, 60), run(&four, Integrator::Sparse, 30.0, 60));
+    let off = worst(&truncated, &sparse);
+    // The half track's own truncation in the same run: four wheels moving at 30 m/s.
+    let mut half = four.one_wheel_per_wheelset();
+    half.wheel.mass = 0.5 * four.wheelset.mass;
+    let half_run = |integrator: Integrator| {
+        let mut inputs = Inputs { speed: 30.0, ..Inputs::default() };
+        for w in inputs.wheels.iter_mut() {
+            w.static_load = Q;
+        }
+        let mut sim = Simulation::with_options(&half, &inputs, Options { integrator, ..Options::default() }).unwrap();
+        (0..60)
+            .map(|_| {
+                sim.advance(5e-4, &inputs).unwrap();
+                sim.outputs().wheels[..4].iter().map(|w| w.contact_force).collect::<Vec<f64>>()
+            })
+            .collect::<Vec<_>>()
+    };
+    let half_off = worst(&half_run(Integrator::Truncated), &half_run(Integrator::Sparse));
+    eprintln!("four wheelsets moving, truncated against sparse: {off:.3e} N ({:.2e} Q); the half track's four wheels: {half_off:.3e} N", off / Q);
+    assert!(off <= 1.5 * half_off + 1e-6 * Q, "{off} N against the half track's {half_off} N");
 }

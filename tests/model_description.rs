@@ -188,9 +188,21 @@ fn the_tables_are_consistent_with_what_the_xml_declares() {
                 let start = v.start.unwrap_or_else(|| panic!("{}: parameters and inputs have a start", v.name)).as_f64();
                 assert!(v.min.is_none_or(|m| start >= m) && v.max.is_none_or(|m| start <= m), "{}: start within range", v.name);
             }
-            // A generated per-wheel row is named for its index (wheel[index + 1].…).
-            if v.index > 0 {
-                assert!(v.name.contains(&format!("[{}]", v.index + 1)), "{}: index {}", v.name, v.index);
+            // A generated per-wheel row is named for its index: wheel[index + 1].…, or per side of a
+            // wheelset wheelset[index / 2 + 1].left.… (even index) or .right.… (odd); a row without
+            // an index in its name borrows another table's row (its index is its place there).
+            if v.index > 0 && v.name.contains('[') {
+                let side = if v.index % 2 == 0 { "left" } else { "right" };
+                let per_side = format!("wheelset[{}].{side}.", v.index / 2 + 1);
+                let per_wheelset = format!("wheelset[{}].", v.index + 1);
+                let named = if v.name.contains(".left.") || v.name.contains(".right.") {
+                    v.name.starts_with(&per_side)
+                } else if v.name.starts_with("wheelset[") {
+                    v.name.starts_with(&per_wheelset)
+                } else {
+                    v.name.contains(&format!("[{}]", v.index + 1))
+                };
+                assert!(named, "{}: index {}", v.name, v.index);
             }
         }
         for ty in case.fmu.enum_types() {

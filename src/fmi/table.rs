@@ -130,7 +130,9 @@ pub struct Variable<A> {
     pub name: &'static str,
     pub value_reference: u32,
     /// The array element the row stands for, passed to its access functions: 0-based wheel
-    /// (or body) index of a generated per-wheel row; 0 for every other row.
+    /// (or body) index of a generated per-wheel row (a wheelset's left wheel 2i, its right one
+    /// 2i + 1); a row that reads and writes through another table's row, its place in that table
+    /// (`src/fmus/wheelset_track.rs`); 0 for every other row.
     pub index: usize,
     pub ty: VarType,
     pub causality: Causality,

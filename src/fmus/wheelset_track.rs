@@ -8,7 +8,8 @@
 //!   per wheel here, not `vehicle.*`), read and written through `WheelRail.fmu`'s own rows;
 //! - the complete track's own: `sleeper.type` (80), `sleeper.tieBarStiffness` (81),
 //!   `sleeper.mass` (82), `sleeper.rollInertia` (83), `wheelset.mass` (84),
-//!   `wheelset.rollInertia` (85), `suspension.lateralSemiSpacing` (86), `irregularity.crossLevel` (87);
+//!   `wheelset.rollInertia` (85), `suspension.lateralSemiSpacing` (86), `irregularity.crossLevel` (87),
+//!   `slab.width` (88), `slab.torsionalStiffness` (89);
 //! - per wheelset i and side, every per-wheel input and output of `WheelRail4.fmu`, named
 //!   `wheelset[i].left.…` and `wheelset[i].right.…`, with the value reference of wheel
 //!   w = 2(i − 1) + 1 (left) or + 2 (right) of the N-wheel table, 1000·w + k (so
@@ -144,6 +145,11 @@ impl WheelsetTrack {
                 "Wheelset mass m, both wheels and the axle [kg]", wheelset.mass)),
             fixed(complete_real!("wheelset.rollInertia", 85, "kg.m2", d.wheelset.roll_inertia, f64::MIN_POSITIVE,
                 "Wheelset roll inertia about its centre I [kg.m2] (the Manchester benchmark's ratio I/m = 0.62 m2)", wheelset.roll_inertia)),
+            fixed(complete_real!("slab.width", 88, "m", d.slab.width, 1.5,
+                "Slab track: width B of the slab under both rails [m]; its roll inertia and its bending in roll scale by B^2/(12 b^2)", slab.width)),
+            fixed(complete_real!("slab.torsionalStiffness", 89, "N.m2", d.slab.torsional_stiffness, 0.0,
+                "Slab track: torsional stiffness G J of the slab under both rails [N.m2] (default: the 2.8 m x 0.3 m concrete slab)",
+                slab.torsional_stiffness)),
             fixed(complete_real!("suspension.lateralSemiSpacing", 86, "m", d.lateral_semi_spacing, 0.05,
                 "Lateral semi-spacing a of the primary suspensions, each at +-a from the track centre [m] (the wheels run at +-0.75 m)",
                 lateral_semi_spacing)),

@@ -12,7 +12,11 @@
 //!   the antisymmetric half each block has a spring 2k_t to the ground;
 //! - **monoblock**: a rigid sleeper of mass m_s and roll inertia I_s with its rail seats at ±b
 //!   has the kinetic energy ½m_s ż² + ½I_s φ̇², z = u_s, φ = u_a/b: each rail seat carries
-//!   m_s/2 in the symmetric half and I_s/(2b²) in the antisymmetric one.
+//!   m_s/2 in the symmetric half and I_s/(2b²) in the antisymmetric one;
+//! - **slab**: a slab of width B under both rails, each rail's half slab m'_s, E_sI_s, rolls
+//!   as a plate w(x, y) = y φ(x): its roll inertia m'_s B²/12·2 and its bending in roll
+//!   E (t³/12)(B³/12) φ''² give the antisymmetric half's slab m'_s r and E_sI_s r,
+//!   r = B²/(12 b²), and its torsion G J φ'² a string of tension G J/(2b²) on it.
 //!
 //! The wheelset splits the same way ([`WheelsetParameters`], [`crate::vehicle::wheelset`]): its
 //! wheels at ±b, its primary suspensions at ±a, the lever ρ = a/b. Only the Hertz contacts,
@@ -38,6 +42,16 @@ pub enum SleeperType {
     BiBlock = 1,
     /// One rigid sleeper with bounce and roll, the layers under each rail seat.
     Monoblock = 2,
+}
+
+/// What ties a half track to the other rail's mirror image: the terms the antisymmetric half
+/// of the complete track adds ([`CompleteParameters::antisymmetric_half`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RailTies {
+    /// A spring from every rail seat's block to the ground [N/m]: a bi-block's tie bar, 2k_t.
+    pub seat_grounding: f64,
+    /// A string on the slab's deflection [N]: the slab's torsion G J/(2b²) (slab track).
+    pub slab_tension: f64,
 }
 
 /// The sleepers of the complete track (`sleeper.*`).
@@ -99,6 +113,27 @@ pub struct CompleteParameters {
     /// Whether the rails carry the cross-level of SPEC §9 besides the vertical profile
     /// (`irregularity.crossLevel`; default true; nothing without a random irregularity).
     pub cross_level: bool,
+    /// Slab track: the slab under both rails (`slab.width`, `slab.torsionalStiffness`).
+    pub slab: SlabRoll,
+}
+
+/// What the slab under both rails adds to each rail's half slab (`slab.*`): its width and
+/// torsion, which its roll needs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default)]
+pub struct SlabRoll {
+    /// Slab width B [m] (`slab.width`; default 2.8 m, tracks/slab.toml's slab).
+    pub width: f64,
+    /// Slab torsional stiffness G J [N·m²] (`slab.torsionalStiffness`; default 3.33e8: the
+    /// 2.8 m × 0.3 m slab of E = 34 GPa that gives tracks/slab.toml's bending stiffness, ν = 0.2,
+    /// J = B t³/3 (1 − 0.63 t/B)).
+    pub torsional_stiffness: f64,
+}
+
+impl Default for SlabRoll {
+    fn default() -> Self {
+        Self { width: 2.8, torsional_stiffness: 3.33e8 }
+    }
 }
 
 impl Default for CompleteParameters {
@@ -128,7 +163,7 @@ impl CompleteParameters {
         }
         rail.wheels.sites = sites;
         rail.wheels.count = 2 * count as i32;
-        Self { rail, sleeper: Sleeper::default(), wheelset: WheelsetParameters::default(), lateral_semi_spacing: 1.0, cross_level: true }
+        Self { rail, sleeper: Sleeper::default(), wheelset: WheelsetParameters::default(), lateral_semi_spacing: 1.0, cross_level: true, slab: SlabRoll::default() }
     }
 
     /// Number of wheelsets N.
@@ -164,23 +199,30 @@ impl CompleteParameters {
     /// rail seat.
     pub fn symmetric_half(&self) -> Parameters {
         let mut p = self.rail;
-        if self.sleeper.kind == SleeperType::Monoblock {
+        if self.sleeper.kind == SleeperType::Monoblock && p.track.support == TrackSupport::Discrete {
             p.block.mass = 0.5 * self.sleeper.mass;
         }
         p
     }
 
-    /// The antisymmetric half's track and the spring from each block to the ground it adds
-    /// [N/m]: a bi-block's tie bar as 2k_t; a monoblock's roll as I_s/(2b²) on each rail seat.
-    pub fn antisymmetric_half(&self) -> (Parameters, f64) {
+    /// The antisymmetric half's track and what it adds ([`RailTies`]): a bi-block's tie bar as a
+    /// spring 2k_t from each block to the ground; a monoblock's roll as I_s/(2b²) on each rail
+    /// seat; a slab's roll as its mass and bending times B²/(12b²) and its torsion as a string.
+    pub fn antisymmetric_half(&self) -> (Parameters, RailTies) {
         let mut p = self.rail;
-        match self.sleeper.kind {
-            SleeperType::BiBlock => (p, 2.0 * self.sleeper.tie_bar_stiffness),
-            SleeperType::Monoblock => {
-                p.block.mass = self.sleeper.roll_inertia / (2.0 * HALF_GAUGE * HALF_GAUGE);
-                (p, 0.0)
-            }
+        let mut ties = RailTies::default();
+        if p.track.support == TrackSupport::Slab {
+            let r = self.slab.width * self.slab.width / (12.0 * HALF_GAUGE * HALF_GAUGE);
+            p.slab.mass_per_length *= r;
+            p.slab.bending_stiffness *= r;
+            ties.slab_tension = self.slab.torsional_stiffness / (2.0 * HALF_GAUGE * HALF_GAUGE);
+            return (p, ties);
         }
+        match self.sleeper.kind {
+            SleeperType::BiBlock => ties.seat_grounding = 2.0 * self.sleeper.tie_bar_stiffness,
+            SleeperType::Monoblock => p.block.mass = self.sleeper.roll_inertia / (2.0 * HALF_GAUGE * HALF_GAUGE),
+        }
+        (p, ties)
     }
 
     /// Refuses a parameter set the complete track cannot compute, naming the parameter.
@@ -194,28 +236,19 @@ impl CompleteParameters {
             });
         }
         // The half track's checks on one wheel per wheelset: offsets, track length, flats.
-        self.one_wheel_per_wheelset().validate()?;
+        self.one_wheel_per_wheelset().validate().map_err(|e| renamed(e, LEFT_FLAT_DEPTH_NAMES))?;
         let mut right = self.one_wheel_per_wheelset();
         for i in 0..self.wheelset_count() {
             right.wheels.sites[i] = self.rail.wheels.sites[2 * i + 1];
             if self.rail.wheels.sites[2 * i + 1].offset != self.rail.wheels.sites[2 * i].offset {
                 return Err(ParameterError::Unsupported {
-                    name: "wheelset[i].offset",
+                    name: WHEELSET_OFFSET_NAMES[i],
                     value: self.rail.wheels.sites[2 * i + 1].offset,
                     reason: format!("wheelset {}'s right wheel runs beside its left one, at its offset", i + 1),
                 });
             }
         }
-        right.validate()?;
-        if self.rail.track.support == TrackSupport::Slab {
-            return Err(ParameterError::Unsupported {
-                name: "track.support",
-                value: 2.0,
-                reason:
-                    "the complete track is built on discrete supports (bi-block or monoblock); slab track under two rails is not built yet"
-                        .into(),
-            });
-        }
+        right.validate().map_err(|e| renamed(e, RIGHT_FLAT_DEPTH_NAMES))?;
         if self.rail.track.model != super::TrackModel::Discrete {
             return Err(ParameterError::Unsupported {
                 name: "track.model",
@@ -236,7 +269,39 @@ impl CompleteParameters {
         positive("wheelset.mass", self.wheelset.mass)?;
         positive("wheelset.rollInertia", self.wheelset.roll_inertia)?;
         super::check("suspension.lateralSemiSpacing", self.lateral_semi_spacing, 0.05, 5.0, false)?;
+        super::check("slab.width", self.slab.width, 2.0 * HALF_GAUGE, 20.0, false)?;
+        non_negative("slab.torsionalStiffness", self.slab.torsional_stiffness)?;
         Ok(())
+    }
+}
+
+const WHEELSET_OFFSET_NAMES: [&str; MAX_WHEELSETS] = ["wheelset[1].offset", "wheelset[2].offset", "wheelset[3].offset", "wheelset[4].offset"];
+const LEFT_FLAT_DEPTH_NAMES: [&str; MAX_WHEELSETS] =
+    ["wheelset[1].left.flat.depth", "wheelset[2].left.flat.depth", "wheelset[3].left.flat.depth", "wheelset[4].left.flat.depth"];
+const RIGHT_FLAT_DEPTH_NAMES: [&str; MAX_WHEELSETS] =
+    ["wheelset[1].right.flat.depth", "wheelset[2].right.flat.depth", "wheelset[3].right.flat.depth", "wheelset[4].right.flat.depth"];
+
+/// A half-track check's error on one wheel per wheelset, in the complete track's names:
+/// `wheel[i].offset` is `wheelset[i].offset`, `wheel[i].flat.depth` the side's `flat_depths[i]`.
+fn renamed(e: ParameterError, flat_depths: [&'static str; MAX_WHEELSETS]) -> ParameterError {
+    let rename = |name: &'static str| -> &'static str {
+        let Some(rest) = name.strip_prefix("wheel[") else { return name };
+        let Some((index, member)) = rest.split_once("].") else { return name };
+        let Some(i) = index.parse::<usize>().ok().filter(|i| (1..=MAX_WHEELSETS).contains(i)) else { return name };
+        match member {
+            "offset" => WHEELSET_OFFSET_NAMES[i - 1],
+            "flat.depth" => flat_depths[i - 1],
+            _ => name,
+        }
+    };
+    match e {
+        ParameterError::OutOfRange { name, value, range } => {
+            ParameterError::OutOfRange { name: rename(name), value, range: range.replace("wheel ", "wheelset ") }
+        }
+        ParameterError::Mesh { name, value, reason } => ParameterError::Mesh { name: rename(name), value, reason },
+        ParameterError::Unsupported { name, value, reason } => {
+            ParameterError::Unsupported { name: rename(name), value, reason: reason.replace("wheel ", "wheelset ") }
+        }
     }
 }
 
@@ -265,11 +330,16 @@ mod tests {
         p.sleeper.mass = 300.0;
         p.sleeper.roll_inertia = 90.0;
         assert_eq!(p.symmetric_half().block.mass, 150.0);
-        let (a, k) = p.antisymmetric_half();
+        let (a, ties) = p.antisymmetric_half();
         assert_eq!(a.block.mass, 90.0 / (2.0 * 0.75 * 0.75));
-        assert_eq!(k, 0.0);
+        assert_eq!(ties, RailTies::default());
         p.sleeper.kind = SleeperType::BiBlock;
-        assert_eq!(p.antisymmetric_half().1, 3.0e6);
+        assert_eq!(p.antisymmetric_half().1.seat_grounding, 3.0e6);
+        p.rail.track.support = TrackSupport::Slab;
+        let (a, ties) = p.antisymmetric_half();
+        let r = 2.8 * 2.8 / (12.0 * 0.5625);
+        assert_eq!((a.slab.mass_per_length, ties.seat_grounding), (p.rail.slab.mass_per_length * r, 0.0));
+        assert_eq!(ties.slab_tension, 3.33e8 / 1.125);
         assert_eq!(p.symmetric_half().block.mass, p.rail.block.mass);
     }
 

@@ -21,6 +21,7 @@ pub mod element;
 
 use nalgebra::Vector4;
 
+pub use crate::params::complete::RailTies;
 use crate::params::{BeamTheory, Parameters, TrackSupport};
 use element::ElementMatrices;
 
@@ -112,14 +113,13 @@ pub struct DofGroup {
 impl Track {
     /// Assembles the track of a (validated) parameter set.
     pub fn new(p: &Parameters) -> Self {
-        Self::with_seat_grounding(p, 0.0)
+        Self::with_ties(p, RailTies::default())
     }
 
-    /// The track of `p` with a spring of `grounding` [N/m] from every rail seat's block to the
-    /// ground besides its layers: the antisymmetric half of a bi-block track, whose tie bar
-    /// pulls each block towards the mirror image of the other ([`crate::params::complete`]).
-    /// 0 adds nothing: [`Self::new`] bit for bit.
-    pub fn with_seat_grounding(p: &Parameters, grounding: f64) -> Self {
+    /// The track of `p` with what ties it to the other rail's mirror image `ties` (the
+    /// antisymmetric half of the complete track, [`crate::params::complete`]); none:
+    /// [`Self::new`] bit for bit.
+    pub fn with_ties(p: &Parameters, ties: RailTies) -> Self {
         let absorbing_bays = p.track.absorbing_bays as usize;
         let support_count = p.track.support_count as usize + 2 * absorbing_bays;
         let elements_per_bay = p.track.elements_per_bay as usize;
@@ -164,7 +164,7 @@ impl Track {
             }
         }
         if track.support == TrackSupport::Slab {
-            track.assemble_slab(p);
+            track.assemble_slab(p, ties.slab_tension);
         }
         for j in 0..support_count {
             let rail = 2 * track.support_node(j);
@@ -186,8 +186,8 @@ impl Track {
             if track.support == TrackSupport::Discrete {
                 track.mass.push(Entry { row: seat, col: seat, value: p.block.mass });
             }
-            if grounding > 0.0 {
-                track.stiffness.push(Entry { row: seat, col: seat, value: grounding });
+            if ties.seat_grounding > 0.0 {
+                track.stiffness.push(Entry { row: seat, col: seat, value: ties.seat_grounding });
             }
         }
         if ballast_masses {
@@ -221,7 +221,9 @@ impl Track {
     /// The slab beam under the rail: Euler–Bernoulli elements on the rail's mesh, cut at the
     /// joints into slabs of `slab.length` (free ends: a joint node is two slab nodes), with the
     /// rail's absorbing dashpots at its ends.
-    fn assemble_slab(&mut self, p: &Parameters) {
+    /// `tension` [N] adds a string of that tension on the slab's deflection (the slab's torsion
+    /// in the antisymmetric half; 0: none).
+    fn assemble_slab(&mut self, p: &Parameters, tension: f64) {
         let nodes = self.node_count();
         let joints = self.slab_joints(p.slab.length);
         let mut next = 0;
@@ -244,6 +246,10 @@ impl Track {
                     self.stiffness.push(Entry { row, col, value: element.stiffness[(r, c)] });
                     self.mass.push(Entry { row, col, value: element.mass[(r, c)] });
                 }
+            }
+            if tension > 0.0 {
+                let k = tension / self.element_length;
+                spring(&mut self.stiffness, a, b, k);
             }
         }
         for i in 0..nodes {

@@ -423,13 +423,8 @@ const WHEELSET_TRACK: Profile = Profile {
         ("wheelset[4].offset", &[21.5]),
         ("track.supportSpacing", &[0.6, 0.65, 0.75]),
     ],
-    // Two rails stand on discrete supports of the FE track: slab and the continuous track are refused.
-    nominal_integers: &[
-        ("track.supportCount", &[42, 44, 50]),
-        ("track.absorbingBays", &[0, 1, 2]),
-        ("track.model", &[1]),
-        ("track.support", &[1]),
-    ],
+    // Two rails stand on the FE track: the continuous one is refused.
+    nominal_integers: &[("track.supportCount", &[42, 44, 50]), ("track.absorbingBays", &[0, 1, 2]), ("track.model", &[1])],
     other_integers: &[2, 4],
     long_run_signals: Some(LongRunSignals {
         force: "wheelset[1].left.contactForce",
@@ -438,5 +433,5 @@ const WHEELSET_TRACK: Profile = Profile {
         distance: "distance",
     }),
     builds_track: true,
-    designs: Designs { threads: &["monoblock"], long_run: &["monoblock"], fuzz: &["monoblock"] },
+    designs: Designs { threads: &["monoblock"], long_run: &["slab"], fuzz: &["monoblock", "slab", "floating-slab"] },
 };

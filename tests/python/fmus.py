@@ -243,7 +243,6 @@ FMUS = {
             ("wheelset[4].offset", 500.0),
             ("track.supportCount", 20),
             ("track.elementsPerBay", 3),
-            ("track.support", 2),
             ("sleeper.rollInertia", 0.0),
         ],
         at_rest=dict(
@@ -252,9 +251,10 @@ FMUS = {
             ground="groundForce",
         ),
         designs={
-            scenario: ["ballast-mat", "biblock-paper", "monoblock", "monoblock-usp", "soft-pads"]
-            for scenario in ("at_rest", "model_description")
-        }
-        | {scenario: ["monoblock"] for scenario in ("get_set_state", "serialize", "bad_inputs", "bad_parameters", "importers")},
+            "at_rest": EVERY_DESIGN,
+            "model_description": EVERY_DESIGN,
+            **{scenario: ["monoblock", "floating-slab"] for scenario in ("get_set_state", "serialize", "bad_inputs", "bad_parameters")},
+            "importers": ["monoblock"],
+        },
     ),
 }
