@@ -287,7 +287,7 @@ impl Simulation {
         // The run's observations of the two rails: each wheel's own rail, both for the ground,
         // the left rail's seats.
         let mut combinations = Vec::new();
-        let side = |k: usize| if k % 2 == 0 { 1.0 } else { -1.0 };
+        let side = |k: usize| if k.is_multiple_of(2) { 1.0 } else { -1.0 };
         let blocks = 0..count;
         combinations.extend(blocks.clone().map(|k| Combination { index: k / 2, symmetric: 1.0, antisymmetric: side(k) }));
         if track.has_ballast_masses() {
@@ -421,7 +421,10 @@ impl Simulation {
                         )
                     })
                     .collect();
-                (TrackIrregularity::none(), Some(Rails { wheelsets, profiles: TrackProfiles::new(&params.irregularity, c.cross_level)?, parameters: *c }))
+                (
+                    TrackIrregularity::none(),
+                    Some(Rails { wheelsets, profiles: TrackProfiles::new(&params.irregularity, c.cross_level)?, parameters: *c }),
+                )
             }
         };
         let car = match params.vehicle.model {
@@ -479,7 +482,7 @@ impl Simulation {
         let own = distance - self.offsets[i];
         let rail = match &self.rails {
             None => self.rail.at(own),
-            Some(rails) if i % 2 == 0 => rails.profiles.left_at(own),
+            Some(rails) if i.is_multiple_of(2) => rails.profiles.left_at(own),
             Some(rails) => rails.profiles.right_at(own),
         };
         self.flats[i].irregularity(own) + rail + input.rail_irregularity

@@ -242,7 +242,11 @@ fn a_static_cross_level_step_changes_the_loads_by_the_roll_stiffness() {
         let roll_stiffness = 2.0 * k * a * a;
         let rigid = roll_stiffness * (e / b) / (2.0 * b);
         let change = start.wheels[0].contact_force - Q;
-        eprintln!("stiff={stiff}: ΔF_left {change:.2} N, ΔF_right {:.2} N, rigid-track closed form {:.2} N", start.wheels[1].contact_force - Q, -rigid);
+        eprintln!(
+            "stiff={stiff}: ΔF_left {change:.2} N, ΔF_right {:.2} N, rigid-track closed form {:.2} N",
+            start.wheels[1].contact_force - Q,
+            -rigid
+        );
         // A dip under the left wheel (irregularity +e) unloads it.
         assert!((change + rigid).abs() <= if stiff { 0.01 } else { 0.08 } * rigid, "stiff={stiff}: {change} against {}", -rigid);
         assert!((start.wheels[1].contact_force - Q - rigid).abs() <= 1e-6 * rigid + (change + rigid).abs());
@@ -283,9 +287,8 @@ fn every_integrator_serves_two_rails() {
             })
             .collect::<Vec<_>>()
     };
-    let worst = |a: &[Vec<f64>], b: &[Vec<f64>]| {
-        a.iter().zip(b).flat_map(|(x, y)| x.iter().zip(y).map(|(p, q)| (p - q).abs())).fold(0.0, f64::max)
-    };
+    let worst =
+        |a: &[Vec<f64>], b: &[Vec<f64>]| a.iter().zip(b).flat_map(|(x, y)| x.iter().zip(y).map(|(p, q)| (p - q).abs())).fold(0.0, f64::max);
     let one = CompleteParameters::with_wheelsets(1);
     let (modal, sparse) = (run(&one, Integrator::Modal, 18.0, 60), run(&one, Integrator::Sparse, 18.0, 60));
     let off = worst(&modal, &sparse);
@@ -312,6 +315,9 @@ fn every_integrator_serves_two_rails() {
             .collect::<Vec<_>>()
     };
     let half_off = worst(&half_run(Integrator::Truncated), &half_run(Integrator::Sparse));
-    eprintln!("four wheelsets moving, truncated against sparse: {off:.3e} N ({:.2e} Q); the half track's four wheels: {half_off:.3e} N", off / Q);
+    eprintln!(
+        "four wheelsets moving, truncated against sparse: {off:.3e} N ({:.2e} Q); the half track's four wheels: {half_off:.3e} N",
+        off / Q
+    );
     assert!(off <= 1.5 * half_off + 1e-6 * Q, "{off} N against the half track's {half_off} N");
 }

@@ -59,13 +59,13 @@ const NOT_SHARED: &[&str] = &["wheel.mass", "flat.depth"];
 
 /// The per-side member names of wheel k (0-based), with the side.
 fn side_name(k: usize, member: &str) -> &'static str {
-    let side = if k % 2 == 0 { "left" } else { "right" };
+    let side = if k.is_multiple_of(2) { "left" } else { "right" };
     leak(format!("wheelset[{}].{side}.{member}", k / 2 + 1))
 }
 
 /// Which wheel of which wheelset k (0-based) is, in words.
 fn side_words(k: usize) -> String {
-    let side = if k % 2 == 0 { "left" } else { "right" };
+    let side = if k.is_multiple_of(2) { "left" } else { "right" };
     format!("wheelset {}'s {side} wheel", k / 2 + 1)
 }
 
@@ -229,7 +229,9 @@ impl WheelsetTrack {
                 "m",
                 format!("Bounce z of wheelset {n}, the mean of its wheels' displacements, downward positive [m]"),
             ),
-            Access::Output { get: |o: &Outputs, i| Value::Real(0.5 * (o.wheels[2 * i].wheel_displacement + o.wheels[2 * i + 1].wheel_displacement)) },
+            Access::Output {
+                get: |o: &Outputs, i| Value::Real(0.5 * (o.wheels[2 * i].wheel_displacement + o.wheels[2 * i + 1].wheel_displacement)),
+            },
         ));
         rows.push(with_access(
             real_row(
@@ -341,7 +343,8 @@ impl FmuModel for WheelsetTrack {
             rows.extend(self.wheelset_rows(i));
         }
         rows.extend(self.side_rows());
-        let units: Vec<Unit> = UNITS.iter().chain(VEHICLE_UNITS.iter().filter(|u| !UNITS.iter().any(|v| v.name == u.name))).copied().collect();
+        let units: Vec<Unit> =
+            UNITS.iter().chain(VEHICLE_UNITS.iter().filter(|u| !UNITS.iter().any(|v| v.name == u.name))).copied().collect();
         let enum_types: Vec<&EnumType> = ENUM_TYPES.iter().copied().chain([&SLEEPER_TYPE]).collect();
         // Built once per process (see crate::fmi::fmu::Fmu), like the generated names.
         Variables::new(rows, Box::leak(units.into_boxed_slice()), Box::leak(enum_types.into_boxed_slice()))
@@ -422,7 +425,13 @@ impl FmuModel for WheelsetTrack {
     fn event(&self, before: u8, now: u8, time: f64) -> Option<String> {
         let changes: Vec<String> = (0..2 * self.wheelsets)
             .filter(|k| (before ^ now) & (1 << k) != 0)
-            .map(|k| if now & (1 << k) != 0 { format!("{} lost contact", side_words(k)) } else { format!("{} regained contact", side_words(k)) })
+            .map(|k| {
+                if now & (1 << k) != 0 {
+                    format!("{} lost contact", side_words(k))
+                } else {
+                    format!("{} regained contact", side_words(k))
+                }
+            })
             .collect();
         (!changes.is_empty()).then(|| format!("{} at t = {time} s", changes.join(", ")))
     }

@@ -146,7 +146,7 @@ impl TrackIntegrator for TwoRails {
 
     fn rail_displacement(&self, contact: usize) -> f64 {
         let (s, a) = (self.symmetric.rail_displacement(contact / 2), self.antisymmetric.rail_displacement(contact / 2));
-        if contact % 2 == 0 {
+        if contact.is_multiple_of(2) {
             s + a
         } else {
             s - a

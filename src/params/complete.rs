@@ -163,7 +163,14 @@ impl CompleteParameters {
         }
         rail.wheels.sites = sites;
         rail.wheels.count = 2 * count as i32;
-        Self { rail, sleeper: Sleeper::default(), wheelset: WheelsetParameters::default(), lateral_semi_spacing: 1.0, cross_level: true, slab: SlabRoll::default() }
+        Self {
+            rail,
+            sleeper: Sleeper::default(),
+            wheelset: WheelsetParameters::default(),
+            lateral_semi_spacing: 1.0,
+            cross_level: true,
+            slab: SlabRoll::default(),
+        }
     }
 
     /// Number of wheelsets N.
@@ -187,8 +194,8 @@ impl CompleteParameters {
         let mut p = self.rail;
         let n = self.wheelset_count();
         let mut sites = p.wheels.sites;
-        for i in 0..MAX_WHEELS {
-            sites[i] = if i < n { self.rail.wheels.sites[2 * i] } else { Default::default() };
+        for (i, site) in sites.iter_mut().enumerate() {
+            *site = if i < n { self.rail.wheels.sites[2 * i] } else { Default::default() };
         }
         p.wheels.sites = sites;
         p.wheels.count = n as i32;
@@ -238,11 +245,11 @@ impl CompleteParameters {
         // The half track's checks on one wheel per wheelset: offsets, track length, flats.
         self.one_wheel_per_wheelset().validate().map_err(|e| renamed(e, LEFT_FLAT_DEPTH_NAMES))?;
         let mut right = self.one_wheel_per_wheelset();
-        for i in 0..self.wheelset_count() {
+        for (i, name) in WHEELSET_OFFSET_NAMES.iter().enumerate().take(self.wheelset_count()) {
             right.wheels.sites[i] = self.rail.wheels.sites[2 * i + 1];
             if self.rail.wheels.sites[2 * i + 1].offset != self.rail.wheels.sites[2 * i].offset {
                 return Err(ParameterError::Unsupported {
-                    name: WHEELSET_OFFSET_NAMES[i],
+                    name,
                     value: self.rail.wheels.sites[2 * i + 1].offset,
                     reason: format!("wheelset {}'s right wheel runs beside its left one, at its offset", i + 1),
                 });
@@ -275,7 +282,8 @@ impl CompleteParameters {
     }
 }
 
-const WHEELSET_OFFSET_NAMES: [&str; MAX_WHEELSETS] = ["wheelset[1].offset", "wheelset[2].offset", "wheelset[3].offset", "wheelset[4].offset"];
+const WHEELSET_OFFSET_NAMES: [&str; MAX_WHEELSETS] =
+    ["wheelset[1].offset", "wheelset[2].offset", "wheelset[3].offset", "wheelset[4].offset"];
 const LEFT_FLAT_DEPTH_NAMES: [&str; MAX_WHEELSETS] =
     ["wheelset[1].left.flat.depth", "wheelset[2].left.flat.depth", "wheelset[3].left.flat.depth", "wheelset[4].left.flat.depth"];
 const RIGHT_FLAT_DEPTH_NAMES: [&str; MAX_WHEELSETS] =
