@@ -283,6 +283,6 @@ fn opposite_sides_roll_only_and_a_bad_force_is_refused_by_name() {
     assert!(error.contains("wheelset[3].right.suspensionForce"), "{error}");
     assert_eq!(coach.state(), saved);
     let mut other = WholeCoachBodies::with_defaults(&WholeCoachParameters::default()).unwrap();
-    other.restore(&saved).unwrap();
+    other.set_state(&saved).unwrap();
     assert_eq!(other.state(), saved);
 }

@@ -32,18 +32,21 @@
 //! 32 000 kg, bogie 1 722 kg·m² for 2 615 kg. They could not be confirmed against Iwnicki 1998
 //! here (no internet); check them against the source and correct them if it differs.
 //!
-//! # Time integration
+//! # Time integration and co-simulation
 //!
-//! [`WholeCoachBodies`] is the half coach's [`super::VehicleBodies`] for nine DOFs: Newmark in
-//! acceleration form with the loads at the end of the step, the same `Gains` and `StepCache`
-//! (shared with `super`, nothing there made public).
+//! [`WholeCoachBodies`] is the half coach's [`super::VehicleBodies`] at nine DOFs and eight
+//! bogie points: the one [`BodyStepper`] of [`super::bodies`] (Newmark in acceleration form,
+//! the loads at the end of the step, the interface Jacobian of SPEC §10), and
+//! [`WholeCoachRun`] (behind `Coach.fmu`) the half coach's [`super::CoachRun`] at that size:
+//! the one [`BodiesRun`], with ramped inputs and exact output rates.
 
 use nalgebra::{Cholesky, SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
-use super::{check_step, corrected, predictors, Gains, AVERAGE_ACCELERATION};
+use super::bodies::{BodiesRun, BodiesState, BodyMatrices, BodyStepper, Couplings, PointNames, RunState, SuspensionForces};
+use super::AVERAGE_ACCELERATION;
 use crate::error::{InputError, ModelError, ParameterError};
-use crate::integrators::newmark::{Newmark, StepCache};
+use crate::integrators::newmark::Newmark;
 use crate::params::vehicle::{static_wheel_loads as half_coach_wheel_loads, VehicleParameters, BOGIE_OF_WHEEL};
 use crate::params::{non_negative, positive};
 
@@ -221,21 +224,11 @@ pub fn static_wheel_loads(params: &WholeCoachParameters) -> [f64; COACH_WHEELS] 
 }
 
 /// The nine-DOF body system M ẍ + C ẋ + K x = B f (f [N]: downward forces at the eight bogie
-/// points). Rows and columns carry the units of x (m or rad).
-#[derive(Debug, Clone, PartialEq)]
-pub struct CoachBodies {
-    /// M = diag(m_c, J_c, I_c, m_b, J_b, I_b, m_b, J_b, I_b) [kg, kg·m²].
-    pub mass: CoachMatrix,
-    /// C of the secondary suspension [N·s/m, N·s/rad, N·m·s/rad].
-    pub damping: CoachMatrix,
-    /// K of the secondary suspension [N/m, N/rad, N·m/rad].
-    pub stiffness: CoachMatrix,
-    /// Bogie-point matrix B (9×8) [1 or m]: B f the generalized forces [N, N·m] of downward
-    /// forces f at the bogie points, Bᵀx their displacements [m].
-    pub wheel_points: CoachPoints,
-}
+/// points), M = diag(m_c, J_c, I_c, m_b, J_b, I_b, m_b, J_b, I_b) [kg, kg·m²], C and K of the
+/// secondary suspension, B (9×8) [1 or m]. Rows and columns carry the units of x (m or rad).
+pub type CoachBodies = BodyMatrices<COACH_DOFS, COACH_WHEELS>;
 
-impl CoachBodies {
+impl BodyMatrices<COACH_DOFS, COACH_WHEELS> {
     /// Builds M, C, K and B from validated parameters.
     pub fn new(params: &WholeCoachParameters) -> Result<Self, ParameterError> {
         params.validate()?;
@@ -274,11 +267,6 @@ impl CoachBodies {
             wheel_points[(bogie + ROLL, k)] = lateral[k];
         }
         Ok(Self { mass, damping: secondary * p.secondary_damping, stiffness: secondary * p.secondary_stiffness, wheel_points })
-    }
-
-    /// Displacements (velocities, accelerations) of the eight bogie points Bᵀx [m].
-    pub fn bogie_points(&self, x: &CoachVector) -> [f64; COACH_WHEELS] {
-        (self.wheel_points.transpose() * x).into()
     }
 
     /// The static response x [m, rad] of the bodies on primary springs k_r [N/m] at every bogie
@@ -334,49 +322,48 @@ pub fn bogie_roll_stiffness(params: &WholeCoachParameters) -> f64 {
     2.0 * primary * (primary + secondary) / (2.0 * primary + secondary)
 }
 
-/// The saved motion of the nine bodies, from static equilibrium.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub struct WholeCoachBodiesState {
-    /// x [m, rad] in the DOF order of the module doc.
-    pub displacement: [f64; COACH_DOFS],
-    /// ẋ [m/s, rad/s].
-    pub velocity: [f64; COACH_DOFS],
-    /// ẍ [m/s², rad/s²].
-    pub acceleration: [f64; COACH_DOFS],
-}
+// --- the stepper and the co-simulated run (the one of [`super::bodies`]) --------------------
 
-type CoachStep = Gains<COACH_DOFS, COACH_WHEELS>;
+/// The FMI names of the whole coach's per-side values, k = 2i + side (for error messages).
+static SIDE_POINT_NAMES: PointNames<COACH_WHEELS> = PointNames {
+    suspension_force: SUSPENSION_FORCE_NAMES,
+    coupling_stiffness: [
+        "wheelset[1].left.couplingStiffness",
+        "wheelset[1].right.couplingStiffness",
+        "wheelset[2].left.couplingStiffness",
+        "wheelset[2].right.couplingStiffness",
+        "wheelset[3].left.couplingStiffness",
+        "wheelset[3].right.couplingStiffness",
+        "wheelset[4].left.couplingStiffness",
+        "wheelset[4].right.couplingStiffness",
+    ],
+    coupling_damping: [
+        "wheelset[1].left.couplingDamping",
+        "wheelset[1].right.couplingDamping",
+        "wheelset[2].left.couplingDamping",
+        "wheelset[2].right.couplingDamping",
+        "wheelset[3].left.couplingDamping",
+        "wheelset[3].right.couplingDamping",
+        "wheelset[4].left.couplingDamping",
+        "wheelset[4].right.couplingDamping",
+    ],
+};
 
-/// The nine bodies driven by the eight primary suspension forces (the whole coach's analogue
-/// of [`super::VehicleBodies`], without the interface Jacobian yet): each
-/// [`step`](Self::step) integrates M ẍ + C ẋ + K x = B (Q − P) over h with Newmark, P held.
-#[derive(Debug, Clone)]
-pub struct WholeCoachBodies {
-    bodies: CoachBodies,
-    scheme: Newmark,
-    static_loads: [f64; COACH_WHEELS],
-    displacement: CoachVector,
-    velocity: CoachVector,
-    acceleration: CoachVector,
-    steps: StepCache<CoachStep>,
-    current: Option<usize>,
-}
+/// The nine bodies driven by the eight primary suspension forces: the one [`BodyStepper`] of
+/// the half coach at the whole coach's size. Each [`step`](BodyStepper::step) integrates
+/// M ẍ + C ẋ + K x = B (Q − P) over h with Newmark, P held;
+/// [`with_coupling`](BodyStepper::with_coupling) adds the interface Jacobian of SPEC §10.
+pub type WholeCoachBodies = BodyStepper<COACH_DOFS, COACH_WHEELS>;
 
-impl WholeCoachBodies {
+/// The saved motion of the nine bodies, from static equilibrium, x [m, rad] in the DOF order
+/// of the module doc, ẋ [m/s, rad/s], ẍ [m/s², rad/s²].
+pub type WholeCoachBodiesState = BodiesState<COACH_DOFS>;
+
+impl BodyStepper<COACH_DOFS, COACH_WHEELS> {
     /// The coach at rest in static equilibrium, integrated with `scheme`.
     pub fn new(params: &WholeCoachParameters, scheme: Newmark) -> Result<Self, ParameterError> {
         let bodies = CoachBodies::new(params)?;
-        Ok(Self {
-            bodies,
-            scheme,
-            static_loads: static_wheel_loads(params),
-            displacement: CoachVector::zeros(),
-            velocity: CoachVector::zeros(),
-            acceleration: CoachVector::zeros(),
-            steps: StepCache::default(),
-            current: None,
-        })
+        Ok(Self::from_matrices(bodies, static_wheel_loads(params), scheme, &SIDE_POINT_NAMES))
     }
 
     /// The same with Newmark's average acceleration.
@@ -384,88 +371,172 @@ impl WholeCoachBodies {
         Self::new(params, AVERAGE_ACCELERATION)
     }
 
-    fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
-        check_step(h)?;
-        if self.current.is_some_and(|i| self.steps.get(i).h.to_bits() == h.to_bits()) {
-            return Ok(());
+    /// The car body's and the bogie frames' motion as outputs (`carBody.*`, `bogie[j].*`).
+    pub fn body_outputs(&self) -> (CarBodyMotion, [BogieMotion; 2]) {
+        body_outputs(self.displacement(), self.acceleration())
+    }
+}
+
+impl Couplings<COACH_WHEELS> {
+    /// Refuses a negative or non-finite value, naming it (`wheelset[i].left.couplingStiffness`, …).
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        self.validate_named(&SIDE_POINT_NAMES)
+    }
+}
+
+/// The car body's motion (`carBody.*`), from static equilibrium, downward positive.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct CarBodyMotion {
+    /// Bounce z_car of the body centre [m].
+    pub displacement: f64,
+    /// Its acceleration z̈_car [m/s²].
+    pub acceleration: f64,
+    /// Pitch θ_car, positive when the rear goes down [rad].
+    pub pitch: f64,
+    /// Its acceleration θ̈_car [rad/s²].
+    pub pitch_acceleration: f64,
+    /// Roll φ_car, positive when the left side goes down [rad].
+    pub roll: f64,
+    /// Its acceleration φ̈_car [rad/s²].
+    pub roll_acceleration: f64,
+}
+
+/// A bogie frame's motion (`bogie[j].*`), from static equilibrium, downward positive.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct BogieMotion {
+    /// Bounce z_bogie of the frame's centre [m].
+    pub displacement: f64,
+    /// Pitch θ_bogie, positive when the rear goes down [rad].
+    pub pitch: f64,
+    /// Roll φ_bogie, positive when the left side goes down [rad].
+    pub roll: f64,
+}
+
+/// The car body's and the bogie frames' motion from a displacement and an acceleration vector
+/// of the nine body coordinates (or, for their rates, a velocity and a jerk vector).
+fn body_outputs(displacement: &CoachVector, acceleration: &CoachVector) -> (CarBodyMotion, [BogieMotion; 2]) {
+    let car_body = CarBodyMotion {
+        displacement: displacement[CAR + BOUNCE],
+        acceleration: acceleration[CAR + BOUNCE],
+        pitch: displacement[CAR + PITCH],
+        pitch_acceleration: acceleration[CAR + PITCH],
+        roll: displacement[CAR + ROLL],
+        roll_acceleration: acceleration[CAR + ROLL],
+    };
+    let bogies =
+        BOGIE.map(|b| BogieMotion { displacement: displacement[b + BOUNCE], pitch: displacement[b + PITCH], roll: displacement[b + ROLL] });
+    (car_body, bogies)
+}
+
+/// Parameters of the co-simulated whole coach (`Coach.fmu`): the bodies' ([`WholeCoachParameters`],
+/// FMI `vehicle.*`, `suspension.lateralSemiSpacing`, `wheelset.mass`), the solver's (`solver.*`:
+/// the internal step and the Newmark pair) and the interface Jacobian
+/// (`wheelset[i].left.coupling*`, `…right.coupling*`). The primary stiffness and damping of
+/// [`WholeCoachParameters`] do not enter the bodies (the static loads follow from the lever
+/// rule, [`static_wheel_loads`]); they stay at their defaults.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "camelCase", default)]
+pub struct WholeCoachRunParameters {
+    pub coach: WholeCoachParameters,
+    pub solver: crate::params::Solver,
+    /// The interface Jacobian at the eight bogie points, k = 2i + side.
+    pub coupling: Couplings<COACH_WHEELS>,
+}
+
+impl WholeCoachRunParameters {
+    /// Refuses a set the coach cannot compute, naming the parameter.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        self.coach.validate()?;
+        self.coupling.validate()?;
+        self.solver.validate()
+    }
+
+    fn scheme(&self) -> Newmark {
+        Newmark { gamma: self.solver.newmark_gamma, beta: self.solver.newmark_beta }
+    }
+}
+
+/// Inputs of the co-simulated whole coach: P_k [N], k = 2i + side, the wheel models'
+/// `wheelset[i].left.suspensionForce` / `…right.suspensionForce` themselves (the convention of
+/// [`SuspensionForces`]: the total force on the wheel, P_k = Q_k at rest).
+pub type WholeCoachInputs = SuspensionForces<COACH_WHEELS>;
+
+impl Default for SuspensionForces<COACH_WHEELS> {
+    /// At rest under the default coach: P_k = Q_k = 61 128.5625 N.
+    fn default() -> Self {
+        Self { suspension_forces: static_wheel_loads(&WholeCoachParameters::default()) }
+    }
+}
+
+impl SuspensionForces<COACH_WHEELS> {
+    /// Refuses a non-finite force or one beyond ±[`super::MAX_SUSPENSION_FORCE`], naming it.
+    pub fn validate(&self) -> Result<(), InputError> {
+        self.validate_named(&SIDE_POINT_NAMES)
+    }
+}
+
+/// What the co-simulated whole coach reports (k = 2i + side).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct WholeCoachOutputs {
+    /// Displacement of each bogie point z_bp,k [m] (`wheelset[i].left.bogieDisplacement`, …).
+    pub bogie_displacement: [f64; COACH_WHEELS],
+    /// Its velocity ż_bp,k [m/s] (`…bogieVelocity`).
+    pub bogie_velocity: [f64; COACH_WHEELS],
+    /// Static wheel loads Q_k [N] (`…staticLoad`), constant.
+    pub static_load: [f64; COACH_WHEELS],
+    /// The car body (`carBody.*`).
+    pub car_body: CarBodyMotion,
+    /// The bogie frames (`bogie[j].*`).
+    pub bogies: [BogieMotion; 2],
+}
+
+/// The saved run of the co-simulated whole coach.
+pub type WholeCoachState = RunState<COACH_DOFS, COACH_WHEELS>;
+
+/// One run of the co-simulated whole coach (`Coach.fmu`): [`WholeCoachBodies`] stepped with a
+/// fixed internal step (`solver.timeStep`), the eight suspension forces held (or ramped) over
+/// each communication step, the interface Jacobian anchored at the previous communication
+/// point: the one [`BodiesRun`] of the half coach's [`super::CoachRun`] at the whole coach's
+/// size.
+pub type WholeCoachRun = BodiesRun<WholeCoachRunParameters, COACH_DOFS, COACH_WHEELS>;
+
+impl BodiesRun<WholeCoachRunParameters, COACH_DOFS, COACH_WHEELS> {
+    /// The coach at rest in static equilibrium (the inputs are only checked and kept).
+    pub fn new(params: &WholeCoachRunParameters, inputs: &WholeCoachInputs) -> Result<Self, ModelError> {
+        params.validate()?;
+        let bodies = WholeCoachBodies::new(&params.coach, params.scheme())?.with_coupling(&params.coupling)?;
+        Self::from_parts(*params, bodies, params.solver.time_step, inputs)
+    }
+
+    /// The outputs now.
+    pub fn outputs(&self) -> WholeCoachOutputs {
+        let b = self.bodies();
+        let (car_body, bogies) = b.body_outputs();
+        WholeCoachOutputs {
+            bogie_displacement: b.bogie_point_displacements(),
+            bogie_velocity: b.bogie_point_velocities(),
+            static_load: b.static_loads(),
+            car_body,
+            bogies,
         }
-        let (b, scheme) = (&self.bodies, self.scheme);
-        let index = self.steps.get_or_build(h, || CoachStep::new(&b.mass, &b.damping, &b.stiffness, &b.wheel_points, h, scheme))?;
-        self.current = Some(index);
-        Ok(())
     }
 
-    /// One Newmark step of h [s] under the eight suspension forces P_k [N] (downward on the
-    /// wheels, k = 2i + side); the bogie frames feel Q_k − P_k. A non-finite force or step is
-    /// refused and the state left as it was.
-    pub fn step(&mut self, h: f64, suspension_forces: &[f64; COACH_WHEELS]) -> Result<(), ModelError> {
-        if let Some(k) = suspension_forces.iter().position(|p| !p.is_finite()) {
-            let name = SUSPENSION_FORCE_NAMES[k];
-            return Err(InputError::OutOfRange { name: name.to_string(), value: suspension_forces[k], range: "finite" }.into());
+    /// The rate of every output now [unit/s], in the outputs' own layout: the bogie points'
+    /// velocity and acceleration, 0 for the static loads, the bodies' velocities and, for the
+    /// accelerations, the jerks; exact for the bodies' equations with the forces held.
+    pub fn output_rates(&self) -> WholeCoachOutputs {
+        let b = self.bodies();
+        let (velocity, jerk) = self.rates();
+        let (car_body, bogies) = body_outputs(&velocity, &jerk);
+        WholeCoachOutputs {
+            bogie_displacement: b.bogie_point_velocities(),
+            bogie_velocity: b.bogie_point_accelerations(),
+            static_load: [0.0; COACH_WHEELS],
+            car_body,
+            bogies,
         }
-        self.prepare(h)?;
-        let step = self.steps.get(self.current.expect("prepared"));
-        let primary = SVector::<f64, COACH_WHEELS>::from_fn(|k, _| self.static_loads[k] - suspension_forces[k]);
-        let (x, v) = predictors(&self.displacement, &self.velocity, &self.acceleration, h, self.scheme);
-        let acceleration = step.acceleration(&primary, &x, &v);
-        (self.displacement, self.velocity) = corrected((x, v), &acceleration, h, self.scheme);
-        self.acceleration = acceleration;
-        Ok(())
-    }
-
-    /// The body matrices.
-    pub fn bodies(&self) -> &CoachBodies {
-        &self.bodies
-    }
-
-    /// Static wheel loads Q_k [N] (`wheelset[i].left/right.staticLoad`).
-    pub fn static_loads(&self) -> [f64; COACH_WHEELS] {
-        self.static_loads
-    }
-
-    /// Body displacements x [m, rad].
-    pub fn displacement(&self) -> &CoachVector {
-        &self.displacement
-    }
-
-    /// Body velocities ẋ [m/s, rad/s].
-    pub fn velocity(&self) -> &CoachVector {
-        &self.velocity
-    }
-
-    /// Body accelerations ẍ [m/s², rad/s²].
-    pub fn acceleration(&self) -> &CoachVector {
-        &self.acceleration
-    }
-
-    /// Bogie-point displacements z_bp,k [m] (`wheelset[i].left/right.bogieDisplacement`).
-    pub fn bogie_point_displacements(&self) -> [f64; COACH_WHEELS] {
-        self.bodies.bogie_points(&self.displacement)
-    }
-
-    /// Bogie-point velocities ż_bp,k [m/s] (`wheelset[i].left/right.bogieVelocity`).
-    pub fn bogie_point_velocities(&self) -> [f64; COACH_WHEELS] {
-        self.bodies.bogie_points(&self.velocity)
-    }
-
-    /// The motion to save (FMU state).
-    pub fn state(&self) -> WholeCoachBodiesState {
-        WholeCoachBodiesState {
-            displacement: self.displacement.into(),
-            velocity: self.velocity.into(),
-            acceleration: self.acceleration.into(),
-        }
-    }
-
-    /// Restores a saved motion (non-finite entries refused, the state unchanged).
-    pub fn restore(&mut self, state: &WholeCoachBodiesState) -> Result<(), ModelError> {
-        let all = state.displacement.iter().chain(&state.velocity).chain(&state.acceleration);
-        if let Some(&value) = all.clone().find(|v| !v.is_finite()) {
-            return Err(InputError::OutOfRange { name: "coach state".to_string(), value, range: "finite" }.into());
-        }
-        self.displacement = CoachVector::from(state.displacement);
-        self.velocity = CoachVector::from(state.velocity);
-        self.acceleration = CoachVector::from(state.acceleration);
-        Ok(())
     }
 }

@@ -5,7 +5,8 @@
 //! Pure physics: nothing in here knows of FMI. Two users share one set of body matrices
 //! ([`Bodies`]):
 //! - [`VehicleBodies`], the six bodies alone, driven by the four wheels' suspension forces
-//!   (the co-simulated `Vehicle.fmu`);
+//!   (the co-simulated `Vehicle.fmu`): the one body stepper of [`bodies`] (which also steps the
+//!   whole coach of [`coach`]) at the half coach's size, run by [`CoachRun`];
 //! - [`CarOnWheels`], the same bodies with the four wheels, ten DOFs, stepped together with the
 //!   track in the monolithic model (the caller solves the contacts in between
 //!   [`CarOnWheels::predict`] and [`CarOnWheels::correct`]).
@@ -60,7 +61,7 @@
 //! first order in the internal step h (not in the communication step); a load present from the
 //! start (consistent initial acceleration) converges at second order.
 
-use nalgebra::{Cholesky, Matrix4, Matrix6, Matrix6x4, SMatrix, SVector, Vector4, Vector6};
+use nalgebra::{Matrix4, Matrix6, Matrix6x4, SMatrix, SVector, Vector4, Vector6};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{InputError, ModelError, ParameterError};
@@ -69,10 +70,15 @@ use crate::io::{BogieOutputs, CarBodyOutputs};
 pub use crate::params::vehicle::{static_wheel_loads, VehicleParameters, BOGIE_OF_WHEEL, WHEELS};
 use crate::params::{non_negative, positive};
 
+pub mod bodies;
 pub mod coach;
 pub mod wheel;
 pub mod wheelset;
 
+use bodies::{all_finite, check_step, predictors, Gains};
+pub use bodies::{
+    Anchor, BodiesRun, BodiesState, BodyMatrices, BodyStepper, Couplings, PointNames, RunState, SuspensionForces, MAX_SUSPENSION_FORCE,
+};
 use wheel::Wheel;
 
 /// Newmark's average-acceleration rule γ = ½, β = ¼ (the default scheme, SPEC §2.6).
@@ -108,28 +114,40 @@ type Vector10 = SVector<f64, CAR_ON_WHEELS_DOFS>;
 type Matrix10 = SMatrix<f64, CAR_ON_WHEELS_DOFS, CAR_ON_WHEELS_DOFS>;
 type Matrix10x4 = SMatrix<f64, CAR_ON_WHEELS_DOFS, WHEELS>;
 
-// --- the body matrices --------------------------------------------------------------------
+// --- the body matrices and the stepper (shared with the whole coach: [`bodies`]) -----------
 
 /// The six-DOF body system x = [z_car, θ_car, z_bogie1, θ_bogie1, z_bogie2, θ_bogie2]
 /// (displacements [m], pitch angles [rad], from static equilibrium):
 /// M ẍ + C ẋ + K x = B f, with f_i [N] the downward forces at the four bogie points above
-/// the wheels. Rows and columns carry the units of x (m or rad), so an entry of K is in N/m,
-/// N/rad or N·m/rad, of C likewise per second, of M in kg or kg·m².
-#[derive(Debug, Clone, PartialEq)]
-pub struct Bodies {
-    /// Mass matrix M = diag(m_c, J_c, m_b, J_b, m_b, J_b) [kg, kg·m²].
-    pub mass: Matrix6<f64>,
-    /// Damping matrix C of the secondary suspension [N·s/m, N·s/rad, N·m·s/rad].
-    pub damping: Matrix6<f64>,
-    /// Stiffness matrix K of the secondary suspension [N/m, N/rad, N·m/rad].
-    pub stiffness: Matrix6<f64>,
-    /// Wheel-point matrix B (6×4) [1 or m]: B f are the generalized forces [N, N·m] of downward
-    /// forces f [N] at the bogie points above the wheels, and Bᵀ x the displacements [m] of
-    /// those points.
-    pub wheel_points: Matrix6x4<f64>,
-}
+/// the wheels; M = diag(m_c, J_c, m_b, J_b, m_b, J_b) [kg, kg·m²], B (6×4) [1 or m].
+pub type Bodies = BodyMatrices<BODY_DOFS, WHEELS>;
 
-impl Bodies {
+/// The six bodies driven by the four wheels' suspension forces (the co-simulated
+/// `Vehicle.fmu`): the one [`BodyStepper`] at the half coach's size.
+///
+/// Each [`step`](BodyStepper::step) integrates M ẍ + C ẋ + K x = B (Q − P) over h with
+/// Newmark, the suspension forces P_i [N] held constant over the step (taken as the end-of-step
+/// load).
+pub type VehicleBodies = BodyStepper<BODY_DOFS, WHEELS>;
+
+/// The saved motion of the six bodies (FMU state), from static equilibrium:
+/// x = [z_car [m], θ_car [rad], z_bogie1 [m], θ_bogie1 [rad], z_bogie2 [m], θ_bogie2 [rad]],
+/// ẋ [m/s, rad/s], ẍ [m/s², rad/s²].
+pub type VehicleBodiesState = BodiesState<BODY_DOFS>;
+
+/// The FMI names of the half coach's per-wheel values (for error messages).
+static WHEEL_POINT_NAMES: PointNames<WHEELS> = PointNames {
+    suspension_force: SUSPENSION_FORCE_NAMES,
+    coupling_stiffness: [
+        "wheel[1].couplingStiffness",
+        "wheel[2].couplingStiffness",
+        "wheel[3].couplingStiffness",
+        "wheel[4].couplingStiffness",
+    ],
+    coupling_damping: ["wheel[1].couplingDamping", "wheel[2].couplingDamping", "wheel[3].couplingDamping", "wheel[4].couplingDamping"],
+};
+
+impl BodyMatrices<BODY_DOFS, WHEELS> {
     /// Builds M, C, K and B from validated parameters.
     pub fn new(params: &VehicleParameters) -> Result<Self, ParameterError> {
         params.validate()?;
@@ -153,111 +171,22 @@ impl Bodies {
         }
         Ok(Self { mass, damping: secondary * params.secondary_damping, stiffness: secondary * params.secondary_stiffness, wheel_points })
     }
+}
 
-    /// Displacements (or velocities, accelerations) of the four bogie points above the wheels,
-    /// Bᵀ x [m] (m/s, m/s²).
-    pub fn bogie_points(&self, x: &Vector6<f64>) -> [f64; WHEELS] {
-        (self.wheel_points.transpose() * x).into()
+impl BodyStepper<BODY_DOFS, WHEELS> {
+    /// The coach at rest in static equilibrium; `wheel_mass` m_w [kg] (each wheel) only enters
+    /// the static wheel loads. The scheme is the caller's (validated as `solver.newmark*`).
+    pub fn new(params: &VehicleParameters, wheel_mass: f64, scheme: Newmark) -> Result<Self, ParameterError> {
+        let bodies = Bodies::new(params)?;
+        positive("wheel.mass", wheel_mass)?;
+        Ok(Self::from_matrices(bodies, static_wheel_loads(params, wheel_mass), scheme, &WHEEL_POINT_NAMES))
     }
 
-    /// Kinetic plus secondary-suspension strain energy ½ẋᵀMẋ + ½xᵀKx [J] of a body state
-    /// (displacement x, velocity ẋ).
-    pub fn energy(&self, x: &Vector6<f64>, velocity: &Vector6<f64>) -> f64 {
-        0.5 * velocity.dot(&(self.mass * velocity)) + 0.5 * x.dot(&(self.stiffness * x))
+    /// The car body's and the bogie frames' motion as outputs (`carBody.*`, `bogie[j].*`).
+    pub fn body_outputs(&self) -> (CarBodyOutputs, [BogieOutputs; BOGIES]) {
+        body_outputs(self.displacement().as_slice(), self.acceleration().as_slice())
     }
 }
-
-// --- Newmark in acceleration form ----------------------------------------------------------
-
-/// Newmark's correction of a step of h [s] from the predictors x̃, ṽ and the end-of-step
-/// acceleration ẍ: x = x̃ + βh² ẍ, ẋ = ṽ + γh ẍ.
-fn corrected<const N: usize>(
-    predicted: (SVector<f64, N>, SVector<f64, N>),
-    acceleration: &SVector<f64, N>,
-    h: f64,
-    scheme: Newmark,
-) -> (SVector<f64, N>, SVector<f64, N>) {
-    let (x, v) = predicted;
-    (x + acceleration * (scheme.beta * h * h), v + acceleration * (scheme.gamma * h))
-}
-
-/// Newmark predictors of a step of size h [s]: x̃ = x + h ẋ + h²(½ − β) ẍ, ṽ = ẋ + h(1 − γ) ẍ.
-fn predictors<const N: usize>(
-    x: &SVector<f64, N>,
-    velocity: &SVector<f64, N>,
-    acceleration: &SVector<f64, N>,
-    h: f64,
-    scheme: Newmark,
-) -> (SVector<f64, N>, SVector<f64, N>) {
-    (x + velocity * h + acceleration * (h * h * (0.5 - scheme.beta)), velocity + acceleration * (h * (1.0 - scheme.gamma)))
-}
-
-/// One step size's Newmark map of M ü + C u̇ + K u = L g (L: N×W, loads g held over the step):
-/// the end-of-step acceleration is ü = S⁻¹L g − S⁻¹C ṽ − S⁻¹K ũ with S = M + γhC + βh²K,
-/// the three matrices formed once (Cholesky solves of S) so that a step is three mat-vecs.
-#[derive(Debug, Clone)]
-struct Gains<const N: usize, const W: usize> {
-    /// Step size h [s].
-    h: f64,
-    /// S⁻¹L [1/kg, 1/(kg·m)].
-    load: SMatrix<f64, N, W>,
-    /// S⁻¹C [1/s].
-    damping: SMatrix<f64, N, N>,
-    /// S⁻¹K [1/s²].
-    stiffness: SMatrix<f64, N, N>,
-}
-
-impl<const N: usize, const W: usize> Gains<N, W> {
-    fn new(
-        mass: &SMatrix<f64, N, N>,
-        damping: &SMatrix<f64, N, N>,
-        stiffness: &SMatrix<f64, N, N>,
-        load: &SMatrix<f64, N, W>,
-        h: f64,
-        scheme: Newmark,
-    ) -> Result<Self, ModelError> {
-        let matrix = mass + damping * (scheme.gamma * h) + stiffness * (scheme.beta * h * h);
-        let effective = Cholesky::new(matrix).ok_or(ModelError::Factorisation { time_step: h })?;
-        let gains = Self { h, load: effective.solve(load), damping: effective.solve(damping), stiffness: effective.solve(stiffness) };
-        if gains.load.iter().chain(gains.damping.iter()).chain(gains.stiffness.iter()).all(|g| g.is_finite()) {
-            Ok(gains)
-        } else {
-            Err(ModelError::Factorisation { time_step: h })
-        }
-    }
-
-    /// End-of-step acceleration under the loads `g` from the predictors ũ, ṽ.
-    fn acceleration(&self, g: &SVector<f64, W>, displacement: &SVector<f64, N>, velocity: &SVector<f64, N>) -> SVector<f64, N> {
-        self.load * g - self.damping * velocity - self.stiffness * displacement
-    }
-}
-
-fn check_step(h: f64) -> Result<(), ModelError> {
-    if h.is_finite() && h > 0.0 {
-        Ok(())
-    } else {
-        Err(ModelError::BadInterval { interval: h })
-    }
-}
-
-fn all_finite(values: &[f64]) -> bool {
-    values.iter().all(|v| v.is_finite())
-}
-
-/// The saved motion of the six bodies (FMU state), from static equilibrium.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub struct VehicleBodiesState {
-    /// x = [z_car [m], θ_car [rad], z_bogie1 [m], θ_bogie1 [rad], z_bogie2 [m], θ_bogie2 [rad]].
-    pub displacement: [f64; BODY_DOFS],
-    /// ẋ [m/s, rad/s].
-    pub velocity: [f64; BODY_DOFS],
-    /// ẍ [m/s², rad/s²].
-    pub acceleration: [f64; BODY_DOFS],
-}
-
-/// One step size's Newmark map of the body system (loads: the four primary forces Q − P).
-type BodiesStep = Gains<BODY_DOFS, WHEELS>;
 
 /// The car body's and the bogie frames' motion from a displacement and an acceleration vector
 /// whose first [`BODY_DOFS`] entries are the body coordinates x (as [`VehicleBodies`] and
@@ -267,208 +196,6 @@ fn body_outputs(displacement: &[f64], acceleration: &[f64]) -> (CarBodyOutputs, 
         CarBodyOutputs { displacement: displacement[CAR_BOUNCE], acceleration: acceleration[CAR_BOUNCE], pitch: displacement[CAR_PITCH] };
     let bogies = std::array::from_fn(|j| BogieOutputs { displacement: displacement[BOGIE_BOUNCE[j]], pitch: displacement[BOGIE_PITCH[j]] });
     (car_body, bogies)
-}
-
-/// The six bodies driven by the four wheels' suspension forces (the co-simulated `Vehicle.fmu`).
-///
-/// Each [`step`](Self::step) integrates M ẍ + C ẋ + K x = B (Q − P) over h with Newmark, the
-/// suspension forces P_i [N] held constant over the step (taken as the end-of-step load).
-#[derive(Debug, Clone)]
-pub struct VehicleBodies {
-    bodies: Bodies,
-    /// The interface Jacobian at the bogie points (SPEC §10), k_c [N/m] and c_c [N·s/m] per
-    /// wheel, or None for plain Jacobi (held forces).
-    coupling: Option<Couplings>,
-    /// K + B K_c Bᵀ and C + B C_c Bᵀ: the matrices a coupled step integrates (the bodies' own
-    /// without coupling).
-    step_stiffness: Matrix6<f64>,
-    step_damping: Matrix6<f64>,
-    scheme: Newmark,
-    static_loads: [f64; WHEELS],
-    displacement: Vector6<f64>,
-    velocity: Vector6<f64>,
-    acceleration: Vector6<f64>,
-    steps: StepCache<BodiesStep>,
-    current: Option<usize>,
-}
-
-impl VehicleBodies {
-    /// The coach at rest in static equilibrium; `wheel_mass` m_w [kg] (each wheel) only enters
-    /// the static wheel loads. The scheme is the caller's (validated as `solver.newmark*`).
-    pub fn new(params: &VehicleParameters, wheel_mass: f64, scheme: Newmark) -> Result<Self, ParameterError> {
-        let bodies = Bodies::new(params)?;
-        positive("wheel.mass", wheel_mass)?;
-        Ok(Self {
-            coupling: None,
-            step_stiffness: bodies.stiffness,
-            step_damping: bodies.damping,
-            bodies,
-            scheme,
-            static_loads: static_wheel_loads(params, wheel_mass),
-            displacement: Vector6::zeros(),
-            velocity: Vector6::zeros(),
-            acceleration: Vector6::zeros(),
-            steps: StepCache::default(),
-            current: None,
-        })
-    }
-
-    /// The same bodies with the interface Jacobian `couplings` at the bogie points (SPEC §10):
-    /// inside a coupled step ([`Self::step_coupled`]) the suspension force on wheel i is
-    /// P_i(t) = P_i,n + k_c,i (z_bp,i(t) − z_bp,i,a) + c_c,i (ż_bp,i(t) − ż_bp,i,a), with
-    /// (z_bp,a, ż_bp,a) the bogie motion P_n was computed from (the anchor), integrated
-    /// implicitly: K + B K_c Bᵀ and C + B C_c Bᵀ enter the step's matrices. All zeros leave the
-    /// bodies as they are (plain Jacobi, bit for bit).
-    pub fn with_coupling(mut self, couplings: &Couplings) -> Result<Self, ParameterError> {
-        couplings.validate()?;
-        if couplings.is_zero() {
-            return Ok(self);
-        }
-        let points = &self.bodies.wheel_points;
-        let diagonal = |values: [f64; WHEELS]| Matrix4::from_diagonal(&Vector4::from(values));
-        self.step_stiffness = self.bodies.stiffness + points * diagonal(couplings.stiffness) * points.transpose();
-        self.step_damping = self.bodies.damping + points * diagonal(couplings.damping) * points.transpose();
-        self.coupling = Some(*couplings);
-        self.steps = StepCache::default();
-        self.current = None;
-        Ok(self)
-    }
-
-    /// The interface Jacobian, if any.
-    pub fn coupling(&self) -> Option<&Couplings> {
-        self.coupling.as_ref()
-    }
-
-    /// Makes h [s] the current step size, factorising M + γhC + βh²K the first time h is seen
-    /// (the last [`crate::integrators::newmark::STEP_CACHE_SIZE`] step sizes are kept).
-    pub fn prepare(&mut self, h: f64) -> Result<(), ModelError> {
-        check_step(h)?;
-        if self.current.is_some_and(|i| self.steps.get(i).h.to_bits() == h.to_bits()) {
-            return Ok(());
-        }
-        let (bodies, scheme) = (&self.bodies, self.scheme);
-        let (damping, stiffness) = (&self.step_damping, &self.step_stiffness);
-        let index = self.steps.get_or_build(h, || BodiesStep::new(&bodies.mass, damping, stiffness, &bodies.wheel_points, h, scheme))?;
-        self.current = Some(index);
-        Ok(())
-    }
-
-    /// One Newmark step of h [s] under the wheels' suspension forces P_i [N] (the wheel model's
-    /// `suspensionForce`, downward on the wheel); the bogie frames feel Q_i − P_i downward at the
-    /// bogie points. A non-finite force or step is refused and the state left as it was.
-    pub fn step(&mut self, h: f64, suspension_forces: &[f64; WHEELS]) -> Result<(), ModelError> {
-        self.step_with(h, suspension_forces, None)
-    }
-
-    /// One Newmark step of h [s] inside a communication step that began at the bogie points'
-    /// `anchor` (their displacement and velocity then, [`Self::anchor`]): the suspension force
-    /// is `suspension_forces` (P_n, or its ramp at the step's end) plus the interface Jacobian's
-    /// k_c (z_bp − z_bp,n) + c_c (ż_bp − ż_bp,n), integrated implicitly. Without coupling, [`Self::step`].
-    pub fn step_coupled(&mut self, h: f64, suspension_forces: &[f64; WHEELS], anchor: &Anchor) -> Result<(), ModelError> {
-        self.step_with(h, suspension_forces, Some(anchor))
-    }
-
-    /// The bogie points' displacement [m] and velocity [m/s] now, where a coupled
-    /// communication step starts from.
-    pub fn anchor(&self) -> Anchor {
-        Anchor { displacement: self.bogie_point_displacements(), velocity: self.bogie_point_velocities() }
-    }
-
-    fn step_with(&mut self, h: f64, suspension_forces: &[f64; WHEELS], anchor: Option<&Anchor>) -> Result<(), ModelError> {
-        if let Some(i) = suspension_forces.iter().position(|p| !p.is_finite()) {
-            let name = SUSPENSION_FORCE_NAMES[i];
-            return Err(InputError::OutOfRange { name: name.to_string(), value: suspension_forces[i], range: "finite" }.into());
-        }
-        self.prepare(h)?;
-        let step = self.steps.get(self.current.expect("prepared"));
-        let mut primary = Vector4::from_fn(|i, _| self.static_loads[i] - suspension_forces[i]);
-        if let (Some(c), Some(anchor)) = (&self.coupling, anchor) {
-            // Q − P_n − k_c (z − z_n) − c_c (ż − ż_n): the z and ż parts sit in the step's matrices.
-            for i in 0..WHEELS {
-                primary[i] += c.stiffness[i] * anchor.displacement[i] + c.damping[i] * anchor.velocity[i];
-            }
-        }
-        let (x, v) = predictors(&self.displacement, &self.velocity, &self.acceleration, h, self.scheme);
-        let acceleration = step.acceleration(&primary, &x, &v);
-        (self.displacement, self.velocity) = corrected((x, v), &acceleration, h, self.scheme);
-        self.acceleration = acceleration;
-        Ok(())
-    }
-
-    /// The body matrices.
-    pub fn bodies(&self) -> &Bodies {
-        &self.bodies
-    }
-
-    /// Static wheel loads Q_i [N] (the wheel model's `wheel[i].staticLoad`).
-    pub fn static_loads(&self) -> [f64; WHEELS] {
-        self.static_loads
-    }
-
-    /// Displacement of the bogie point above each wheel z_bp,i [m] (`wheel[i].bogieDisplacement`).
-    pub fn bogie_point_displacements(&self) -> [f64; WHEELS] {
-        self.bodies.bogie_points(&self.displacement)
-    }
-
-    /// Velocity of the bogie point above each wheel ż_bp,i [m/s] (`wheel[i].bogieVelocity`).
-    pub fn bogie_point_velocities(&self) -> [f64; WHEELS] {
-        self.bodies.bogie_points(&self.velocity)
-    }
-
-    /// The car body's and the bogie frames' motion as outputs (`carBody.*`, `bogie[j].*`).
-    pub fn body_outputs(&self) -> (CarBodyOutputs, [BogieOutputs; BOGIES]) {
-        body_outputs(self.displacement.as_slice(), self.acceleration.as_slice())
-    }
-
-    /// Acceleration of the bogie point above each wheel z̈_bp,i [m/s²].
-    pub fn bogie_point_accelerations(&self) -> [f64; WHEELS] {
-        self.bodies.bogie_points(&self.acceleration)
-    }
-
-    /// The bodies' velocity ẋ [m/s, rad/s].
-    pub fn velocity(&self) -> &Vector6<f64> {
-        &self.velocity
-    }
-
-    /// The bodies' jerk x⃛ [m/s³, rad/s³] now under held suspension forces: differentiating
-    /// M ẍ + C ẋ + K x = B (Q − P) with P held (plus the interface Jacobian's k_c ż_bp + c_c z̈_bp
-    /// when coupled) gives M x⃛ = −C' ẍ − K' ẋ with the step's matrices C', K'.
-    pub fn jerk(&self) -> Vector6<f64> {
-        let rhs = -(self.step_damping * self.acceleration) - self.step_stiffness * self.velocity;
-        Vector6::from_fn(|k, _| rhs[k] / self.bodies.mass[(k, k)])
-    }
-
-    /// Number of factorisations made so far (one per distinct step size while it stays cached).
-    pub fn factorisations(&self) -> usize {
-        self.steps.builds
-    }
-
-    /// The bodies' motion, to save (FMU state).
-    pub fn state(&self) -> VehicleBodiesState {
-        VehicleBodiesState {
-            displacement: self.displacement.into(),
-            velocity: self.velocity.into(),
-            acceleration: self.acceleration.into(),
-        }
-    }
-
-    /// Restores a saved motion; a non-finite one is refused and the state left as it was.
-    pub fn set_state(&mut self, state: &VehicleBodiesState) -> Result<(), ModelError> {
-        if !(all_finite(&state.displacement) && all_finite(&state.velocity) && all_finite(&state.acceleration)) {
-            return Err(ModelError::State { reason: "vehicle body state is not finite".into() });
-        }
-        self.displacement = state.displacement.into();
-        self.velocity = state.velocity.into();
-        self.acceleration = state.acceleration.into();
-        Ok(())
-    }
-
-    /// Back to rest in static equilibrium (the factorisations are kept).
-    pub fn reset(&mut self) {
-        self.displacement = Vector6::zeros();
-        self.velocity = Vector6::zeros();
-        self.acceleration = Vector6::zeros();
-    }
 }
 
 // --- the car on its wheels -----------------------------------------------------------------
@@ -718,7 +445,7 @@ impl CarOnWheels {
         body_outputs(self.displacement.as_slice(), self.acceleration.as_slice())
     }
 
-    /// The six bodies' motion alone (as [`VehicleBodies::state`] holds it).
+    /// The six bodies' motion alone (as [`BodyStepper::state`] holds it).
     pub fn bodies_state(&self) -> VehicleBodiesState {
         VehicleBodiesState {
             displacement: self.bodies_vector(&self.displacement).into(),
@@ -781,51 +508,12 @@ impl CarOnWheels {
 
 // --- the co-simulated coach (Vehicle.fmu) ----------------------------------------------------
 
-/// Largest magnitude of a suspension force input the co-simulated coach accepts [N].
-pub const MAX_SUSPENSION_FORCE: f64 = 1.0e8;
-
-/// The interface Jacobian of SPEC §10 at the four bogie points: ∂P_i/∂z_bp,i and ∂P_i/∂ż_bp,i
-/// of the wheel model's suspension forces, FMI `wheel[i].couplingStiffness` and
-/// `wheel[i].couplingDamping`. 0 (the default) is plain Jacobi coupling; the paper's primary
-/// suspension k_r, c_r is what the track FMU reports (`fmi2GetDirectionalDerivative`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "camelCase", default)]
-pub struct Couplings {
-    /// k_c,i [N/m], wheel 1 … 4.
-    pub stiffness: [f64; WHEELS],
-    /// c_c,i [N·s/m], wheel 1 … 4.
-    pub damping: [f64; WHEELS],
-}
-
-/// FMI names of the coupling parameters (for error messages).
-const COUPLING_STIFFNESS_NAMES: [&str; WHEELS] =
-    ["wheel[1].couplingStiffness", "wheel[2].couplingStiffness", "wheel[3].couplingStiffness", "wheel[4].couplingStiffness"];
-const COUPLING_DAMPING_NAMES: [&str; WHEELS] =
-    ["wheel[1].couplingDamping", "wheel[2].couplingDamping", "wheel[3].couplingDamping", "wheel[4].couplingDamping"];
-
-impl Couplings {
-    /// Refuses a negative or non-finite value, naming it.
+impl Couplings<WHEELS> {
+    /// Refuses a negative or non-finite value, naming it (`wheel[i].couplingStiffness`,
+    /// `wheel[i].couplingDamping`).
     pub fn validate(&self) -> Result<(), ParameterError> {
-        for i in 0..WHEELS {
-            non_negative(COUPLING_STIFFNESS_NAMES[i], self.stiffness[i])?;
-            non_negative(COUPLING_DAMPING_NAMES[i], self.damping[i])?;
-        }
-        Ok(())
+        self.validate_named(&WHEEL_POINT_NAMES)
     }
-
-    /// Whether every value is 0 (plain Jacobi).
-    pub fn is_zero(&self) -> bool {
-        self.stiffness.iter().chain(&self.damping).all(|&v| v == 0.0)
-    }
-}
-
-/// Where a coupled communication step starts: the bogie points' displacement z_bp,n [m] and
-/// velocity ż_bp,n [m/s].
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub struct Anchor {
-    pub displacement: [f64; WHEELS],
-    pub velocity: [f64; WHEELS],
 }
 
 /// The wheel's mass, the one wheel parameter the bodies need (for the static loads):
@@ -869,37 +557,22 @@ impl CoachParameters {
     }
 }
 
-/// Inputs of the co-simulated coach, held over a communication step.
-///
-/// **Convention**: `suspension_forces[i]` is the wheel model's `wheel[i].suspensionForce`
-/// itself, the *total* force P_i of static load and primary suspension on wheel i, downward
-/// positive (P_i = Q_i at rest), not its dynamic part. The bodies feel Q_i − P_i downward at
-/// the bogie point above wheel i; gravity and the preloads cancel inside (the bodies move from
-/// static equilibrium). So a wheel model fed this coach's `wheel[i].staticLoad` Q_i and bogie
-/// motion, and feeding back its P_i, is at rest exactly where the monolithic car is.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", default)]
-pub struct CoachInputs {
-    /// P_i [N], wheel 1 … 4.
-    pub suspension_forces: [f64; WHEELS],
-}
+/// Inputs of the co-simulated coach, held over a communication step: P_i [N], wheel 1 … 4,
+/// the wheel model's `wheel[i].suspensionForce` itself (the convention of
+/// [`SuspensionForces`]: the total force on the wheel, P_i = Q_i at rest).
+pub type CoachInputs = SuspensionForces<WHEELS>;
 
-impl Default for CoachInputs {
+impl Default for SuspensionForces<WHEELS> {
     /// At rest under the default coach: P_i = Q_i = 61 128.5625 N.
     fn default() -> Self {
         Self { suspension_forces: static_wheel_loads(&VehicleParameters::default(), WheelMass::default().mass) }
     }
 }
 
-impl CoachInputs {
+impl SuspensionForces<WHEELS> {
     /// Refuses a non-finite force or one beyond ±[`MAX_SUSPENSION_FORCE`], naming it.
     pub fn validate(&self) -> Result<(), InputError> {
-        for (i, &p) in self.suspension_forces.iter().enumerate() {
-            if !p.is_finite() || p.abs() > MAX_SUSPENSION_FORCE {
-                return Err(InputError::OutOfRange { name: SUSPENSION_FORCE_NAMES[i].to_string(), value: p, range: "[-1e8, 1e8] N" });
-            }
-        }
-        Ok(())
+        self.validate_named(&WHEEL_POINT_NAMES)
     }
 }
 
@@ -920,120 +593,26 @@ pub struct CoachOutputs {
 }
 
 /// The saved run of the co-simulated coach.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub struct CoachState {
-    pub clock: crate::clock::Clock,
-    pub bodies: VehicleBodiesState,
-    pub inputs: CoachInputs,
-    /// The bogie points' motion at the previous communication point (the interface
-    /// Jacobian's anchor, see [`CoachRun::advance`]).
-    pub given: Anchor,
-}
+pub type CoachState = RunState<BODY_DOFS, WHEELS>;
 
-/// One run of the co-simulated coach: [`VehicleBodies`] stepped with a fixed internal step
-/// (`solver.timeStep`, the communication step split as the track model splits it), the
-/// suspension forces held over each communication step.
-#[derive(Debug, Clone)]
-pub struct CoachRun {
-    params: CoachParameters,
-    bodies: VehicleBodies,
-    /// The bogie points' motion at the previous communication point.
-    given: Anchor,
-    clock: crate::clock::Clock,
-    inputs: CoachInputs,
-}
+/// One run of the co-simulated coach (`Vehicle.fmu`): [`VehicleBodies`] stepped with a fixed
+/// internal step (`solver.timeStep`, the communication step split as the track model splits
+/// it), the suspension forces held (or ramped) over each communication step, the interface
+/// Jacobian anchored at the previous communication point ([`BodiesRun::advance`]): the one
+/// [`BodiesRun`] at the half coach's size.
+pub type CoachRun = BodiesRun<CoachParameters, BODY_DOFS, WHEELS>;
 
-impl CoachRun {
+impl BodiesRun<CoachParameters, BODY_DOFS, WHEELS> {
     /// The coach at rest in static equilibrium (the inputs are only checked and kept).
     pub fn new(params: &CoachParameters, inputs: &CoachInputs) -> Result<Self, ModelError> {
         params.validate()?;
-        inputs.validate()?;
         let bodies = VehicleBodies::new(&params.vehicle, params.wheel.mass, params.scheme())?.with_coupling(&params.coupling)?;
-        let clock = crate::clock::Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 };
-        Ok(Self { params: *params, given: bodies.anchor(), bodies, clock, inputs: *inputs })
-    }
-
-    /// The parameters of this run.
-    pub fn parameters(&self) -> &CoachParameters {
-        &self.params
-    }
-
-    /// Current time [s].
-    pub fn time(&self) -> f64 {
-        self.clock.time()
-    }
-
-    /// Advances by `interval` [s] with `inputs` held; a bad input or interval is refused
-    /// before anything changes.
-    ///
-    /// With the interface Jacobian ([`Couplings`]) the forces are not held but
-    /// P(t) = P_n + k_c (z_bp(t) − z_bp,n−1) + c_c (ż_bp(t) − ż_bp,n−1): anchored at the bogie
-    /// motion of the *previous* communication point, the motion the wheel model was driven by
-    /// over the step that produced P_n. That is what every Jacobi master (libcosim's and ecos'
-    /// fixed step, the fmpy loop of `examples/cosim.py`) does: it reads P_n before it sets the
-    /// bogie motion of t_n. Measured (the coach at 30 m/s on German high track, 1 s, fmpy
-    /// master): anchored at t_n instead, the coupling goes unstable at H = 5 ms (74 % of Q rms
-    /// off), anchored at t_{n−1} it stays within 8 % up to 10 ms.
-    pub fn advance(&mut self, interval: f64, inputs: &CoachInputs) -> Result<(), ModelError> {
-        self.advance_between(interval, inputs, None)
-    }
-
-    /// Advances by `interval` [s] with the suspension forces ramping linearly from `start` to
-    /// `end` (FMI input derivatives, order 1: P_n + Ṗ τ). With the interface Jacobian the ramp
-    /// is taken without the part the bogie points' own motion explains, Ṗ − k_c ż_bp,n − c_c z̈_bp,n,
-    /// since that part is integrated implicitly: a host that passes the total rate Ṗ of the
-    /// wheel model's force gets P(t) = P_n + Ṗ τ to first order either way.
-    pub fn advance_ramped(&mut self, interval: f64, start: &CoachInputs, end: &CoachInputs) -> Result<(), ModelError> {
-        self.advance_between(interval, start, Some(end).filter(|end| *end != start))
-    }
-
-    fn advance_between(&mut self, interval: f64, inputs: &CoachInputs, ramp: Option<&CoachInputs>) -> Result<(), ModelError> {
-        inputs.validate()?;
-        if let Some(end) = ramp {
-            end.validate()?;
-        }
-        let (steps, h) = crate::clock::substeps(self.time(), interval, self.params.solver.time_step)?;
-        self.bodies.prepare(h)?;
-        // A Jacobi host reads the wheel model's forces P_n before it sets the bogie motion of
-        // t_n: P_n was computed with the motion given at the previous point, so the coupling
-        // is anchored there.
-        let now = self.bodies.anchor();
-        let anchor = self.given;
-        // The rate of each force through the step [N/s]: the host's, less the coupled part.
-        let rates: Option<[f64; WHEELS]> = ramp.map(|end| {
-            let acceleration = self.bodies.bogie_point_accelerations();
-            std::array::from_fn(|i| {
-                let own = (end.suspension_forces[i] - inputs.suspension_forces[i]) / interval;
-                let c = &self.params.coupling;
-                own - c.stiffness[i] * now.velocity[i] - c.damping[i] * acceleration[i]
-            })
-        });
-        let coupled = self.bodies.coupling().is_some();
-        for k in 1..=steps {
-            let forces = match &rates {
-                None => inputs.suspension_forces,
-                Some(rates) => std::array::from_fn(|i| inputs.suspension_forces[i] + rates[i] * (h * k as f64)),
-            };
-            if coupled {
-                self.bodies.step_coupled(h, &forces, &anchor)?;
-            } else {
-                self.bodies.step(h, &forces)?;
-            }
-        }
-        self.clock.advance(h, steps);
-        self.given = now;
-        self.inputs = *inputs;
-        let state = self.bodies.state();
-        if !(all_finite(&state.displacement) && all_finite(&state.velocity) && all_finite(&state.acceleration)) {
-            return Err(ModelError::NonFinite { time: self.time(), contact_force: f64::NAN });
-        }
-        Ok(())
+        Self::from_parts(*params, bodies, params.solver.time_step, inputs)
     }
 
     /// The outputs now.
     pub fn outputs(&self) -> CoachOutputs {
-        let b = &self.bodies;
+        let b = self.bodies();
         let (car_body, bogies) = b.body_outputs();
         CoachOutputs {
             bogie_displacement: b.bogie_point_displacements(),
@@ -1050,8 +629,8 @@ impl CoachRun {
     /// exact for the bodies' equations with the forces held (the derivatives a host sets hold
     /// for one step only).
     pub fn output_rates(&self) -> CoachOutputs {
-        let b = &self.bodies;
-        let (velocity, jerk) = (b.velocity(), b.jerk());
+        let b = self.bodies();
+        let (velocity, jerk) = self.rates();
         let (car_body, bogies) = body_outputs(velocity.as_slice(), jerk.as_slice());
         CoachOutputs {
             bogie_displacement: b.bogie_point_velocities(),
@@ -1060,28 +639,6 @@ impl CoachRun {
             car_body,
             bogies,
         }
-    }
-
-    /// A copy of everything that changes during the run.
-    pub fn save_state(&self) -> CoachState {
-        CoachState { clock: self.clock, bodies: self.bodies.state(), inputs: self.inputs, given: self.given }
-    }
-
-    /// Continues from a saved state; one that does not fit is refused and nothing changes.
-    pub fn restore_state(&mut self, state: &CoachState) -> Result<(), ModelError> {
-        let c = &state.clock;
-        if ![c.origin, c.step].iter().all(|x| x.is_finite()) || state.inputs.validate().is_err() {
-            return Err(ModelError::State { reason: "non-finite or out-of-range values".into() });
-        }
-        let given = &state.given;
-        if !(all_finite(&given.displacement) && all_finite(&given.velocity)) {
-            return Err(ModelError::State { reason: "the bogie motion last given is not finite".into() });
-        }
-        self.bodies.set_state(&state.bodies)?;
-        self.clock = state.clock;
-        self.inputs = state.inputs;
-        self.given = state.given;
-        Ok(())
     }
 }
 
