@@ -729,6 +729,7 @@ fn a_track_file_is_the_sets_of_its_values() {
         &["simulate", "--stop-time", "0.002"][..],
         &["receptance", "--points", "41"],
         &["simulate", "--wheels", "2", "--stop-time", "0.001"],
+        &["simulate", "--wheelsets", "2", "--stop-time", "0.001"],
     ] {
         let by_file = wheelrail(&[command, &["--track", track]].concat());
         assert!(by_file.status.success(), "{command:?}: {}", stderr(&by_file));
@@ -886,4 +887,88 @@ fn a_time_step_that_fits_the_flat_is_not_warned_of() {
         assert!(out.status.success(), "{extra:?}: {}", stderr(&out));
         assert!(out.stderr.is_empty(), "{extra:?}: {}", stderr(&out));
     }
+}
+
+#[test]
+fn wheelsets_on_the_complete_track_with_identical_sides_are_the_one_wheel_run() {
+    // The same flat on both wheels and no cross-level: each side's contact force is the half
+    // track's (SPEC §9's symmetric reduction), through the command line's names.
+    let common = ["--stop-time", "0.02", "--output-interval", "5e-4"];
+    let one_wheel = wheelrail(&[&["simulate", "--wheels", "1"][..], &common].concat());
+    assert!(one_wheel.status.success(), "{}", stderr(&one_wheel));
+    let both_sides = ["--wheelsets", "1", "--set", "wheelset[1].right.flat.depth=0.2e-3", "--set", "irregularity.crossLevel=false"];
+    let wheelset = wheelrail(&[&["simulate"][..], &both_sides, &common].concat());
+    assert!(wheelset.status.success(), "{}", stderr(&wheelset));
+    let (header, rows) = parse_csv(&stdout(&wheelset));
+    let (one_header, one_rows) = parse_csv(&stdout(&one_wheel));
+    assert_eq!(rows.len(), one_rows.len());
+    let force = column(&one_header, "contactForce");
+    let mut peak = 0.0f64;
+    for (row, one) in rows.iter().zip(&one_rows) {
+        let q = one[force];
+        peak = peak.max(q);
+        for side in ["left", "right"] {
+            let x = row[column(&header, &format!("wheelset[1].{side}.contactForce"))];
+            assert!((x - q).abs() <= 1e-9 * q.abs(), "{side} at t = {}: {x} N against {q} N", row[0]);
+        }
+        assert_eq!(row[column(&header, "wheelset[1].roll")].abs() < 1e-12, true, "no roll at t = {}", row[0]);
+    }
+    assert!(peak > 1.5 * 61128.6, "the flat's impact is in the run: {peak} N");
+}
+
+#[test]
+fn wheelsets_use_the_wheelset_track_fmu_names() {
+    use wheelrail::fmi::adapter::FmuModel;
+    let out = wheelrail(&["simulate", "--wheelsets", "4", "--stop-time", "2e-4"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    let header = text.lines().next().unwrap();
+    let table = wheelrail::fmus::wheelset_track::WheelsetTrack { wheelsets: 4 }.variables();
+    let names: Vec<&str> = table.outputs().map(|v| v.name).collect();
+    assert_eq!(header, format!("time,{}", names.join(",")), "every output of WheelsetTrack.fmu, in table order");
+    let columns: Vec<&str> = header.split(',').collect();
+    for name in ["wheelset[4].right.contactForce", "wheelset[1].roll", "wheelset[2].left.suspensionForce", "groundForce"] {
+        assert!(columns.contains(&name), "{name} in {header}");
+    }
+    assert!(!columns.contains(&"contactForce") && !columns.contains(&"wheel[1].contactForce"), "no one-rail names");
+    assert_eq!(text.lines().count(), 4, "t = 0, 1e-4, 2e-4");
+    // Fewer wheelsets, fewer columns.
+    let two = wheelrail(&["simulate", "--wheelsets", "2", "--stop-time", "1e-4"]);
+    assert!(two.status.success(), "{}", stderr(&two));
+    assert!(stdout(&two).lines().next().unwrap().ends_with("wheelset[2].right.contactLost"), "{}", stdout(&two));
+}
+
+#[test]
+fn wheelset_refusals_name_the_problem() {
+    // A name the N-wheelset table lacks, a one-rail name, an output.
+    assert_refused(
+        &wheelrail(&["simulate", "--wheelsets", "2", "--set", "wheelset[3].offset=19"]),
+        "unknown variable 'wheelset[3].offset' in --set (see `wheelrail variables --fmu WheelsetTrack`)",
+    );
+    assert_refused(&wheelrail(&["simulate", "--wheelsets", "1", "--set", "flat.depth=1e-4"]), "unknown variable 'flat.depth'");
+    assert_refused(&wheelrail(&["simulate", "--wheelsets", "1", "--set", "wheelset[1].roll=0"]), "wheelset[1].roll");
+    assert_refused(&wheelrail(&["simulate", "--wheelsets", "1", "--set", "sleeper.type=3"]), "sleeper.type");
+    // One rail's options and counts out of range are clap's usage errors.
+    assert_usage_error(&wheelrail(&["simulate", "--wheelsets", "2", "--wheels", "2"]), "cannot be used with '--wheels <N>'");
+    assert_usage_error(&wheelrail(&["simulate", "--wheels", "2", "--wheelsets", "2"]), "cannot be used with");
+    assert_usage_error(&wheelrail(&["simulate", "--wheelsets", "2", "--supports"]), "cannot be used with '--supports'");
+    assert_usage_error(&wheelrail(&["simulate", "--wheelsets", "5"]), "invalid value '5' for '--wheelsets <N>'");
+}
+
+#[test]
+fn a_time_step_too_long_for_any_wheelsets_flat_is_warned_of_by_its_name() {
+    let out = wheelrail(&["simulate", "--wheelsets", "2", "--stop-time", "2e-4", "--set", "speed=30"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(
+        warnings(&out),
+        ["wheelrail: warning: the flat of wheelset[1].left spans 8.3 time steps at 30 m/s (fewer than 12): set solver.timeStep ≤ 6.94e-5 s"]
+    );
+    let right = ["--set", "wheelset[1].left.flat.depth=0", "--set", "wheelset[2].right.flat.depth=0.2e-3"];
+    let out = wheelrail(&[&["simulate", "--wheelsets", "2", "--stop-time", "2e-4", "--set", "speed=30"][..], &right].concat());
+    assert!(out.status.success(), "{}", stderr(&out));
+    let found = warnings(&out);
+    assert_eq!(found.len(), 1, "{}", stderr(&out));
+    assert!(found[0].contains("the flat of wheelset[2].right spans 8.3 time steps"), "{}", found[0]);
+    let out = wheelrail(&["simulate", "--wheelsets", "2", "--stop-time", "2e-4"]);
+    assert!(out.status.success() && out.stderr.is_empty(), "18 m/s fits: {}", stderr(&out));
 }

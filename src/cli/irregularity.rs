@@ -47,7 +47,7 @@ pub struct Args {
 
 pub fn run(args: &Args) -> Result<(), Failure> {
     let (mut parameters, mut inputs) = (Parameters::default(), Inputs::default());
-    set::configure(VARIABLES, &mut parameters, &mut inputs, None, &args.set)?;
+    set::configure(set::LISTING, VARIABLES, &mut parameters, &mut inputs, None, &args.set)?;
     parameters.validate().map_err(|e| Failure::Refused(e.to_string()))?;
     let (length, step) = (args.length, args.step);
     let (full, last) = intervals(length, step);

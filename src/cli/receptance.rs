@@ -59,7 +59,7 @@ enum Quantity {
 
 pub fn run(args: &Args) -> Result<(), Failure> {
     let (mut parameters, mut inputs) = (Parameters::default(), Inputs::default());
-    set::configure(VARIABLES, &mut parameters, &mut inputs, args.track.as_deref(), &args.set)?;
+    set::configure(set::LISTING, VARIABLES, &mut parameters, &mut inputs, args.track.as_deref(), &args.set)?;
     let quantity = match args.quantity {
         Quantity::Rail => receptance::Quantity::Rail,
         Quantity::Ground => receptance::Quantity::Ground,

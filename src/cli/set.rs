@@ -2,10 +2,14 @@
 //! type and written through the access functions of the command's variables table. A track
 //! design file (`--track`, [`crate::track`]) is written through the same table, before them.
 
-use wheelrail::fmus::wheelrail::{Access, Value, VarType, Variable};
-use wheelrail::{Inputs, Parameters};
+use wheelrail::fmi::adapter::FmuModel;
+use wheelrail::fmi::table::{Access, Row, Value, VarType, Variable};
 
 use crate::Failure;
+
+/// The command that lists WheelRail.fmu's names, the table of every command but
+/// `simulate --wheelsets`.
+pub const LISTING: &str = "wheelrail variables";
 
 /// One `--set NAME=VALUE`, split at its first `=` (clap refuses an argument without one).
 #[derive(Debug, Clone, PartialEq)]
@@ -23,11 +27,15 @@ pub fn assignment(text: &str) -> Result<Assignment, String> {
 }
 
 /// The parameters and inputs a command runs with: `table`'s start values (`parameters`,
-/// `inputs`), then the track design file, then every `--set` in command-line order.
-pub fn configure(
-    table: &[Variable],
-    parameters: &mut Parameters,
-    inputs: &mut Inputs,
+/// `inputs`), then the track design file, then every `--set` in command-line order. `table`
+/// is any FMU's (WheelRail.fmu's, WheelRailN.fmu's, WheelsetTrack.fmu's): its model's
+/// parameter and input structs are the ones written; `listing` is the command that lists its
+/// names, for the refusal of an unknown one.
+pub fn configure<M: FmuModel>(
+    listing: &str,
+    table: &[Row<M>],
+    parameters: &mut M::Parameters,
+    inputs: &mut M::Inputs,
     track: Option<&std::path::Path>,
     assignments: &[Assignment],
 ) -> Result<(), Failure> {
@@ -35,29 +43,35 @@ pub fn configure(
         crate::track::apply(path, table, parameters, inputs)?;
     }
     for assignment in assignments {
-        set(table, parameters, inputs, assignment)?;
+        set(listing, table, parameters, inputs, assignment)?;
     }
     Ok(())
 }
 
-/// Applies `NAME=VALUE` through the access functions of `table`.
-pub fn set(table: &[Variable], parameters: &mut Parameters, inputs: &mut Inputs, assignment: &Assignment) -> Result<(), Failure> {
+/// Applies `NAME=VALUE` through the access functions of `table` (whose names `listing` lists).
+pub fn set<M: FmuModel>(
+    listing: &str,
+    table: &[Row<M>],
+    parameters: &mut M::Parameters,
+    inputs: &mut M::Inputs,
+    assignment: &Assignment,
+) -> Result<(), Failure> {
     let name = assignment.name.as_str();
     let Some(variable) = find(table, name) else {
-        return Err(Failure::Refused(format!("unknown variable '{name}' in --set (see `wheelrail variables`)")));
+        return Err(Failure::Refused(format!("unknown variable '{name}' in --set (see `{listing}`)")));
     };
     let value = parse_value(variable, &assignment.value)?;
     write(variable, parameters, inputs, value).map_err(Failure::Refused)
 }
 
 /// The row of `table` named `name`.
-fn find<'t>(table: &'t [Variable], name: &str) -> Option<&'t Variable> {
+fn find<'t, M: FmuModel>(table: &'t [Row<M>], name: &str) -> Option<&'t Row<M>> {
     table.iter().find(|v| v.name == name)
 }
 
 /// Writes `value` through the row's access functions (the table's type check included);
 /// an output is refused.
-fn write(variable: &Variable, parameters: &mut Parameters, inputs: &mut Inputs, value: Value) -> Result<(), String> {
+fn write<M: FmuModel>(variable: &Row<M>, parameters: &mut M::Parameters, inputs: &mut M::Inputs, value: Value) -> Result<(), String> {
     match variable.access {
         Access::Output { .. } => Err(format!("'{}' is an output and cannot be set", variable.name)),
         _ => variable.write(parameters, inputs, value),
@@ -66,7 +80,7 @@ fn write(variable: &Variable, parameters: &mut Parameters, inputs: &mut Inputs, 
 
 /// Parses `text` as a value of the variable's type: a Real as a finite number, an Integer as
 /// an integer, a Boolean as true/false/1/0, an Enumeration as its number or item name.
-pub fn parse_value(variable: &Variable, text: &str) -> Result<Value, Failure> {
+pub fn parse_value<A>(variable: &Variable<A>, text: &str) -> Result<Value, Failure> {
     let name = variable.name;
     let bad = |what: &str| Failure::Refused(format!("value '{text}' for {name} is not {what}"));
     match variable.ty {
@@ -98,6 +112,7 @@ mod tests {
     use super::*;
     use wheelrail::fmi::docs::format_value;
     use wheelrail::fmus::wheelrail::{Causality, VARIABLES};
+    use wheelrail::{Inputs, Parameters};
 
     #[test]
     fn every_parameter_and_input_can_be_set_from_its_start_value() {
@@ -109,7 +124,7 @@ mod tests {
             };
             let (mut p, mut i) = (Parameters::default(), Inputs::default());
             let assignment = assignment(&format!("{}={text}", v.name)).unwrap();
-            set(VARIABLES, &mut p, &mut i, &assignment).unwrap_or_else(|_| panic!("{}", v.name));
+            set(LISTING, VARIABLES, &mut p, &mut i, &assignment).unwrap_or_else(|_| panic!("{}", v.name));
             assert_eq!(p, Parameters::default(), "{}", v.name);
             assert_eq!(i, Inputs::default(), "{}", v.name);
         }

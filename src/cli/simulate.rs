@@ -3,13 +3,16 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use wheelrail::flat::check_time_step;
+use wheelrail::flat::{check_time_step, CoarseTimeStep};
 use wheelrail::fmi::adapter::FmuModel;
 use wheelrail::fmi::docs::format_value;
-use wheelrail::fmus::wheelrail::{Access, Causality, Value, Variable, VARIABLES};
+use wheelrail::fmi::table::{Access, Row, Value};
+use wheelrail::fmus::wheelrail::WheelRail;
 use wheelrail::fmus::wheelrail4::WheelRailN;
+use wheelrail::fmus::wheelset_track::WheelsetTrack;
+use wheelrail::params::complete::{CompleteParameters, MAX_WHEELSETS};
 use wheelrail::params::MAX_WHEELS;
-use wheelrail::{Inputs, Options, Parameters, Simulation};
+use wheelrail::{Inputs, ModelError, Options, Outputs, Parameters, Simulation};
 
 use crate::output::{self, Destination, WriteError};
 use crate::set::{self, Assignment};
@@ -43,6 +46,17 @@ pub struct Args {
     #[arg(long, allow_hyphen_values = true, value_name = "N", default_value_t = 1, value_parser = wheel_count)]
     wheels: usize,
 
+    /// N wheelsets on the complete track (both rails), 1 … 4; not with --wheels or --supports.
+    ///
+    /// The variables are those of WheelsetTrack.fmu with N wheelsets (`wheelrail variables --fmu
+    /// WheelsetTrack` lists N = 4): the shared parameters of WheelRail.fmu, sleeper.*,
+    /// wheelset.*, suspension.lateralSemiSpacing, irregularity.crossLevel, wheelset[i].offset,
+    /// wheelset[i].left.flat.depth, …, wheelset[i].right.contactForce, …, wheelset[i].roll
+    /// (SPEC §9), its defaults N wheelsets with the flat on wheelset 1's left wheel.
+    #[arg(long, allow_hyphen_values = true, value_name = "N", value_parser = wheelset_count,
+          conflicts_with_all = ["wheels", "supports"])]
+    wheelsets: Option<usize>,
+
     /// Load a track design file (tracks/*.toml) before every --set.
     ///
     /// Each value of the file is applied under its FMI name (pad.stiffness, block.mass, …)
@@ -72,7 +86,7 @@ pub struct Args {
 
     /// Add every rail seat's force into the ground, `support[k].groundForce` [N], k = 1 … from
     /// the first support of the track proper (the absorbing supports left out), after the
-    /// outputs: for spatial and per-support spectra.
+    /// outputs: for spatial and per-support spectra. One rail only (not with --wheelsets).
     #[arg(long)]
     supports: bool,
 
@@ -82,26 +96,96 @@ pub struct Args {
 
 /// clap's value parser of `--wheels`.
 fn wheel_count(text: &str) -> Result<usize, String> {
+    count(text, MAX_WHEELS, "wheels")
+}
+
+/// clap's value parser of `--wheelsets`.
+fn wheelset_count(text: &str) -> Result<usize, String> {
+    count(text, MAX_WHEELSETS, "wheelsets")
+}
+
+/// A whole number of `what` from 1 to `most`.
+fn count(text: &str, most: usize, what: &str) -> Result<usize, String> {
     match text.trim().parse::<usize>() {
-        Ok(n) if (1..=MAX_WHEELS).contains(&n) => Ok(n),
-        _ => Err(format!("not a number of wheels from 1 to {MAX_WHEELS}")),
+        Ok(n) if (1..=most).contains(&n) => Ok(n),
+        _ => Err(format!("not a number of {what} from 1 to {most}")),
     }
 }
 
 pub fn run(args: &Args) -> Result<(), Failure> {
-    // The table of the wheel count: WheelRail.fmu's for one wheel, WheelRailN.fmu's rows (typed
-    // as the single-wheel table's; both run the same structs) and start values for N.
-    let (table, mut parameters, mut inputs) = if args.wheels == 1 {
-        (VARIABLES.to_vec(), Parameters::default(), Inputs::default())
-    } else {
-        let fmu = WheelRailN { wheels: args.wheels };
-        let table = fmu.variables();
-        (fmu.single_wheel_typed_rows(), table.start_parameters(), table.start_inputs())
-    };
-    set::configure(&table, &mut parameters, &mut inputs, args.track.as_deref(), &args.set)?;
+    // The FMU whose table the command reads: WheelRail.fmu's for one wheel, WheelRailN.fmu's
+    // for N, WheelsetTrack.fmu's with N wheelsets for the complete track.
+    match (args.wheelsets, args.wheels) {
+        (Some(wheelsets), _) => simulate(&WheelsetTrack { wheelsets }, args),
+        (None, 1) => simulate(&WheelRail, args),
+        (None, wheels) => simulate(&WheelRailN { wheels }, args),
+    }
+}
+
+/// An FMU that `simulate` runs: its run is the library's [`Simulation`] (one rail or the
+/// complete track), its variables table gives the command's names, defaults and columns.
+trait Model: FmuModel<Inputs = Inputs, Outputs = Outputs, Simulation = Simulation> {
+    /// The run from static equilibrium with the command's `options` (the FMU's own `build`
+    /// takes the default ones).
+    fn start(&self, parameters: &Self::Parameters, inputs: &Inputs, options: Options) -> Result<Simulation, ModelError>;
+
+    /// The command that lists the table's names.
+    fn listing(&self) -> &'static str {
+        set::LISTING
+    }
+
+    /// The warning for a time step too long for a flat, naming the wheel as the table does.
+    fn coarse_step_warning(&self, coarse: CoarseTimeStep) -> String {
+        coarse.to_string()
+    }
+}
+
+impl Model for WheelRail {
+    fn start(&self, parameters: &Parameters, inputs: &Inputs, options: Options) -> Result<Simulation, ModelError> {
+        Simulation::with_options(parameters, inputs, options)
+    }
+}
+
+impl Model for WheelRailN {
+    fn start(&self, parameters: &Parameters, inputs: &Inputs, options: Options) -> Result<Simulation, ModelError> {
+        WheelRail.start(parameters, inputs, options)
+    }
+}
+
+impl Model for WheelsetTrack {
+    fn start(&self, parameters: &CompleteParameters, inputs: &Inputs, options: Options) -> Result<Simulation, ModelError> {
+        Simulation::complete(parameters, inputs, options)
+    }
+
+    fn listing(&self) -> &'static str {
+        "wheelrail variables --fmu WheelsetTrack"
+    }
+
+    /// The run's wheel k (from 1) is wheelset (k + 1)/2's left wheel when k is odd, its right
+    /// wheel when k is even.
+    fn coarse_step_warning(&self, coarse: CoarseTimeStep) -> String {
+        match coarse.wheel {
+            Some(k) => {
+                let side = if k % 2 == 1 { "left" } else { "right" };
+                let unnamed = CoarseTimeStep { wheel: None, ..coarse }.to_string();
+                let rest = unnamed.strip_prefix("wheel flat").unwrap_or(&unnamed);
+                format!("the flat of wheelset[{}].{side}{rest}", k.div_ceil(2))
+            }
+            None => coarse.to_string(),
+        }
+    }
+}
+
+/// `simulate` on `fmu`'s table: its start values, the design file and every `--set` through
+/// its rows, its outputs as the CSV's columns in table order.
+fn simulate<M: Model>(fmu: &M, args: &Args) -> Result<(), Failure> {
+    let variables = fmu.variables();
+    let table = variables.rows();
+    let (mut parameters, mut inputs) = (variables.start_parameters(), variables.start_inputs());
+    set::configure(fmu.listing(), table, &mut parameters, &mut inputs, args.track.as_deref(), &args.set)?;
 
     let options = Options { support_forces: args.supports, ..Options::default() };
-    let mut simulation = Simulation::with_options(&parameters, &inputs, options).map_err(|e| Failure::Refused(e.to_string()))?;
+    let mut simulation = fmu.start(&parameters, &inputs, options).map_err(|e| Failure::Refused(e.to_string()))?;
     let (stop_time, interval) = (args.stop_time, args.output_interval);
     let (full, last) = intervals(stop_time, interval);
     if full as f64 + 1.0 > MAX_ROWS {
@@ -120,12 +204,13 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         let (_, h) = simulation.substeps(last).map_err(|e| Failure::Refused(format!("--stop-time: last interval: {e}")))?;
         longest_step = longest_step.max(h);
     }
-    // SPEC §10: a time step too long for a wheel flat at the speed is worth a warning, once.
-    if let Some(coarse) = check_time_step(&parameters, inputs.speed, longest_step) {
-        eprintln!("wheelrail: warning: {coarse}");
+    // SPEC §10: a time step too long for a wheel flat at the speed is worth a warning, once
+    // (the worst of every wheel's flat, on either rail).
+    if let Some(coarse) = check_time_step(simulation.parameters(), inputs.speed, longest_step) {
+        eprintln!("wheelrail: warning: {}", fmu.coarse_step_warning(coarse));
     }
 
-    let outputs: Vec<&Variable> = table.iter().filter(|v| v.causality == Causality::Output).collect();
+    let outputs: Vec<&Row<M>> = variables.outputs().collect();
     output::write(&args.destination, |out| {
         let mut names: Vec<String> = outputs.iter().map(|v| v.name.to_string()).collect();
         names.extend((1..=simulation.support_ground_forces().len()).map(|k| format!("support[{k}].groundForce")));
@@ -156,7 +241,7 @@ pub fn intervals(stop: f64, interval: f64) -> (u64, Option<f64>) {
     (full as u64, (remainder > 0.0).then_some(remainder))
 }
 
-fn write_row(out: &mut dyn Write, simulation: &Simulation, outputs: &[&Variable]) -> std::io::Result<()> {
+fn write_row<M: Model>(out: &mut dyn Write, simulation: &Simulation, outputs: &[&Row<M>]) -> std::io::Result<()> {
     let values = simulation.outputs();
     let mut line = format_value(Value::Real(simulation.time()));
     for variable in outputs {
@@ -196,6 +281,14 @@ mod tests {
         assert_eq!(wheel_count("4"), Ok(4));
         for bad in ["0", "9", "two", "-1", "2.5"] {
             assert!(wheel_count(bad).unwrap_err().contains("from 1 to 8"), "{bad}");
+        }
+    }
+
+    #[test]
+    fn wheelset_counts_are_one_to_four() {
+        assert_eq!(wheelset_count("4"), Ok(4));
+        for bad in ["0", "5", "two", "-1", "2.5"] {
+            assert!(wheelset_count(bad).unwrap_err().contains("from 1 to 4"), "{bad}");
         }
     }
 }

@@ -10,14 +10,14 @@
 
 use std::path::Path;
 
+use wheelrail::fmi::adapter::FmuModel;
+use wheelrail::fmi::table::Row;
 use wheelrail::fmus::design::{Design, DesignError};
-use wheelrail::fmus::wheelrail::Variable;
-use wheelrail::{Inputs, Parameters};
 
 use crate::Failure;
 
-/// Reads the design file at `path` and writes its values through `table`.
-pub fn apply(path: &Path, table: &[Variable], parameters: &mut Parameters, inputs: &mut Inputs) -> Result<(), Failure> {
+/// Reads the design file at `path` and writes its values through `table` (any FMU's).
+pub fn apply<M: FmuModel>(path: &Path, table: &[Row<M>], parameters: &mut M::Parameters, inputs: &mut M::Inputs) -> Result<(), Failure> {
     Design::read(path).and_then(|design| design.apply(table, parameters, inputs)).map_err(|e| {
         // One line on stderr, whatever the TOML parser's message holds.
         let message = e.to_string().lines().map(str::trim).filter(|l| !l.is_empty()).collect::<Vec<_>>().join("; ");
