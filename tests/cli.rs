@@ -911,7 +911,7 @@ fn wheelsets_on_the_complete_track_with_identical_sides_are_the_one_wheel_run() 
             let x = row[column(&header, &format!("wheelset[1].{side}.contactForce"))];
             assert!((x - q).abs() <= 1e-9 * q.abs(), "{side} at t = {}: {x} N against {q} N", row[0]);
         }
-        assert_eq!(row[column(&header, "wheelset[1].roll")].abs() < 1e-12, true, "no roll at t = {}", row[0]);
+        assert!(row[column(&header, "wheelset[1].roll")].abs() < 1e-12, "no roll at t = {}", row[0]);
     }
     assert!(peak > 1.5 * 61128.6, "the flat's impact is in the run: {peak} N");
 }
