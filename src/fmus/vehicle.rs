@@ -80,6 +80,118 @@ macro_rules! parameter {
 
 type OutputGet = fn(&CoachOutputs, usize) -> Value;
 
+/// How a table reads and writes a per-point parameter of model `M` (`Access::Parameter`'s pair).
+pub(crate) type ParameterAccess<M> = (fn(&<M as FmuModel>::Parameters, usize) -> Value, fn(&mut <M as FmuModel>::Parameters, usize, Value));
+/// How a table reads and writes a per-point input of model `M` (`Access::Input`'s pair).
+pub(crate) type InputAccess<M> = (fn(&<M as FmuModel>::Inputs, usize) -> f64, fn(&mut <M as FmuModel>::Inputs, usize, f64));
+
+/// The per-bogie-point rows of a co-simulated coach's table (Vehicle.fmu's four wheels,
+/// Coach.fmu's eight): for each point k (0-based) the interface Jacobian's parameters
+/// `couplingStiffness` [N/m] and `couplingDamping` [N·s/m] (value references 1000·(k + 1) + 70,
+/// 71), then every point's input `suspensionForce` [N] (205), then each point's outputs
+/// `staticLoad` [N], `bogieDisplacement` [m], `bogieVelocity` [m/s] (101–103).
+pub(crate) struct BogiePointRows<M: FmuModel> {
+    /// Number of bogie points.
+    pub points: usize,
+    /// The structured name of point k's `member`.
+    pub name: fn(usize, &str) -> &'static str,
+    /// Point k's wheel in words, for the descriptions ("wheel 1").
+    pub wheel: fn(usize) -> String,
+    /// The wheel's own weight in words, for the static load's description.
+    pub own_weight: &'static str,
+    pub coupling_stiffness: ParameterAccess<M>,
+    pub coupling_damping: ParameterAccess<M>,
+    pub suspension_force: InputAccess<M>,
+    pub static_load: fn(&M::Outputs, usize) -> Value,
+    pub bogie_displacement: fn(&M::Outputs, usize) -> Value,
+    pub bogie_velocity: fn(&M::Outputs, usize) -> Value,
+}
+
+impl<M: FmuModel> BogiePointRows<M> {
+    /// The rows, the suspension forces starting at `rest` [N] (the static loads).
+    pub(crate) fn rows(&self, rest: &[f64]) -> Vec<Row<M>> {
+        let mut rows = Vec::new();
+        let (name, wheel) = (self.name, self.wheel);
+        let couplings = [
+            (
+                "couplingStiffness",
+                COUPLING_STIFFNESS,
+                "N/m",
+                "Interface Jacobian dP/dz_b of {wheel}'s suspension force [N/m]: inside a communication step the bogie frame \
+                 feels P = P_n + couplingStiffness (z_b - z_b,prev) + couplingDamping (v_b - v_b,prev), integrated implicitly, \
+                 anchored at the bogie motion of the previous communication point (which a Jacobi master's P_n was computed \
+                 from); 0: plain Jacobi, the force held; the track FMU's primary stiffness k_r, from its directional derivative",
+                self.coupling_stiffness,
+            ),
+            (
+                "couplingDamping",
+                COUPLING_DAMPING,
+                "N.s/m",
+                "Interface Jacobian dP/dv_b of {wheel}'s suspension force [N.s/m] (see couplingStiffness; the track FMU's \
+                 primary damping c_r)",
+                self.coupling_damping,
+            ),
+        ];
+        for k in 0..self.points {
+            for (member, number, unit, description, (get, set)) in couplings {
+                let description = description.replace("{wheel}", &wheel(k));
+                let row = real_row(name(k, member), indexed_value_reference(k, number), k, Causality::Parameter, unit, description);
+                rows.push(with_access(Variable { start: Some(Value::Real(0.0)), min: Some(0.0), ..row }, Access::Parameter { get, set }));
+            }
+        }
+        let (get, set) = self.suspension_force;
+        for (k, &rest) in rest.iter().enumerate().take(self.points) {
+            let (force, load) = (name(k, "suspensionForce"), name(k, "staticLoad"));
+            let description = format!(
+                "Total force P of static load and primary suspension on {}, downward positive [N], the wheel model's {force} \
+                 (= {load} at rest; the bogie frame feels staticLoad - P)",
+                wheel(k)
+            );
+            let input = real_row(force, indexed_value_reference(k, 205), k, Causality::Input, "N", description);
+            rows.push(with_access(
+                Variable { start: Some(Value::Real(rest)), min: Some(-MAX_SUSPENSION_FORCE), max: Some(MAX_SUSPENSION_FORCE), ..input },
+                Access::Input { get, set },
+            ));
+        }
+        for k in 0..self.points {
+            let outputs = [
+                (
+                    "staticLoad",
+                    101,
+                    "N",
+                    format!(
+                        "Static load Q of {} on the rail, its share of the coach plus its own weight {} [N] (constant)",
+                        wheel(k),
+                        self.own_weight
+                    ),
+                    self.static_load,
+                ),
+                (
+                    "bogieDisplacement",
+                    102,
+                    "m",
+                    format!("Displacement of the bogie point above {} from static equilibrium, downward positive [m]", wheel(k)),
+                    self.bogie_displacement,
+                ),
+                (
+                    "bogieVelocity",
+                    103,
+                    "m/s",
+                    format!("Velocity of the bogie point above {}, downward positive [m/s]", wheel(k)),
+                    self.bogie_velocity,
+                ),
+            ];
+            for (member, number, unit, description, get) in outputs {
+                rows.push(with_access(
+                    real_row(name(k, member), indexed_value_reference(k, number), k, Causality::Output, unit, description),
+                    Access::Output { get },
+                ));
+            }
+        }
+        rows
+    }
+}
+
 impl Vehicle {
     fn rows(&self) -> Vec<Row<Vehicle>> {
         let mut rows = Vec::new();
@@ -109,90 +221,19 @@ impl Vehicle {
             }
             rows.push(with_access(info, Access::Parameter { get, set }));
         }
-        let couplings: [(&str, u32, &str, &str, ParameterGet, ParameterSet); 2] = [
-            (
-                "couplingStiffness",
-                COUPLING_STIFFNESS,
-                "N/m",
-                "Interface Jacobian dP/dz_b of wheel {n}'s suspension force [N/m]: inside a communication step the bogie frame \
-                 feels P = P_n + couplingStiffness (z_b - z_b,prev) + couplingDamping (v_b - v_b,prev), integrated implicitly, \
-                 anchored at the bogie motion of the previous communication point (which a Jacobi master's P_n was computed \
-                 from); 0: plain Jacobi, the force held; the track FMU's primary stiffness k_r, from its directional derivative",
-                |p, w| Value::Real(p.coupling.stiffness[w]),
-                |p, w, v| p.coupling.stiffness[w] = v.as_f64(),
-            ),
-            (
-                "couplingDamping",
-                COUPLING_DAMPING,
-                "N.s/m",
-                "Interface Jacobian dP/dv_b of wheel {n}'s suspension force [N.s/m] (see couplingStiffness; the track FMU's \
-                 primary damping c_r)",
-                |p, w| Value::Real(p.coupling.damping[w]),
-                |p, w, v| p.coupling.damping[w] = v.as_f64(),
-            ),
-        ];
-        for w in 0..WHEELS {
-            for (member, k, unit, description, get, set) in couplings {
-                let description = description.replace("{n}", &(w + 1).to_string());
-                let row =
-                    real_row(indexed_name("wheel", w, member), indexed_value_reference(w, k), w, Causality::Parameter, unit, description);
-                rows.push(with_access(Variable { start: Some(Value::Real(0.0)), min: Some(0.0), ..row }, Access::Parameter { get, set }));
-            }
-        }
-        let rest = CoachInputs::default().suspension_forces;
-        for (w, rest) in rest.into_iter().enumerate() {
-            let n = w + 1;
-            let name = |member: &str| indexed_name("wheel", w, member);
-            let input = real_row(
-                name("suspensionForce"),
-                indexed_value_reference(w, 205),
-                w,
-                Causality::Input,
-                "N",
-                format!(
-                    "Total force P of static load and primary suspension on wheel {n}, downward positive [N], the wheel model's \
-                     wheel[{n}].suspensionForce (= wheel[{n}].staticLoad at rest; the bogie frame feels staticLoad - P)"
-                ),
-            );
-            rows.push(with_access(
-                Variable { start: Some(Value::Real(rest)), min: Some(-MAX_SUSPENSION_FORCE), max: Some(MAX_SUSPENSION_FORCE), ..input },
-                Access::Input {
-                    get: |i: &CoachInputs, w| i.suspension_forces[w],
-                    set: |i: &mut CoachInputs, w, v| i.suspension_forces[w] = v,
-                },
-            ));
-        }
-        for w in 0..WHEELS {
-            let n = w + 1;
-            let name = |member: &str| indexed_name("wheel", w, member);
-            let outputs: [(&str, u32, &str, String, OutputGet); 3] = [
-                (
-                    "staticLoad",
-                    101,
-                    "N",
-                    format!(
-                        "Static load Q of wheel {n} on the rail, its share of the coach plus its own weight wheel.mass g [N] (constant)"
-                    ),
-                    |o, w| Value::Real(o.static_load[w]),
-                ),
-                (
-                    "bogieDisplacement",
-                    102,
-                    "m",
-                    format!("Displacement of the bogie point above wheel {n} from static equilibrium, downward positive [m]"),
-                    |o, w| Value::Real(o.bogie_displacement[w]),
-                ),
-                ("bogieVelocity", 103, "m/s", format!("Velocity of the bogie point above wheel {n}, downward positive [m/s]"), |o, w| {
-                    Value::Real(o.bogie_velocity[w])
-                }),
-            ];
-            for (member, k, unit, description, get) in outputs {
-                rows.push(with_access(
-                    real_row(name(member), indexed_value_reference(w, k), w, Causality::Output, unit, description),
-                    Access::Output { get },
-                ));
-            }
-        }
+        let points = BogiePointRows::<Vehicle> {
+            points: WHEELS,
+            name: |w, member| indexed_name("wheel", w, member),
+            wheel: |w| format!("wheel {}", w + 1),
+            own_weight: "wheel.mass g",
+            coupling_stiffness: (|p, w| Value::Real(p.coupling.stiffness[w]), |p, w, v| p.coupling.stiffness[w] = v.as_f64()),
+            coupling_damping: (|p, w| Value::Real(p.coupling.damping[w]), |p, w, v| p.coupling.damping[w] = v.as_f64()),
+            suspension_force: (|i, w| i.suspension_forces[w], |i, w, v| i.suspension_forces[w] = v),
+            static_load: |o, w| Value::Real(o.static_load[w]),
+            bogie_displacement: |o, w| Value::Real(o.bogie_displacement[w]),
+            bogie_velocity: |o, w| Value::Real(o.bogie_velocity[w]),
+        };
+        rows.extend(points.rows(&CoachInputs::default().suspension_forces));
         let outputs: [(&str, OutputGet); 7] = [
             ("carBody.displacement", |o, _| Value::Real(o.car_body.displacement)),
             ("carBody.acceleration", |o, _| Value::Real(o.car_body.acceleration)),
@@ -208,6 +249,71 @@ impl Vehicle {
         rows
     }
 }
+
+/// The [`FmuModel`] methods every co-simulated coach's adapter shares (`Vehicle.fmu`'s and
+/// `Coach.fmu`'s): its run `$run` (a [`crate::vehicle::BodiesRun`] at the coach's size, with its
+/// `new`, `outputs` and `output_rates`) is built, advanced, read, saved and restored, the
+/// physics' errors turned into the layer's text; no events.
+macro_rules! bodies_model {
+    ($run:ty) => {
+        fn validate_parameters(&self, parameters: &Self::Parameters) -> Result<(), String> {
+            parameters.validate().map_err(|e| e.to_string())
+        }
+
+        fn validate_inputs(&self, inputs: &Self::Inputs) -> Result<(), String> {
+            inputs.validate().map_err(|e| e.to_string())
+        }
+
+        fn build(&self, parameters: &Self::Parameters, inputs: &Self::Inputs) -> Result<$run, String> {
+            <$run>::new(parameters, inputs).map_err(|e| e.to_string())
+        }
+
+        fn rebuild(&self, parameters: &Self::Parameters, state: &Self::State) -> Result<$run, String> {
+            let mut run = <$run>::new(parameters, &state.inputs).map_err(|e| e.to_string())?;
+            run.restore_state(state).map_err(|e| e.to_string())?;
+            Ok(run)
+        }
+
+        fn parameters_of<'s>(&self, simulation: &'s $run) -> &'s Self::Parameters {
+            simulation.parameters()
+        }
+
+        fn advance(&self, simulation: &mut $run, step: f64, inputs: &Self::Inputs) -> Result<(), StepError> {
+            simulation.advance(step, inputs).map_err(step_error)
+        }
+
+        fn advance_ramped(&self, simulation: &mut $run, step: f64, start: &Self::Inputs, end: &Self::Inputs) -> Result<(), StepError> {
+            simulation.advance_ramped(step, start, end).map_err(step_error)
+        }
+
+        fn time(&self, simulation: &$run) -> f64 {
+            simulation.time()
+        }
+
+        fn outputs(&self, simulation: &$run, _inputs: &Self::Inputs, out: &mut Self::Outputs) {
+            *out = simulation.outputs();
+        }
+
+        fn output_rates(&self, simulation: &$run, _inputs: &Self::Inputs, out: &mut Self::Outputs) {
+            *out = simulation.output_rates();
+        }
+
+        fn watched(&self, _simulation: &$run) {}
+
+        fn event(&self, _before: (), _now: (), _time: f64) -> Option<String> {
+            None
+        }
+
+        fn save(&self, simulation: &$run) -> Self::State {
+            simulation.save_state()
+        }
+
+        fn restore(&self, simulation: &mut $run, state: &Self::State) -> Result<(), String> {
+            simulation.restore_state(state).map_err(|e| e.to_string())
+        }
+    };
+}
+pub(crate) use bodies_model;
 
 impl FmuModel for Vehicle {
     type Parameters = CoachParameters;
@@ -239,61 +345,7 @@ impl FmuModel for Vehicle {
         Variables::new(self.rows(), UNITS, &[])
     }
 
-    fn validate_parameters(&self, parameters: &CoachParameters) -> Result<(), String> {
-        parameters.validate().map_err(|e| e.to_string())
-    }
-
-    fn validate_inputs(&self, inputs: &CoachInputs) -> Result<(), String> {
-        inputs.validate().map_err(|e| e.to_string())
-    }
-
-    fn build(&self, parameters: &CoachParameters, inputs: &CoachInputs) -> Result<CoachRun, String> {
-        CoachRun::new(parameters, inputs).map_err(|e| e.to_string())
-    }
-
-    fn rebuild(&self, parameters: &CoachParameters, state: &CoachState) -> Result<CoachRun, String> {
-        let mut run = CoachRun::new(parameters, &state.inputs).map_err(|e| e.to_string())?;
-        run.restore_state(state).map_err(|e| e.to_string())?;
-        Ok(run)
-    }
-
-    fn parameters_of<'s>(&self, simulation: &'s CoachRun) -> &'s CoachParameters {
-        simulation.parameters()
-    }
-
-    fn advance(&self, simulation: &mut CoachRun, step: f64, inputs: &CoachInputs) -> Result<(), StepError> {
-        simulation.advance(step, inputs).map_err(step_error)
-    }
-
-    fn advance_ramped(&self, simulation: &mut CoachRun, step: f64, start: &CoachInputs, end: &CoachInputs) -> Result<(), StepError> {
-        simulation.advance_ramped(step, start, end).map_err(step_error)
-    }
-
-    fn time(&self, simulation: &CoachRun) -> f64 {
-        simulation.time()
-    }
-
-    fn outputs(&self, simulation: &CoachRun, _inputs: &CoachInputs, out: &mut CoachOutputs) {
-        *out = simulation.outputs();
-    }
-
-    fn output_rates(&self, simulation: &CoachRun, _inputs: &CoachInputs, out: &mut CoachOutputs) {
-        *out = simulation.output_rates();
-    }
-
-    fn watched(&self, _simulation: &CoachRun) {}
-
-    fn event(&self, _before: (), _now: (), _time: f64) -> Option<String> {
-        None
-    }
-
-    fn save(&self, simulation: &CoachRun) -> CoachState {
-        simulation.save_state()
-    }
-
-    fn restore(&self, simulation: &mut CoachRun, state: &CoachState) -> Result<(), String> {
-        simulation.restore_state(state).map_err(|e| e.to_string())
-    }
+    bodies_model!(CoachRun);
 }
 
 #[cfg(test)]

@@ -126,7 +126,7 @@ pub struct LongRunSignals {
 }
 
 /// Every profile, one per FMU of the registry.
-pub static PROFILES: &[Profile] = &[WHEELRAIL, WHEELRAIL4, VEHICLE, WHEELSET_TRACK];
+pub static PROFILES: &[Profile] = &[WHEELRAIL, WHEELRAIL4, VEHICLE, COACH, WHEELSET_TRACK];
 
 /// `WheelRail.fmu`: tracks of few supports and elements, the sparse Newmark integrator for the
 /// fuzzer (γ = 0.6, β = (γ + ½)²/4: a valid unconditionally stable pair whose integrator builds
@@ -192,6 +192,35 @@ const VEHICLE: Profile = Profile {
     integer_refused_at_initialization: ("none", 0),
     // Wheel 1 pushed 0.1 … 20 kN off its static load, a car body 20.0 … 22.0 t heavy.
     variant: |k| vec![("wheel[1].suspensionForce", 61_000.0 - 100.0 * (1 + k) as f64), ("vehicle.carBodyMass", 20_000.0 + 10.0 * k as f64)],
+    nominal_reals: &[(".suspensionForce", &[61_128.562_5, 0.0, 1e5, -1e4, 6e4]), ("solver.timeStep", &[1e-4, 5e-5, 2e-4, 1e-3])],
+    nominal_integers: &[],
+    other_integers: &[1],
+    long_run_signals: None,
+    builds_track: false,
+    designs: Designs::NONE,
+};
+
+/// `Coach.fmu`: nine bodies, eight bogie points, no Integer parameter and no mesh (as Vehicle's:
+/// every instance small and started in microseconds); its start inputs hold it at rest, so the
+/// other inputs push it, on one side.
+const COACH: Profile = Profile {
+    model_identifier: "Coach",
+    small: &[],
+    tiny: &[],
+    cheap: &[("solver.newmarkGamma", 0.6), ("solver.newmarkBeta", 0.3025)],
+    cheap_percent: 50,
+    time_step: "solver.timeStep",
+    medium: &[],
+    long_run: &[],
+    other_inputs: &[("wheelset[1].left.suspensionForce", 55_000.0), ("wheelset[3].right.suspensionForce", 65_000.0)],
+    other_parameter: ("vehicle.carBodyMass", 40_000.0),
+    // In the table's range (> 0), refused by the model: the bogies would overlap.
+    refused_at_initialization: ("vehicle.wheelbase", 30.0),
+    integer_refused_at_initialization: ("none", 0),
+    // Wheelset 1's left wheel pushed 0.1 … 20 kN off its static load, a car body 40.0 … 42.0 t heavy.
+    variant: |k| {
+        vec![("wheelset[1].left.suspensionForce", 61_000.0 - 100.0 * (1 + k) as f64), ("vehicle.carBodyMass", 40_000.0 + 10.0 * k as f64)]
+    },
     nominal_reals: &[(".suspensionForce", &[61_128.562_5, 0.0, 1e5, -1e4, 6e4]), ("solver.timeStep", &[1e-4, 5e-5, 2e-4, 1e-3])],
     nominal_integers: &[],
     other_integers: &[1],

@@ -215,6 +215,26 @@ FMUS = {
             ("wheel.mass", 0.0),
         ],
     ),
+    "Coach": dict(
+        # At rest under the start inputs (the static loads); the other runs push one side.
+        relative_outputs=[],
+        reset_parameters={"vehicle.carBodyMass": 40e3, "vehicle.secondaryDamping": 20e3},
+        foreign_parameters={"vehicle.bogieMass": 2500.0},
+        interleaved=({}, {"vehicle.carBodyMass": 40e3}, {"wheelset[1].left.suspensionForce": 55e3}),
+        bad_inputs=[
+            ("wheelset[1].left.suspensionForce", float("nan")),
+            ("wheelset[2].right.suspensionForce", float("inf")),
+            ("wheelset[4].right.suspensionForce", 2e8),
+        ],
+        bad_parameters=[
+            ("vehicle.carBodyRollInertia", -1.0),
+            ("vehicle.carBodyMass", float("nan")),
+            ("vehicle.wheelbase", 30.0),
+            ("solver.timeStep", 0.0),
+            ("wheelset.mass", 0.0),
+            ("suspension.lateralSemiSpacing", 0.0),
+        ],
+    ),
     "WheelsetTrack": dict(
         relative_outputs=["wheelset[1].left.contactForce"],
         # Wheelset 1's left wheel carries the paper's flat; its right wheel is round.
