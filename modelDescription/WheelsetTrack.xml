@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelsetTrack"
-  guid="{0db69711-4fb6-b945-93cb-0b565d731a1d}"
+  guid="{a50763a1-4b61-6d55-04e2-730b308c3663}"
   description="Four wheelsets with bounce and roll on the complete track: two UIC 54 rails on bi-block or monoblock sleepers, a Hertz contact and a flat per wheel, every contact solved together every Newmark step"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -798,7 +798,7 @@
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies="79 80 81 91 103 115 127 139 151 163" dependenciesKind="dependent fixed fixed fixed fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="88" dependencies="79 80 81 91 103 115 127 139 151 163" dependenciesKind="dependent fixed fixed dependent fixed fixed fixed fixed fixed fixed"/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
       <Unknown index="95" dependencies=""/>
@@ -806,7 +806,7 @@
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies="79 91 92 93 103 115 127 139 151 163" dependenciesKind="fixed dependent fixed fixed fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="100" dependencies="79 91 92 93 103 115 127 139 151 163" dependenciesKind="dependent dependent fixed fixed fixed fixed fixed fixed fixed fixed"/>
       <Unknown index="101" dependencies=""/>
       <Unknown index="102" dependencies=""/>
       <Unknown index="107" dependencies=""/>
@@ -814,7 +814,7 @@
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies="79 91 103 104 105 115 127 139 151 163" dependenciesKind="fixed fixed dependent fixed fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="112" dependencies="79 91 103 104 105 115 127 139 151 163" dependenciesKind="fixed fixed dependent fixed fixed dependent fixed fixed fixed fixed"/>
       <Unknown index="113" dependencies=""/>
       <Unknown index="114" dependencies=""/>
       <Unknown index="119" dependencies=""/>
@@ -822,7 +822,7 @@
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies="79 91 103 115 116 117 127 139 151 163" dependenciesKind="fixed fixed fixed dependent fixed fixed fixed fixed fixed fixed"/>
+      <Unknown index="124" dependencies="79 91 103 115 116 117 127 139 151 163" dependenciesKind="fixed fixed dependent dependent fixed fixed fixed fixed fixed fixed"/>
       <Unknown index="125" dependencies=""/>
       <Unknown index="126" dependencies=""/>
       <Unknown index="131" dependencies=""/>
@@ -830,7 +830,7 @@
       <Unknown index="133" dependencies=""/>
       <Unknown index="134" dependencies=""/>
       <Unknown index="135" dependencies=""/>
-      <Unknown index="136" dependencies="79 91 103 115 127 128 129 139 151 163" dependenciesKind="fixed fixed fixed fixed dependent fixed fixed fixed fixed fixed"/>
+      <Unknown index="136" dependencies="79 91 103 115 127 128 129 139 151 163" dependenciesKind="fixed fixed fixed fixed dependent fixed fixed dependent fixed fixed"/>
       <Unknown index="137" dependencies=""/>
       <Unknown index="138" dependencies=""/>
       <Unknown index="143" dependencies=""/>
@@ -838,7 +838,7 @@
       <Unknown index="145" dependencies=""/>
       <Unknown index="146" dependencies=""/>
       <Unknown index="147" dependencies=""/>
-      <Unknown index="148" dependencies="79 91 103 115 127 139 140 141 151 163" dependenciesKind="fixed fixed fixed fixed fixed dependent fixed fixed fixed fixed"/>
+      <Unknown index="148" dependencies="79 91 103 115 127 139 140 141 151 163" dependenciesKind="fixed fixed fixed fixed dependent dependent fixed fixed fixed fixed"/>
       <Unknown index="149" dependencies=""/>
       <Unknown index="150" dependencies=""/>
       <Unknown index="155" dependencies=""/>
@@ -846,7 +846,7 @@
       <Unknown index="157" dependencies=""/>
       <Unknown index="158" dependencies=""/>
       <Unknown index="159" dependencies=""/>
-      <Unknown index="160" dependencies="79 91 103 115 127 139 151 152 153 163" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent fixed fixed fixed"/>
+      <Unknown index="160" dependencies="79 91 103 115 127 139 151 152 153 163" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent fixed fixed dependent"/>
       <Unknown index="161" dependencies=""/>
       <Unknown index="162" dependencies=""/>
       <Unknown index="167" dependencies=""/>
@@ -854,7 +854,7 @@
       <Unknown index="169" dependencies=""/>
       <Unknown index="170" dependencies=""/>
       <Unknown index="171" dependencies=""/>
-      <Unknown index="172" dependencies="79 91 103 115 127 139 151 163 164 165" dependenciesKind="fixed fixed fixed fixed fixed fixed fixed dependent fixed fixed"/>
+      <Unknown index="172" dependencies="79 91 103 115 127 139 151 163 164 165" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent fixed fixed"/>
       <Unknown index="173" dependencies=""/>
       <Unknown index="174" dependencies=""/>
     </Outputs>

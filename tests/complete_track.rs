@@ -321,3 +321,49 @@ fn every_integrator_serves_two_rails() {
     );
     assert!(off <= 1.5 * half_off + 1e-6 * Q, "{off} N against the half track's {half_off} N");
 }
+
+/// Each side's suspension force (WheelsetTrack.fmu's directional derivatives): its exact
+/// partials in every wheel's bogie point and load against central differences, on a running
+/// two-wheelset track with unequal loads and bogie points (both halves moving).
+#[test]
+fn the_sides_suspension_force_partials_are_exact() {
+    let mut c = CompleteParameters::with_wheelsets(2);
+    c.rail.contact.moving = true;
+    c.rail.irregularity.spectrum = Spectrum::GermanHigh;
+    let mut inputs = Inputs { speed: 30.0, ..Inputs::default() };
+    for (k, w) in inputs.wheels.iter_mut().enumerate().take(4) {
+        w.static_load = Q * (1.0 + 0.1 * k as f64);
+        w.bogie_displacement = 1e-4 * (k as f64 + 1.0);
+        w.bogie_velocity = -2e-3 * k as f64;
+    }
+    let mut sim = Simulation::complete(&c, &inputs, Options::default()).unwrap();
+    sim.advance(0.1, &inputs).unwrap();
+    for i in 0..4 {
+        assert_eq!(sim.suspension_force_with(i, &inputs), sim.outputs().wheels[i].suspension_force);
+        for j in 0..4 {
+            let partials = sim.suspension_force_partials(i, j, &inputs);
+            let central = |h: f64, set: &dyn Fn(&mut Inputs, f64)| {
+                let (mut plus, mut minus) = (inputs, inputs);
+                set(&mut plus, h);
+                set(&mut minus, -h);
+                (sim.suspension_force_with(i, &plus) - sim.suspension_force_with(i, &minus)) / (2.0 * h)
+            };
+            type Nudge<'a> = dyn Fn(&mut Inputs, f64) + 'a;
+            let cases: [(&str, f64, f64, f64, &Nudge<'_>); 3] = [
+                ("bogieDisplacement", partials.bogie_displacement, 1e-7, 2.21e6, &|x: &mut Inputs, h| x.wheels[j].bogie_displacement += h),
+                ("bogieVelocity", partials.bogie_velocity, 1e-5, 165.96e3, &|x: &mut Inputs, h| x.wheels[j].bogie_velocity += h),
+                ("staticLoad", partials.static_load, 1.0, 1.0, &|x: &mut Inputs, h| x.wheels[j].static_load += h),
+            ];
+            for (name, exact, h, largest, set) in cases {
+                let difference = central(h, set);
+                assert!(
+                    (difference - exact).abs() <= 1e-6 * exact.abs().max(largest),
+                    "dP{i}/d{name}{j}: exact {exact}, central difference {difference}"
+                );
+            }
+            // A side's spring sees its own bogie point only.
+            let own = i == j;
+            assert_eq!(partials.bogie_displacement != 0.0, own, "dP{i}/dz_b{j}");
+        }
+    }
+}

@@ -19,7 +19,7 @@
 //!   `wheelset[i].displacement` (+ 60) and `wheelset[i].roll` (+ 61);
 //! - `speed`, `distance`, `groundForce` (both rails together).
 
-use crate::fmi::adapter::{DefaultExperiment, Dependency, FmuModel, Identity, StepError};
+use crate::fmi::adapter::{DefaultExperiment, Dependency, DependencyKind, FmuModel, Identity, StepError};
 use crate::fmi::fmu::Fmu;
 use crate::fmi::table::{
     indexed_value_reference, leak, real_row, with_access, Access, Causality, EnumItem, EnumType, Row, Unit, Value, VarType, Variability,
@@ -392,7 +392,14 @@ impl FmuModel for WheelsetTrack {
             };
             side_name(j, member)
         };
-        track_dependencies(output, 2 * self.wheelsets, names)
+        // A side's spring feels both wheels' Hertz compression (through the wheelset's roll): its
+        // dependency on the other wheel's load is nonlinear as on its own.
+        let partner = side_name(output.index ^ 1, "staticLoad");
+        let mut dependencies = track_dependencies(output, 2 * self.wheelsets, names);
+        for dependency in dependencies.iter_mut().filter(|d| d.input == partner) {
+            dependency.kind = DependencyKind::Dependent;
+        }
+        dependencies
     }
 
     fn partial_derivative(&self, simulation: &Simulation, inputs: &Inputs, output: &VariableInfo, input: &VariableInfo) -> f64 {
