@@ -2,7 +2,8 @@
 //! Δt = 0.1 ms, i.e. 10 000 calls of fmi2DoStep(H = 0.1 ms) each followed by fmi2GetReal of
 //! every Real output, through the exported C functions of the library that
 //! `target/fmu/*.fmu` packs. Cases: WheelRail.fmu stationary and moving (`contact.moving`),
-//! WheelRail4.fmu stationary and moving; set-up is fmi2Instantiate to the end of
+//! WheelRail4.fmu stationary and moving, WheelsetTrack.fmu (four wheelsets on the complete
+//! track) stationary and moving, and one wheelset on the library alone; set-up is fmi2Instantiate to the end of
 //! fmi2ExitInitializationMode. Each case is also run on the library alone, as the FMU's
 //! adapter drives it (`Simulation::advance` and the outputs the FMU reports), so what the FMI
 //! layer adds shows per case. The cases run in turn, round after round, and the best round
@@ -18,7 +19,8 @@ use wheelrail::exports::*;
 use wheelrail::fmi::raw::*;
 use wheelrail::fmi::table::{Causality, VarType};
 use wheelrail::fmus::by_model_identifier;
-use wheelrail::{Inputs, Outputs, Parameters, Simulation};
+use wheelrail::params::complete::CompleteParameters;
+use wheelrail::{Inputs, Options, Outputs, Parameters, Simulation};
 
 const H: f64 = 1e-4;
 const STEPS: usize = 10_000;
@@ -28,6 +30,8 @@ struct Case {
     model: &'static str,
     wheels: usize,
     moving: bool,
+    /// Wheelsets on the complete track (0: one rail).
+    wheelsets: usize,
     setup: f64,
     run: f64,
     library: f64,
@@ -36,10 +40,16 @@ struct Case {
 /// The same run on the library: the FMU's defaults, its outputs (WheelRail4.fmu reports no
 /// block motion, see `Simulation::contact_outputs`).
 fn library_round(case: &mut Case) {
-    let mut parameters = Parameters::with_wheels(case.wheels);
-    parameters.contact.moving = case.moving;
     let inputs = Inputs::default();
-    let mut simulation = Simulation::new(&parameters, &inputs).unwrap();
+    let mut simulation = if case.wheelsets > 0 {
+        let mut parameters = CompleteParameters::with_wheelsets(case.wheelsets);
+        parameters.rail.contact.moving = case.moving;
+        Simulation::complete(&parameters, &inputs, Options::default()).unwrap()
+    } else {
+        let mut parameters = Parameters::with_wheels(case.wheels);
+        parameters.contact.moving = case.moving;
+        Simulation::new(&parameters, &inputs).unwrap()
+    };
     let mut peak: f64 = 0.0;
     let mut outputs = Outputs::default();
     let t0 = Instant::now();
@@ -98,16 +108,32 @@ fn round(case: &mut Case) {
 
 fn main() {
     let rounds: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(7);
-    let case = |name, model, wheels, moving| Case { name, model, wheels, moving, setup: f64::MAX, run: f64::MAX, library: f64::MAX };
+    let case = |name, model, wheels, moving, wheelsets| Case {
+        name,
+        model,
+        wheels,
+        moving,
+        wheelsets,
+        setup: f64::MAX,
+        run: f64::MAX,
+        library: f64::MAX,
+    };
     let mut cases = [
-        case("WheelRail.fmu stationary", "WheelRail", 1, false),
-        case("WheelRail.fmu moving", "WheelRail", 1, true),
-        case("WheelRail4.fmu stationary", "WheelRail4", 4, false),
-        case("WheelRail4.fmu moving", "WheelRail4", 4, true),
+        case("WheelRail.fmu stationary", "WheelRail", 1, false, 0),
+        case("WheelRail.fmu moving", "WheelRail", 1, true, 0),
+        case("WheelRail4.fmu stationary", "WheelRail4", 4, false, 0),
+        case("WheelRail4.fmu moving", "WheelRail4", 4, true, 0),
+        case("WheelsetTrack.fmu stationary", "WheelsetTrack", 8, false, 4),
+        case("WheelsetTrack.fmu moving", "WheelsetTrack", 8, true, 4),
+        // (WheelsetTrack.fmu has four wheelsets: one wheelset on the library alone.)
+        case("one wheelset stationary (library)", "", 2, false, 1),
+        case("one wheelset moving (library)", "", 2, true, 1),
     ];
     for _ in 0..rounds {
         for case in cases.iter_mut() {
-            round(case);
+            if !case.model.is_empty() {
+                round(case);
+            }
             library_round(case);
         }
     }
@@ -116,6 +142,10 @@ fn main() {
     println!("case,setup_ms,run_ms_per_simulated_s,us_per_step,library_us_per_step,fmi_layer_us_per_step");
     for c in &cases {
         let per_step = |t: f64| t / STEPS as f64 * 1e6;
+        if c.model.is_empty() {
+            println!("{},,{:.2},,{:.3},", c.name, c.library * 1e3, per_step(c.library));
+            continue;
+        }
         println!(
             "{},{:.1},{:.2},{:.3},{:.3},{:.3}",
             c.name,
@@ -132,4 +162,8 @@ fn main() {
     println!("#   1 wheel moving / stationary: {:.2} (target <= 2.5)", ms(1) / ms(0));
     println!("#   4 wheels moving: {:.2} ms per simulated s (target <= 20)", ms(3));
     println!("#   4 wheels set-up: {:.0} ms stationary, {:.0} ms moving (target <= 300)", cases[2].setup * 1e3, cases[3].setup * 1e3);
+    println!("# issue 21's targets, through the FMU, in this run:");
+    println!("#   4 wheelsets moving on the complete track: {:.2} ms per simulated s (target <= 50)", ms(5));
+    println!("#   4 wheelsets set-up: {:.0} ms stationary, {:.0} ms moving (target <= 500)", cases[4].setup * 1e3, cases[5].setup * 1e3);
+    println!("#   4 wheelsets moving / WheelRail4.fmu moving: {:.2}", ms(5) / ms(3));
 }
