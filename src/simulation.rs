@@ -686,19 +686,7 @@ impl Simulation {
                     while residual(high) < 0.0 {
                         high *= 2.0;
                     }
-                    let mut low = 0.0;
-                    for _ in 0..200 {
-                        let mid = 0.5 * (low + high);
-                        if mid <= low || mid >= high {
-                            break;
-                        }
-                        if residual(mid) < 0.0 {
-                            low = mid;
-                        } else {
-                            high = mid;
-                        }
-                    }
-                    0.5 * (low + high)
+                    bisect(residual, 0.0, high)
                 };
                 change = change.max((solved - forces[i]).abs());
                 forces[i] = solved;
@@ -1176,6 +1164,44 @@ impl Simulation {
             self.suspension_force_of(i, &suspensions)
         } else {
             self.wheels[i].suspension_force(wheel, &self.suspension_input(i, inputs))
+        }
+    }
+
+    /// Every wheel's [`Self::suspension_force_with`] into `out`, the inputs compared once and
+    /// each wheelset's two sides computed together (WheelsetTrack.fmu's outputs: eight wheels
+    /// called one by one compared the inputs 64 times and computed every wheelset twice).
+    pub fn write_suspension_forces(&self, inputs: &Inputs, out: &mut Outputs) {
+        let n = self.count;
+        if let Some(car) = &self.car {
+            for (o, force) in out.wheels.iter_mut().zip(car.suspension_forces()).take(n) {
+                o.suspension_force = force;
+            }
+            return;
+        }
+        let same = |a: &WheelInputs, b: &WheelInputs| {
+            a.static_load == b.static_load && a.bogie_displacement == b.bogie_displacement && a.bogie_velocity == b.bogie_velocity
+        };
+        let mut fresh = self.suspensions;
+        if !(0..n).all(|j| same(&inputs.wheels[j], &self.state.inputs.wheels[j])) {
+            for (j, suspension) in fresh.iter_mut().enumerate().take(n) {
+                *suspension = self.suspension_input(j, inputs);
+            }
+        }
+        let wheels = &self.state.wheels;
+        match &self.rails {
+            None => {
+                for i in 0..n {
+                    out.wheels[i].suspension_force = self.wheels[i].suspension_force(&wheels[i].wheel, &fresh[i]);
+                }
+            }
+            Some(rails) => {
+                for (k, wheelset) in rails.wheelsets.iter().enumerate() {
+                    let (l, r) = (2 * k, 2 * k + 1);
+                    let [left, right] = wheelset.suspension_forces(&wheels[l].wheel, &wheels[r].wheel, (&fresh[l], &fresh[r]));
+                    out.wheels[l].suspension_force = left;
+                    out.wheels[r].suspension_force = right;
+                }
+            }
         }
     }
 

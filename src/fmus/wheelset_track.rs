@@ -26,8 +26,7 @@ use crate::fmi::table::{
     Variable, VariableInfo, Variables,
 };
 use crate::fmus::wheelrail::{
-    step_error, track_advance_ramped, track_dependencies, track_partial, write_suspension_forces, ENUM_TYPES, TRACK_CAPABILITIES, UNITS,
-    VARIABLES, VEHICLE_UNITS,
+    step_error, track_advance_ramped, track_dependencies, track_partial, ENUM_TYPES, TRACK_CAPABILITIES, UNITS, VARIABLES, VEHICLE_UNITS,
 };
 use crate::fmus::wheelrail4::WheelRailN;
 use crate::io::{Inputs, Outputs};
@@ -422,7 +421,7 @@ impl FmuModel for WheelsetTrack {
 
     fn outputs(&self, simulation: &Simulation, inputs: &Inputs, out: &mut Outputs) {
         simulation.write_contact_outputs(out);
-        write_suspension_forces(simulation, inputs, out);
+        simulation.write_suspension_forces(inputs, out);
     }
 
     fn watched(&self, simulation: &Simulation) -> u8 {
