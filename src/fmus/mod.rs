@@ -26,7 +26,8 @@ use crate::fmi::fmu::AnyFmu;
 
 /// The FMUs `cargo run -p fmu-build` builds (each as `target/fmu/<modelIdentifier>.fmu`) and
 /// every parametrised test runs. The first is the single-wheel `WheelRail.fmu`.
-pub static FMUS: &[&dyn AnyFmu] = &[&wheelrail::WHEELRAIL, &wheelrail4::WHEELRAIL4, &vehicle::VEHICLE, &coach::COACH, &wheelset_track::WHEELSET_TRACK];
+pub static FMUS: &[&dyn AnyFmu] =
+    &[&wheelrail::WHEELRAIL, &wheelrail4::WHEELRAIL4, &vehicle::VEHICLE, &coach::COACH, &wheelset_track::WHEELSET_TRACK];
 
 /// FMUs the library serves too but `fmu-build` writes only on request (`--wheels N`).
 pub static VARIANTS: &[&dyn AnyFmu] = &[
