@@ -134,6 +134,13 @@ pub struct CarBodyOutputs {
     pub acceleration: f64,
     /// Pitch θ_car, positive when the rear goes down [rad].
     pub pitch: f64,
+    /// Roll φ_car, positive when the left side goes down [rad] (the whole coach on two rails;
+    /// 0 on one).
+    #[serde(default)]
+    pub roll: f64,
+    /// Roll acceleration φ̈_car [rad/s²] (the whole coach on two rails; 0 on one).
+    #[serde(default)]
+    pub roll_acceleration: f64,
 }
 
 /// A bogie frame's motion (FMI `bogie[j].*`), from static equilibrium, downward positive;
@@ -145,6 +152,10 @@ pub struct BogieOutputs {
     pub displacement: f64,
     /// Pitch θ_bogie, positive when the rear goes down [rad].
     pub pitch: f64,
+    /// Roll φ_bogie, positive when the left side goes down [rad] (the whole coach on two rails;
+    /// 0 on one).
+    #[serde(default)]
+    pub roll: f64,
 }
 
 /// Everything the model reports after a step.

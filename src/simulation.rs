@@ -23,9 +23,10 @@ use crate::irregularity::{TrackIrregularity, TrackProfiles};
 use crate::params::complete::CompleteParameters;
 use crate::params::{Parameters, TrackModel, VehicleModel, MAX_WHEELS};
 use crate::track::{ContactWindow, PointVector, Track};
+use crate::vehicle::on_track::{CoachOnWheelsets, VehicleOnWheels, VehicleOnWheelsState};
 use crate::vehicle::wheel::{SuspensionInput, Wheel, WheelPrediction, WheelState};
 use crate::vehicle::wheelset::{Wheelset, WheelsetPrediction};
-use crate::vehicle::{static_wheel_loads, CarOnWheels, CarOnWheelsState, WHEELS as CAR_WHEELS};
+use crate::vehicle::{static_wheel_loads, CarOnWheels, WHEELS as CAR_WHEELS};
 
 /// ∂P_i/∂(input of wheel j) of a suspension force (see
 /// [`Simulation::suspension_force_partials`]).
@@ -105,7 +106,7 @@ pub struct SimulationState {
     /// The car's bodies and wheels (`vehicle.model = 2`; None without a car). The wheels'
     /// entries of `wheels` mirror its wheel coordinates.
     #[serde(default)]
-    pub car: Option<CarOnWheelsState>,
+    pub car: Option<VehicleOnWheelsState>,
 }
 
 /// One run of the model: N wheels on one track.
@@ -130,8 +131,9 @@ pub struct Simulation {
     origins: Vec<f64>,
     /// Static flexibility between the contacts f₀ (N × N, row-major) [m/N].
     static_flexibility: Vec<f64>,
-    /// The half coach on the four wheels (`vehicle.model = 2`), stepped with the track.
-    car: Option<CarOnWheels>,
+    /// The vehicle on the wheels (`vehicle.model = 2`), stepped with the track: the half coach
+    /// on one rail's four wheels, the whole coach on the complete track's four wheelsets.
+    car: Option<VehicleOnWheels>,
     /// Support whose block is reported, per wheel (stationary contacts).
     reported_supports: Vec<usize>,
     /// Index of the total ground force's observation.
@@ -427,11 +429,18 @@ impl Simulation {
                 )
             }
         };
-        let car = match params.vehicle.model {
-            VehicleModel::None => None,
-            VehicleModel::Car => {
+        let car = match (params.vehicle.model, &rails) {
+            (VehicleModel::None, _) => None,
+            (VehicleModel::Car, None) => {
                 let car_wheels: [Wheel; CAR_WHEELS] = std::array::from_fn(|i| wheels_of(params, i));
-                Some(CarOnWheels::new(&params.vehicle.car, car_wheels, car_static_loads(params), scheme)?)
+                Some(VehicleOnWheels::Car(CarOnWheels::new(&params.vehicle.car, car_wheels, car_static_loads(params), scheme)?))
+            }
+            (VehicleModel::Car, Some(rails)) => {
+                let wheelsets = rails.wheelsets.as_slice().try_into().map_err(|_| ModelError::State {
+                    reason: format!("the whole coach runs on {CAR_WHEELS} wheelsets; the run has {}", rails.wheelsets.len()),
+                })?;
+                let coach = CoachOnWheelsets::new(&rails.parameters.whole_coach(), wheelsets, rails.parameters.half_gauge(), scheme)?;
+                Some(VehicleOnWheels::Coach(coach))
             }
         };
         let placeholder = SimulationState {
@@ -531,7 +540,7 @@ impl Simulation {
     fn effective_inputs(&self, inputs: &Inputs) -> Inputs {
         let mut effective = *inputs;
         if let Some(car) = &self.car {
-            for (wheel, load) in effective.wheels.iter_mut().zip(car.static_loads()) {
+            for (wheel, load) in effective.wheels.iter_mut().zip(car.static_loads()).take(car.wheel_count()) {
                 wheel.static_load = load;
                 wheel.bogie_displacement = 0.0;
                 wheel.bogie_velocity = 0.0;
@@ -610,8 +619,8 @@ impl Simulation {
                 }
             })
             .collect();
-        let references: [f64; CAR_WHEELS] = std::array::from_fn(|i| self.suspension_input(i.min(n - 1), inputs).reference);
-        let displacements: [f64; CAR_WHEELS] = std::array::from_fn(|i| self.state.wheels[i.min(n - 1)].wheel.displacement);
+        let references: Vec<f64> = (0..n).map(|i| self.suspension_input(i, inputs).reference).collect();
+        let displacements: Vec<f64> = self.state.wheels.iter().map(|w| w.wheel.displacement).collect();
         // Checked before the car takes the wheels' displacements and references.
         let finite = |i: usize| {
             self.state.wheels[i].is_finite()
@@ -626,12 +635,7 @@ impl Simulation {
             });
         }
         if let Some(car) = self.car.as_mut() {
-            car.set_static(references);
-            let mut state = car.state();
-            for (i, z) in displacements.into_iter().enumerate() {
-                state.displacement[crate::vehicle::BODY_DOFS + i] = z;
-            }
-            car.set_state(&state).expect("a static state is finite");
+            car.place(&references, &displacements);
         }
         self.state.clock = Clock { origin: 0.0, step: 0.0, steps: 0, total_steps: 0 };
         self.state.distance = 0.0;
@@ -946,14 +950,12 @@ impl Simulation {
                 wheel.irregularity = self.irregularity(i, distance, &current.wheels[i]);
             }
             if let Some(car) = self.car.as_mut() {
-                // The car's four wheels: their free displacement and the 4 × 4 flexibility
-                // through wheels and bodies, added to the rail's.
-                let (free, flexibility) = car.predict();
+                // The car's wheels: their free displacement and the n × n flexibility through
+                // wheels and bodies, added to the rail's.
+                let mut free = [0.0; MAX_WHEELS];
+                car.predict(&mut free, &mut work.flexibility[..n * n]);
                 for i in 0..n {
                     work.free[i] = free[i] - work.rail_free[i] - wheels[i].irregularity;
-                    for j in 0..n {
-                        work.flexibility[i * n + j] += flexibility[(i, j)];
-                    }
                 }
             } else if let Some(rails) = &self.rails {
                 // Each wheelset's two wheels, coupled through its roll.
@@ -982,10 +984,10 @@ impl Simulation {
             solve_contacts(hertz, &work.free[..n], &work.flexibility[..n * n], &mut work.forces[..n], &mut work.deflections[..n]);
             self.integrator.correct(&work.forces[..n]);
             if let Some(car) = self.car.as_mut() {
-                car.correct(&std::array::from_fn(|i| work.forces[i]));
-                let (z, v, a) = (car.wheel_displacements(), car.wheel_velocities(), car.wheel_accelerations());
-                for (i, wheel) in wheels[..n].iter_mut().enumerate() {
-                    wheel.wheel = WheelState { displacement: z[i], velocity: v[i], acceleration: a[i] };
+                car.correct(&work.forces[..n]);
+                let states = car.wheel_states();
+                for (wheel, state) in wheels[..n].iter_mut().zip(states) {
+                    wheel.wheel = state;
                 }
             } else if self.rails.is_some() {
                 for k in 0..n / 2 {
@@ -1120,8 +1122,8 @@ impl Simulation {
         let s = &self.state;
         outputs.distance = s.distance;
         outputs.ground_force = self.ground_force();
-        let car_suspension_forces = self.car.as_ref().map(CarOnWheels::suspension_forces);
-        (outputs.car_body, outputs.bogies) = self.car.as_ref().map(CarOnWheels::body_outputs).unwrap_or_default();
+        let car_suspension_forces = self.car.as_ref().map(VehicleOnWheels::suspension_forces);
+        (outputs.car_body, outputs.bogies) = self.car.as_ref().map(VehicleOnWheels::body_outputs).unwrap_or_default();
         for (i, (run, out)) in s.wheels.iter().zip(outputs.wheels.iter_mut()).enumerate() {
             let (block_displacement, block_velocity) = if blocks { self.block_motion(i) } else { (0.0, 0.0) };
             out.contact_force = run.contact_force;
@@ -1272,7 +1274,7 @@ impl Simulation {
     pub fn save_state(&self) -> SimulationState {
         let mut state = self.state.clone();
         state.track = self.integrator.state();
-        state.car = self.car.as_ref().map(CarOnWheels::state);
+        state.car = self.car.as_ref().map(VehicleOnWheels::state);
         state
     }
 
@@ -1294,9 +1296,12 @@ impl Simulation {
         }
         match (&self.car, &state.car) {
             (None, None) => {}
-            (Some(_), Some(car)) => {
-                if !car.is_finite() {
+            (Some(car), Some(saved)) => {
+                if !saved.is_finite() {
                     return Err(ModelError::State { reason: "the car's state is not finite".into() });
+                }
+                if matches!(car, VehicleOnWheels::Car(_)) != matches!(saved, VehicleOnWheelsState::Car(_)) {
+                    return Err(ModelError::State { reason: "the state is of the other vehicle (half coach or whole coach)".into() });
                 }
             }
             (Some(_), None) => {
@@ -1308,7 +1313,7 @@ impl Simulation {
         }
         self.integrator.set_state(&state.track)?;
         if let (Some(car), Some(saved)) = (self.car.as_mut(), &state.car) {
-            car.set_state(saved).expect("checked finite above");
+            car.set_state(saved).expect("checked finite and of this vehicle above");
         }
         if self.params.contact.moving {
             let moved: Vec<PointVector> =

@@ -9,7 +9,7 @@ use wheelrail::fmus::design::Design;
 use wheelrail::fmus::wheelrail4::WHEELRAIL4;
 use wheelrail::irregularity::Spectrum;
 use wheelrail::params::complete::{CompleteParameters, SleeperType};
-use wheelrail::params::TrackSupport;
+use wheelrail::params::{TrackSupport, VehicleModel};
 use wheelrail::{Inputs, Options, Outputs, Parameters, Simulation};
 
 const Q: f64 = 61_128.6;
@@ -84,6 +84,18 @@ fn worst(half: &Outputs, full: &Outputs, n: usize) -> (f64, f64) {
             assert_eq!(f.contact_lost, h.contact_lost);
         }
     }
+    // The car's bodies (0 = 0 without one): bounce and pitch as the half coach's, no roll.
+    let (hb, fb) = (&half.car_body, &full.car_body);
+    for (a, b) in
+        [(fb.displacement, hb.displacement), (fb.pitch, hb.pitch), (fb.acceleration * 1e-3, hb.acceleration * 1e-3), (fb.roll, 0.0)]
+    {
+        displacement = displacement.max((a - b).abs());
+    }
+    for (h, f) in half.bogies.iter().zip(&full.bogies) {
+        for (a, b) in [(f.displacement, h.displacement), (f.pitch, h.pitch), (f.roll, 0.0)] {
+            displacement = displacement.max((a - b).abs());
+        }
+    }
     (force, displacement)
 }
 
@@ -129,6 +141,29 @@ fn with_identical_sides_every_output_is_the_half_tracks() {
                 assert!(force <= 1e-9 * Q, "{name} n={n} moving={moving}: force off by {force} N");
                 assert!(displacement <= 1e-9 * Q * 1e-8, "{name} n={n} moving={moving}: displacement off by {displacement} m");
             }
+        }
+    }
+}
+
+#[test]
+fn with_identical_sides_the_whole_coach_is_the_half_coach_on_each_rail() {
+    for path in designs() {
+        for moving in [false, true] {
+            let mut c = complete_on(&path, 4);
+            if moving && c.rail.track.support == TrackSupport::Slab && c.rail.slab.length > 0.0 {
+                continue; // (as above)
+            }
+            c.rail.contact.moving = moving;
+            c.rail.vehicle.model = VehicleModel::Car;
+            c.rail.wheels.sites[1].flat_depth = c.rail.wheels.sites[0].flat_depth;
+            c.rail.irregularity.spectrum = Spectrum::GermanHigh;
+            c.cross_level = false;
+            assert_eq!(half_of(&c).vehicle.car, c.coach.half_coach());
+            let (force, displacement) = run_pair(&c, 30.0, 200);
+            let name = path.file_stem().unwrap().to_string_lossy();
+            eprintln!("{name} with the coach, moving={moving}: force {force:.3e} N, displacement {displacement:.3e} m");
+            assert!(force <= 1e-9 * Q, "{name} moving={moving}: force off by {force} N");
+            assert!(displacement <= 1e-9 * Q * 1e-8, "{name} moving={moving}: displacement off by {displacement} m");
         }
     }
 }

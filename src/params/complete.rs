@@ -27,7 +27,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{non_negative, positive, Parameters, TrackSupport, MAX_WHEELS};
+use super::coach::{WholeCoachParameters, WHEELSETS as COACH_WHEELSETS};
+use super::{non_negative, positive, Parameters, TrackSupport, VehicleModel, MAX_WHEELS};
 use crate::error::ParameterError;
 use crate::irregularity::HALF_GAUGE;
 
@@ -115,6 +116,12 @@ pub struct CompleteParameters {
     pub cross_level: bool,
     /// Slab track: the slab under both rails (`slab.width`, `slab.torsionalStiffness`).
     pub slab: SlabRoll,
+    /// The whole coach on the four wheelsets when `rail.vehicle.model` is
+    /// [`VehicleModel::Car`] (`vehicle.*`, SPEC §9): its bodies and secondary suspension. Its
+    /// primary suspension, wheelset mass and primary lateral spacing are the complete track's
+    /// own (`suspension.*`, `wheelset.mass`, `suspension.lateralSemiSpacing`; see
+    /// [`Self::whole_coach`]), whatever this holds for them.
+    pub coach: WholeCoachParameters,
 }
 
 /// What the slab under both rails adds to each rail's half slab (`slab.*`): its width and
@@ -170,6 +177,21 @@ impl CompleteParameters {
             lateral_semi_spacing: 1.0,
             cross_level: true,
             slab: SlabRoll::default(),
+            coach: WholeCoachParameters::default(),
+        }
+    }
+
+    /// The whole coach as it rides on these wheelsets: [`Self::coach`]'s bodies and secondary
+    /// suspension on the complete track's primary suspension (wheelset 1's left wheel's
+    /// `suspension.*`), wheelset mass and primary lateral spacing.
+    pub fn whole_coach(&self) -> WholeCoachParameters {
+        let wheel = self.rail.wheel_values(0);
+        WholeCoachParameters {
+            primary_lateral_semi_spacing: self.lateral_semi_spacing,
+            primary_stiffness: wheel.suspension_stiffness,
+            primary_damping: wheel.suspension_damping,
+            wheelset_mass: self.wheelset.mass,
+            ..self.coach
         }
     }
 
@@ -199,6 +221,8 @@ impl CompleteParameters {
         }
         p.wheels.sites = sites;
         p.wheels.count = n as i32;
+        // The whole coach's half on one rail: its geometry places the wheels.
+        p.vehicle.car = self.coach.half_coach();
         p
     }
 
@@ -242,7 +266,18 @@ impl CompleteParameters {
                 range: format!("[1, {MAX_WHEELSETS}]"),
             });
         }
-        // The half track's checks on one wheel per wheelset: offsets, track length, flats.
+        if self.rail.vehicle.model == VehicleModel::Car {
+            self.whole_coach().validate()?;
+            if self.wheelset_count() != COACH_WHEELSETS {
+                return Err(ParameterError::Unsupported {
+                    name: "vehicle.model",
+                    value: 2.0,
+                    reason: format!("the whole coach runs on {COACH_WHEELSETS} wheelsets; the parameter set has {}", self.wheelset_count()),
+                });
+            }
+        }
+        // The half track's checks on one wheel per wheelset: offsets, track length, flats (and
+        // with the coach, the wheelsets where its bogies put them).
         self.one_wheel_per_wheelset().validate().map_err(|e| renamed(e, LEFT_FLAT_DEPTH_NAMES))?;
         let mut right = self.one_wheel_per_wheelset();
         for (i, name) in WHEELSET_OFFSET_NAMES.iter().enumerate().take(self.wheelset_count()) {
@@ -261,13 +296,6 @@ impl CompleteParameters {
                 name: "track.model",
                 value: 2.0,
                 reason: "the complete track is the discrete FE track (track.model = 1)".into(),
-            });
-        }
-        if self.rail.vehicle.model != super::VehicleModel::None {
-            return Err(ParameterError::Unsupported {
-                name: "vehicle.model",
-                value: 2.0,
-                reason: "the whole coach on the complete track runs as Coach.fmu co-simulated with WheelsetTrack.fmu; the built-in coach is not built yet".into(),
             });
         }
         non_negative("sleeper.tieBarStiffness", self.sleeper.tie_bar_stiffness)?;

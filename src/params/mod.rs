@@ -10,6 +10,7 @@ use crate::error::ParameterError;
 use crate::irregularity::IrregularityParameters;
 use vehicle::{VehicleParameters, WHEELS as CAR_WHEELS};
 
+pub mod coach;
 pub mod complete;
 pub mod vehicle;
 

@@ -72,6 +72,7 @@ use crate::params::{non_negative, positive};
 
 pub mod bodies;
 pub mod coach;
+pub mod on_track;
 pub mod wheel;
 pub mod wheelset;
 
@@ -109,10 +110,6 @@ const WHEEL_STIFFNESS_NAMES: [&str; WHEELS] =
 const WHEEL_DAMPING_NAMES: [&str; WHEELS] =
     ["wheel[1].suspension.damping", "wheel[2].suspension.damping", "wheel[3].suspension.damping", "wheel[4].suspension.damping"];
 const STATIC_LOAD_NAMES: [&str; WHEELS] = ["wheel[1].staticLoad", "wheel[2].staticLoad", "wheel[3].staticLoad", "wheel[4].staticLoad"];
-
-type Vector10 = SVector<f64, CAR_ON_WHEELS_DOFS>;
-type Matrix10 = SMatrix<f64, CAR_ON_WHEELS_DOFS, CAR_ON_WHEELS_DOFS>;
-type Matrix10x4 = SMatrix<f64, CAR_ON_WHEELS_DOFS, WHEELS>;
 
 // --- the body matrices and the stepper (shared with the whole coach: [`bodies`]) -----------
 
@@ -192,30 +189,43 @@ impl BodyStepper<BODY_DOFS, WHEELS> {
 /// whose first [`BODY_DOFS`] entries are the body coordinates x (as [`VehicleBodies`] and
 /// [`CarOnWheels`] hold them).
 fn body_outputs(displacement: &[f64], acceleration: &[f64]) -> (CarBodyOutputs, [BogieOutputs; BOGIES]) {
-    let car_body =
-        CarBodyOutputs { displacement: displacement[CAR_BOUNCE], acceleration: acceleration[CAR_BOUNCE], pitch: displacement[CAR_PITCH] };
-    let bogies = std::array::from_fn(|j| BogieOutputs { displacement: displacement[BOGIE_BOUNCE[j]], pitch: displacement[BOGIE_PITCH[j]] });
+    let car_body = CarBodyOutputs {
+        displacement: displacement[CAR_BOUNCE],
+        acceleration: acceleration[CAR_BOUNCE],
+        pitch: displacement[CAR_PITCH],
+        ..Default::default()
+    };
+    let bogies = std::array::from_fn(|j| BogieOutputs {
+        displacement: displacement[BOGIE_BOUNCE[j]],
+        pitch: displacement[BOGIE_PITCH[j]],
+        roll: 0.0,
+    });
     (car_body, bogies)
 }
 
 // --- the car on its wheels -----------------------------------------------------------------
 
+/// The half coach's six bodies on its four wheels (the monolithic model), ten DOFs.
+pub type CarOnWheels = OnWheels<BODY_DOFS, CAR_ON_WHEELS_DOFS>;
 /// The saved motion of the car on its wheels (FMU state).
+pub type CarOnWheelsState = OnWheelsState<CAR_ON_WHEELS_DOFS>;
+
+/// The saved motion of bodies on the four wheels (FMU state), N coordinates.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub struct CarOnWheelsState {
+#[serde(rename_all = "camelCase", bound(serialize = "[f64; N]: Serialize", deserialize = "[f64; N]: Deserialize<'de>"))]
+pub struct OnWheelsState<const N: usize> {
     /// The six body coordinates (as [`VehicleBodiesState::displacement`], from static
     /// equilibrium), then the four absolute wheel displacements z_w,i [m].
-    pub displacement: [f64; CAR_ON_WHEELS_DOFS],
+    pub displacement: [f64; N],
     /// Velocities [m/s, rad/s].
-    pub velocity: [f64; CAR_ON_WHEELS_DOFS],
+    pub velocity: [f64; N],
     /// Accelerations [m/s², rad/s²].
-    pub acceleration: [f64; CAR_ON_WHEELS_DOFS],
+    pub acceleration: [f64; N],
     /// Primary suspension references z̄_i [m] (the wheels' static displacements).
     pub references: [f64; WHEELS],
 }
 
-impl CarOnWheelsState {
+impl<const N: usize> OnWheelsState<N> {
     /// Whether every coordinate, rate and reference is finite (what
     /// [`CarOnWheels::set_state`] takes).
     pub fn is_finite(&self) -> bool {
@@ -225,22 +235,22 @@ impl CarOnWheelsState {
 
 /// One step size's Newmark map of the car on its wheels (loads: the four wheel forces Q − F).
 #[derive(Debug, Clone)]
-struct CarStep {
-    gains: Gains<CAR_ON_WHEELS_DOFS, WHEELS>,
+struct OnWheelsStep<const N: usize> {
+    gains: Gains<N, WHEELS>,
     /// S⁻¹EQ: the end-of-step acceleration of the static loads alone [m/s², rad/s²].
-    static_acceleration: Vector10,
+    static_acceleration: SVector<f64, N>,
     /// βh² EᵀS⁻¹E: the wheels' displacement per unit upward contact force [m/N].
     flexibility: Matrix4<f64>,
 }
 
 /// A step prepared up to the unknown contact forces.
 #[derive(Debug, Clone, Copy)]
-struct CarPrediction {
+struct OnWheelsPrediction<const N: usize> {
     step: usize,
-    displacement: Vector10,
-    velocity: Vector10,
+    displacement: SVector<f64, N>,
+    velocity: SVector<f64, N>,
     /// End-of-step acceleration without the contact forces [m/s², rad/s²].
-    acceleration: Vector10,
+    acceleration: SVector<f64, N>,
 }
 
 /// The six bodies with the four wheels on their primary suspensions (the monolithic model):
@@ -255,32 +265,36 @@ struct CarPrediction {
 /// displacements as an affine function of F), the caller solves the contacts, then
 /// [`correct`](Self::correct) with the solved F.
 #[derive(Debug, Clone)]
-pub struct CarOnWheels {
-    bodies: Bodies,
+pub struct OnWheels<const B: usize, const N: usize> {
+    bodies: BodyMatrices<B, WHEELS>,
     wheels: [Wheel; WHEELS],
     loads: [f64; WHEELS],
     references: [f64; WHEELS],
     scheme: Newmark,
-    mass: Matrix10,
-    damping: Matrix10,
-    stiffness: Matrix10,
-    displacement: Vector10,
-    velocity: Vector10,
-    acceleration: Vector10,
-    steps: StepCache<CarStep>,
+    mass: SMatrix<f64, N, N>,
+    damping: SMatrix<f64, N, N>,
+    stiffness: SMatrix<f64, N, N>,
+    displacement: SVector<f64, N>,
+    velocity: SVector<f64, N>,
+    acceleration: SVector<f64, N>,
+    steps: StepCache<OnWheelsStep<N>>,
     current: Option<usize>,
-    prediction: Option<CarPrediction>,
+    prediction: Option<OnWheelsPrediction<N>>,
 }
 
 /// The 10×10 matrix of the bodies' `body` matrix plus the primary suspensions' `primary_i`
 /// (k_r or c_r of each wheel) between the bogie points and the wheels.
-fn with_primary(body: &Matrix6<f64>, points: &Matrix6x4<f64>, primary: [f64; WHEELS]) -> Matrix10 {
+fn with_primary<const B: usize, const N: usize>(
+    body: &SMatrix<f64, B, B>,
+    points: &SMatrix<f64, B, WHEELS>,
+    primary: [f64; WHEELS],
+) -> SMatrix<f64, N, N> {
     let diagonal = Matrix4::from_diagonal(&Vector4::from(primary));
-    let mut full = Matrix10::zeros();
-    full.fixed_view_mut::<BODY_DOFS, BODY_DOFS>(0, 0).copy_from(&(body + points * diagonal * points.transpose()));
-    full.fixed_view_mut::<BODY_DOFS, WHEELS>(0, BODY_DOFS).copy_from(&(-points * diagonal));
-    full.fixed_view_mut::<WHEELS, BODY_DOFS>(BODY_DOFS, 0).copy_from(&(-diagonal * points.transpose()));
-    full.fixed_view_mut::<WHEELS, WHEELS>(BODY_DOFS, BODY_DOFS).copy_from(&diagonal);
+    let mut full = SMatrix::<f64, N, N>::zeros();
+    full.fixed_view_mut::<B, B>(0, 0).copy_from(&(body + points * diagonal * points.transpose()));
+    full.fixed_view_mut::<B, WHEELS>(0, B).copy_from(&(-points * diagonal));
+    full.fixed_view_mut::<WHEELS, B>(B, 0).copy_from(&(-diagonal * points.transpose()));
+    full.fixed_view_mut::<WHEELS, WHEELS>(B, B).copy_from(&diagonal);
     full
 }
 
@@ -289,17 +303,45 @@ impl CarOnWheels {
     /// static wheel loads `loads` Q_i [N] (normally [`static_wheel_loads`]), at rest with every
     /// wheel at displacement 0 until [`set_static`](Self::set_static) places it.
     pub fn new(params: &VehicleParameters, wheels: [Wheel; WHEELS], loads: [f64; WHEELS], scheme: Newmark) -> Result<Self, ParameterError> {
-        let bodies = Bodies::new(params)?;
+        Self::from_bodies(Bodies::new(params)?, wheels, loads, scheme)
+    }
+
+    /// The car body's and the bogie frames' motion as outputs (`carBody.*`, `bogie[j].*`).
+    pub fn body_outputs(&self) -> (CarBodyOutputs, [BogieOutputs; BOGIES]) {
+        body_outputs(self.displacement.as_slice(), self.acceleration.as_slice())
+    }
+
+    /// The six bodies' motion alone (as [`BodyStepper::state`] holds it).
+    pub fn bodies_state(&self) -> VehicleBodiesState {
+        VehicleBodiesState {
+            displacement: self.bodies_vector(&self.displacement).into(),
+            velocity: self.bodies_vector(&self.velocity).into(),
+            acceleration: self.bodies_vector(&self.acceleration).into(),
+        }
+    }
+}
+
+impl<const B: usize, const N: usize> OnWheels<B, N> {
+    /// B body DOFs (`bodies`, N = B + 4) on the four wheels (wheel i = `wheels[i]` under bogie
+    /// point i) with static wheel loads `loads` Q_i [N], at rest with every wheel at
+    /// displacement 0 until [`set_static`](Self::set_static) places it.
+    pub fn from_bodies(
+        bodies: BodyMatrices<B, WHEELS>,
+        wheels: [Wheel; WHEELS],
+        loads: [f64; WHEELS],
+        scheme: Newmark,
+    ) -> Result<Self, ParameterError> {
+        assert_eq!(N, B + WHEELS, "the bodies' DOFs and the four wheels'");
         for (i, wheel) in wheels.iter().enumerate() {
             positive(WHEEL_MASS_NAMES[i], wheel.mass)?;
             non_negative(WHEEL_STIFFNESS_NAMES[i], wheel.stiffness)?;
             non_negative(WHEEL_DAMPING_NAMES[i], wheel.damping)?;
             non_negative(STATIC_LOAD_NAMES[i], loads[i])?;
         }
-        let mut mass = Matrix10::zeros();
-        mass.fixed_view_mut::<BODY_DOFS, BODY_DOFS>(0, 0).copy_from(&bodies.mass);
+        let mut mass = SMatrix::<f64, N, N>::zeros();
+        mass.fixed_view_mut::<B, B>(0, 0).copy_from(&bodies.mass);
         for (i, wheel) in wheels.iter().enumerate() {
-            mass[(BODY_DOFS + i, BODY_DOFS + i)] = wheel.mass;
+            mass[(B + i, B + i)] = wheel.mass;
         }
         let damping = with_primary(&bodies.damping, &bodies.wheel_points, wheels.map(|w| w.damping));
         let stiffness = with_primary(&bodies.stiffness, &bodies.wheel_points, wheels.map(|w| w.stiffness));
@@ -312,9 +354,9 @@ impl CarOnWheels {
             mass,
             damping,
             stiffness,
-            displacement: Vector10::zeros(),
-            velocity: Vector10::zeros(),
-            acceleration: Vector10::zeros(),
+            displacement: SVector::<f64, N>::zeros(),
+            velocity: SVector::<f64, N>::zeros(),
+            acceleration: SVector::<f64, N>::zeros(),
             steps: StepCache::default(),
             current: None,
             prediction: None,
@@ -340,11 +382,11 @@ impl CarOnWheels {
         let (mass, damping, stiffness, scheme) = (&self.mass, &self.damping, &self.stiffness, self.scheme);
         let loads = Vector4::from(self.loads);
         let index = self.steps.get_or_build(h, || {
-            let mut wheels = Matrix10x4::zeros();
-            wheels.fixed_view_mut::<WHEELS, WHEELS>(BODY_DOFS, 0).fill_with_identity();
+            let mut wheels = SMatrix::<f64, N, WHEELS>::zeros();
+            wheels.fixed_view_mut::<WHEELS, WHEELS>(B, 0).fill_with_identity();
             let gains = Gains::new(mass, damping, stiffness, &wheels, h, scheme)?;
-            let flexibility = gains.load.fixed_view::<WHEELS, WHEELS>(BODY_DOFS, 0) * (scheme.beta * h * h);
-            Ok(CarStep { static_acceleration: gains.load * loads, flexibility, gains })
+            let flexibility = gains.load.fixed_view::<WHEELS, WHEELS>(B, 0) * (scheme.beta * h * h);
+            Ok(OnWheelsStep { static_acceleration: gains.load * loads, flexibility, gains })
         })?;
         self.current = Some(index);
         Ok(())
@@ -365,12 +407,12 @@ impl CarOnWheels {
         // gravity and the preloads exactly: at rest u = 0 and only S⁻¹EQ remains.
         let mut deviation = y;
         for i in 0..WHEELS {
-            deviation[BODY_DOFS + i] -= self.references[i];
+            deviation[B + i] -= self.references[i];
         }
         let acceleration = step.static_acceleration - step.gains.damping * v - step.gains.stiffness * deviation;
         let beta_h2 = self.scheme.beta * h * h;
-        let free = std::array::from_fn(|i| y[BODY_DOFS + i] + beta_h2 * acceleration[BODY_DOFS + i]);
-        self.prediction = Some(CarPrediction { step: index, displacement: y, velocity: v, acceleration });
+        let free = std::array::from_fn(|i| y[B + i] + beta_h2 * acceleration[B + i]);
+        self.prediction = Some(OnWheelsPrediction { step: index, displacement: y, velocity: v, acceleration });
         (free, step.flexibility)
     }
 
@@ -388,8 +430,8 @@ impl CarOnWheels {
         self.acceleration = acceleration;
     }
 
-    fn bodies_vector(&self, y: &Vector10) -> Vector6<f64> {
-        y.fixed_rows::<BODY_DOFS>(0).into_owned()
+    fn bodies_vector(&self, y: &SVector<f64, N>) -> SVector<f64, B> {
+        y.fixed_rows::<B>(0).into_owned()
     }
 
     /// The primary suspension forces P_i [N] (downward on wheel i, the wheel model's
@@ -399,7 +441,7 @@ impl CarOnWheels {
         let point_velocities = self.bodies.bogie_points(&self.bodies_vector(&self.velocity));
         std::array::from_fn(|i| {
             let Wheel { stiffness, damping, .. } = self.wheels[i];
-            let j = BODY_DOFS + i;
+            let j = B + i;
             self.loads[i]
                 - (stiffness * (self.displacement[j] - points[i] - self.references[i]) + damping * (self.velocity[j] - point_velocities[i]))
         })
@@ -407,17 +449,17 @@ impl CarOnWheels {
 
     /// Wheel displacements z_w,i [m] (absolute, SPEC §2).
     pub fn wheel_displacements(&self) -> [f64; WHEELS] {
-        std::array::from_fn(|i| self.displacement[BODY_DOFS + i])
+        std::array::from_fn(|i| self.displacement[B + i])
     }
 
     /// Wheel velocities ż_w,i [m/s].
     pub fn wheel_velocities(&self) -> [f64; WHEELS] {
-        std::array::from_fn(|i| self.velocity[BODY_DOFS + i])
+        std::array::from_fn(|i| self.velocity[B + i])
     }
 
     /// Wheel accelerations z̈_w,i [m/s²].
     pub fn wheel_accelerations(&self) -> [f64; WHEELS] {
-        std::array::from_fn(|i| self.acceleration[BODY_DOFS + i])
+        std::array::from_fn(|i| self.acceleration[B + i])
     }
 
     /// Static wheel loads Q_i [N].
@@ -440,27 +482,19 @@ impl CarOnWheels {
         self.bodies.bogie_points(&self.bodies_vector(&self.velocity))
     }
 
-    /// The car body's and the bogie frames' motion as outputs (`carBody.*`, `bogie[j].*`).
-    pub fn body_outputs(&self) -> (CarBodyOutputs, [BogieOutputs; BOGIES]) {
-        body_outputs(self.displacement.as_slice(), self.acceleration.as_slice())
-    }
-
-    /// The six bodies' motion alone (as [`BodyStepper::state`] holds it).
-    pub fn bodies_state(&self) -> VehicleBodiesState {
-        VehicleBodiesState {
-            displacement: self.bodies_vector(&self.displacement).into(),
-            velocity: self.bodies_vector(&self.velocity).into(),
-            acceleration: self.bodies_vector(&self.acceleration).into(),
-        }
+    /// The body coordinates x of the state now [m, rad] (from static equilibrium), their
+    /// velocities and accelerations.
+    pub fn bodies_motion(&self) -> (SVector<f64, B>, SVector<f64, B>, SVector<f64, B>) {
+        (self.bodies_vector(&self.displacement), self.bodies_vector(&self.velocity), self.bodies_vector(&self.acceleration))
     }
 
     /// The body matrices.
-    pub fn bodies(&self) -> &Bodies {
+    pub fn bodies(&self) -> &BodyMatrices<B, WHEELS> {
         &self.bodies
     }
 
     /// The ten-DOF mass M_y [kg, kg·m²], damping C_y and stiffness K_y matrices.
-    pub fn matrices(&self) -> (&Matrix10, &Matrix10, &Matrix10) {
+    pub fn matrices(&self) -> (&SMatrix<f64, N, N>, &SMatrix<f64, N, N>, &SMatrix<f64, N, N>) {
         (&self.mass, &self.damping, &self.stiffness)
     }
 
@@ -470,8 +504,8 @@ impl CarOnWheels {
     }
 
     /// The motion and the references, to save (FMU state; saved between steps).
-    pub fn state(&self) -> CarOnWheelsState {
-        CarOnWheelsState {
+    pub fn state(&self) -> OnWheelsState<N> {
+        OnWheelsState {
             displacement: self.displacement.into(),
             velocity: self.velocity.into(),
             acceleration: self.acceleration.into(),
@@ -481,7 +515,7 @@ impl CarOnWheels {
 
     /// Restores a saved state (dropping a pending prediction); a non-finite one is refused and
     /// the state left as it was.
-    pub fn set_state(&mut self, state: &CarOnWheelsState) -> Result<(), ModelError> {
+    pub fn set_state(&mut self, state: &OnWheelsState<N>) -> Result<(), ModelError> {
         if !state.is_finite() {
             return Err(ModelError::State { reason: "car-on-wheels state is not finite".into() });
         }
@@ -496,12 +530,12 @@ impl CarOnWheels {
     /// Back to rest in static equilibrium at the references of the last
     /// [`set_static`](Self::set_static) (the factorisations are kept).
     pub fn reset(&mut self) {
-        self.displacement = Vector10::zeros();
+        self.displacement = SVector::<f64, N>::zeros();
         for i in 0..WHEELS {
-            self.displacement[BODY_DOFS + i] = self.references[i];
+            self.displacement[B + i] = self.references[i];
         }
-        self.velocity = Vector10::zeros();
-        self.acceleration = Vector10::zeros();
+        self.velocity = SVector::<f64, N>::zeros();
+        self.acceleration = SVector::<f64, N>::zeros();
         self.prediction = None;
     }
 }
