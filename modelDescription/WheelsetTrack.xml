@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelsetTrack"
-  guid="{a50763a1-4b61-6d55-04e2-730b308c3663}"
+  guid="{1c546398-5836-13df-1dae-65d6031ec970}"
   description="Four wheelsets with bounce and roll on the complete track: two UIC 54 rails on bi-block or monoblock sleepers, a Hertz contact and a flat per wheel, every contact solved together every Newmark step"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -29,6 +29,7 @@
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="rad"><BaseUnit/></Unit>
+    <Unit name="rad/s2"><BaseUnit s="-2"/></Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="TrackModel">
@@ -73,6 +74,12 @@
       <Enumeration>
         <Item name="biBlock" value="1" description="two blocks, each on its own layers, tied by a bar (sleeper.tieBarStiffness)"/>
         <Item name="monoblock" value="2" description="one rigid sleeper with bounce and roll (sleeper.mass, sleeper.rollInertia)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="VehicleModel">
+      <Enumeration>
+        <Item name="none" value="1" description="no vehicle: the bogie-side inputs drive the primary suspensions"/>
+        <Item name="car" value="2" description="the half coach (car body, two bogie frames) on the four wheels"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -780,6 +787,102 @@
     <ScalarVariable name="wheelset[4].right.contactLost" valueReference="8210" description="True while wheelset 4&apos;s right wheel is in the air (contact force zero)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
+    <!-- 175 -->
+    <ScalarVariable name="vehicle.model" valueReference="60" description="Vehicle above the wheelsets: 1 none (the wheelset[i].left/right.bogie* and .staticLoad inputs drive the suspensions), 2 car (the whole coach of vehicle.* on the four wheelsets, bounce, pitch and roll, integrated with the track; the static loads come from its statics and those inputs are ignored)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="VehicleModel" start="1"/>
+    </ScalarVariable>
+    <!-- 176 -->
+    <ScalarVariable name="vehicle.carBodyMass" valueReference="61" description="Car body mass m_c, the whole car body [kg]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="41762"/>
+    </ScalarVariable>
+    <!-- 177 -->
+    <ScalarVariable name="vehicle.carBodyPitchInertia" valueReference="62" description="Car body pitch moment of inertia about its centre J_c [kg.m2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="2000000"/>
+    </ScalarVariable>
+    <!-- 178 -->
+    <ScalarVariable name="vehicle.carBodyRollInertia" valueReference="72" description="Car body roll moment of inertia about its centre I_c [kg.m2] (SPEC 9: the Manchester benchmark&apos;s, scaled by mass)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="74130"/>
+    </ScalarVariable>
+    <!-- 179 -->
+    <ScalarVariable name="vehicle.bogieMass" valueReference="63" description="Bogie frame mass m_b, each bogie [kg]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="2800"/>
+    </ScalarVariable>
+    <!-- 180 -->
+    <ScalarVariable name="vehicle.bogiePitchInertia" valueReference="64" description="Bogie frame pitch moment of inertia about its centre J_b, each bogie [kg.m2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="2800"/>
+    </ScalarVariable>
+    <!-- 181 -->
+    <ScalarVariable name="vehicle.bogieRollInertia" valueReference="73" description="Bogie frame roll moment of inertia about its centre I_b, each bogie [kg.m2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="1844"/>
+    </ScalarVariable>
+    <!-- 182 -->
+    <ScalarVariable name="vehicle.secondaryStiffness" valueReference="65" description="Secondary suspension stiffness k_s at each side of each bogie, between the bogie frame and the car body [N/m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="410000"/>
+    </ScalarVariable>
+    <!-- 183 -->
+    <ScalarVariable name="vehicle.secondaryDamping" valueReference="66" description="Secondary suspension damping c_s at each side of each bogie [N.s/m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="26000"/>
+    </ScalarVariable>
+    <!-- 184 -->
+    <ScalarVariable name="vehicle.secondaryLateralSemiSpacing" valueReference="74" description="Lateral semi-spacing s of the secondary suspensions, at +s (left) and -s (right) of the centre line [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1"/>
+    </ScalarVariable>
+    <!-- 185 -->
+    <ScalarVariable name="vehicle.bogieSpacing" valueReference="67" description="Distance L between the bogie centres [m]; the wheelsets sit 0, b, L, L + b behind wheelset 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="19"/>
+    </ScalarVariable>
+    <!-- 186 -->
+    <ScalarVariable name="vehicle.wheelbase" valueReference="68" description="Bogie wheelbase b, distance between a bogie&apos;s two wheelsets [m]; less than vehicle.bogieSpacing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="2.5"/>
+    </ScalarVariable>
+    <!-- 187 -->
+    <ScalarVariable name="vehicle.gravity" valueReference="69" description="Gravitational acceleration g [m/s2]: the static wheel loads are g (wheelset.mass/2 + m_b/4 + m_c/8) for the symmetric coach" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
+    </ScalarVariable>
+    <!-- 188 -->
+    <ScalarVariable name="carBody.displacement" valueReference="220" description="Car body centre displacement from static equilibrium, downward positive [m] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 189 -->
+    <ScalarVariable name="carBody.acceleration" valueReference="221" description="Car body centre vertical acceleration, downward positive [m/s2] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 190 -->
+    <ScalarVariable name="carBody.pitch" valueReference="222" description="Car body pitch from static equilibrium, positive when the rear goes down [rad] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 191 -->
+    <ScalarVariable name="bogie[1].displacement" valueReference="230" description="Bounce of bogie 1&apos;s frame centre (wheelsets 1 and 2) from static equilibrium, downward positive [m] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 192 -->
+    <ScalarVariable name="bogie[1].pitch" valueReference="231" description="Pitch of bogie 1&apos;s frame, positive when the rear goes down [rad] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 193 -->
+    <ScalarVariable name="bogie[2].displacement" valueReference="232" description="Bounce of bogie 2&apos;s frame centre (wheelsets 3 and 4) from static equilibrium, downward positive [m] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 194 -->
+    <ScalarVariable name="bogie[2].pitch" valueReference="233" description="Pitch of bogie 2&apos;s frame, positive when the rear goes down [rad] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 195 -->
+    <ScalarVariable name="carBody.roll" valueReference="223" description="Car body roll from static equilibrium, positive when the left side goes down [rad] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 196 -->
+    <ScalarVariable name="carBody.rollAcceleration" valueReference="225" description="Car body roll acceleration [rad/s2] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- 197 -->
+    <ScalarVariable name="bogie[1].roll" valueReference="234" description="Roll of bogie 1&apos;s frame, positive when the left side goes down [rad] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 198 -->
+    <ScalarVariable name="bogie[2].roll" valueReference="235" description="Roll of bogie 2&apos;s frame, positive when the left side goes down [rad] (0 without the coach)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -857,6 +960,17 @@
       <Unknown index="172" dependencies="79 91 103 115 127 139 151 163 164 165" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent fixed fixed"/>
       <Unknown index="173" dependencies=""/>
       <Unknown index="174" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="47"/>
@@ -933,6 +1047,17 @@
       <Unknown index="172"/>
       <Unknown index="173"/>
       <Unknown index="174"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -42,7 +42,7 @@ use crate::fmi::table::{leak, real_row, with_access, Access, Causality, Row, Uni
 use crate::fmus::vehicle::{bodies_model, BogiePointRows};
 use crate::fmus::wheelrail::{step_error, VARIABLES};
 use crate::vehicle::coach::{
-    WholeCoachInputs, WholeCoachOutputs, WholeCoachRun, WholeCoachRunParameters, WholeCoachState, COACH_WHEELS, LEFT,
+    WholeCoachInputs, WholeCoachOutputs, WholeCoachParameters, WholeCoachRun, WholeCoachRunParameters, WholeCoachState, COACH_WHEELS, LEFT,
 };
 
 /// The whole coach as an FMU.
@@ -106,83 +106,127 @@ macro_rules! output {
     };
 }
 
+/// One of the whole coach's body parameters (`vehicle.*`, the bodies and the secondary
+/// suspension), on [`WholeCoachParameters`]: the rows `Coach.fmu` and `WheelsetTrack.fmu`
+/// (its built-in coach) both have, with the same names and value references.
+pub(crate) struct BodyParameter {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub get: fn(&WholeCoachParameters) -> f64,
+    pub set: fn(&mut WholeCoachParameters, f64),
+}
+
+macro_rules! body_parameter {
+    ($name:literal, $vr:literal, $unit:literal, $description:literal, $field:ident) => {
+        BodyParameter {
+            name: $name,
+            value_reference: $vr,
+            unit: $unit,
+            description: $description,
+            get: |p| p.$field,
+            set: |p, v| p.$field = v,
+        }
+    };
+}
+
+/// The whole coach's body parameters, in the order of the tables.
+pub(crate) static BODY_PARAMETERS: [BodyParameter; 12] = [
+    body_parameter!("vehicle.carBodyMass", 61, "kg", "Car body mass m_c, the whole car body [kg]", car_body_mass),
+    body_parameter!(
+        "vehicle.carBodyPitchInertia",
+        62,
+        "kg.m2",
+        "Car body pitch moment of inertia about its centre J_c [kg.m2]",
+        car_body_pitch_inertia
+    ),
+    body_parameter!(
+        "vehicle.carBodyRollInertia",
+        72,
+        "kg.m2",
+        "Car body roll moment of inertia about its centre I_c [kg.m2] (SPEC 9: the Manchester benchmark's, scaled by mass)",
+        car_body_roll_inertia
+    ),
+    body_parameter!("vehicle.bogieMass", 63, "kg", "Bogie frame mass m_b, each bogie [kg]", bogie_mass),
+    body_parameter!(
+        "vehicle.bogiePitchInertia",
+        64,
+        "kg.m2",
+        "Bogie frame pitch moment of inertia about its centre J_b, each bogie [kg.m2]",
+        bogie_pitch_inertia
+    ),
+    body_parameter!(
+        "vehicle.bogieRollInertia",
+        73,
+        "kg.m2",
+        "Bogie frame roll moment of inertia about its centre I_b, each bogie [kg.m2]",
+        bogie_roll_inertia
+    ),
+    body_parameter!(
+        "vehicle.secondaryStiffness",
+        65,
+        "N/m",
+        "Secondary suspension stiffness k_s at each side of each bogie, between the bogie frame and the car body [N/m]",
+        secondary_stiffness
+    ),
+    body_parameter!(
+        "vehicle.secondaryDamping",
+        66,
+        "N.s/m",
+        "Secondary suspension damping c_s at each side of each bogie [N.s/m]",
+        secondary_damping
+    ),
+    body_parameter!(
+        "vehicle.secondaryLateralSemiSpacing",
+        74,
+        "m",
+        "Lateral semi-spacing s of the secondary suspensions, at +s (left) and -s (right) of the centre line [m]",
+        secondary_lateral_semi_spacing
+    ),
+    body_parameter!(
+        "vehicle.bogieSpacing",
+        67,
+        "m",
+        "Distance L between the bogie centres [m]; the wheelsets sit 0, b, L, L + b behind wheelset 1",
+        bogie_spacing
+    ),
+    body_parameter!(
+        "vehicle.wheelbase",
+        68,
+        "m",
+        "Bogie wheelbase b, distance between a bogie's two wheelsets [m]; less than vehicle.bogieSpacing",
+        wheelbase
+    ),
+    body_parameter!(
+        "vehicle.gravity",
+        69,
+        "m/s2",
+        "Gravitational acceleration g [m/s2]: the static wheel loads are g (wheelset.mass/2 + m_b/4 + m_c/8) for the symmetric coach",
+        gravity
+    ),
+];
+
 impl Coach {
     fn rows(&self) -> Vec<Row<Coach>> {
         let mut rows = Vec::new();
         let start = WholeCoachRunParameters::default();
-        let parameters: [(&str, u32, &str, &str, ParameterGet, ParameterSet); 14] = [
-            parameter!("vehicle.carBodyMass", 61, "kg", "Car body mass m_c, the whole car body [kg]", coach.car_body_mass),
-            parameter!(
-                "vehicle.carBodyPitchInertia",
-                62,
-                "kg.m2",
-                "Car body pitch moment of inertia about its centre J_c [kg.m2]",
-                coach.car_body_pitch_inertia
-            ),
-            parameter!(
-                "vehicle.carBodyRollInertia",
-                72,
-                "kg.m2",
-                "Car body roll moment of inertia about its centre I_c [kg.m2] (SPEC 9: the Manchester benchmark's, scaled by mass)",
-                coach.car_body_roll_inertia
-            ),
-            parameter!("vehicle.bogieMass", 63, "kg", "Bogie frame mass m_b, each bogie [kg]", coach.bogie_mass),
-            parameter!(
-                "vehicle.bogiePitchInertia",
-                64,
-                "kg.m2",
-                "Bogie frame pitch moment of inertia about its centre J_b, each bogie [kg.m2]",
-                coach.bogie_pitch_inertia
-            ),
-            parameter!(
-                "vehicle.bogieRollInertia",
-                73,
-                "kg.m2",
-                "Bogie frame roll moment of inertia about its centre I_b, each bogie [kg.m2]",
-                coach.bogie_roll_inertia
-            ),
-            parameter!(
-                "vehicle.secondaryStiffness",
-                65,
-                "N/m",
-                "Secondary suspension stiffness k_s at each side of each bogie, between the bogie frame and the car body [N/m]",
-                coach.secondary_stiffness
-            ),
-            parameter!(
-                "vehicle.secondaryDamping",
-                66,
-                "N.s/m",
-                "Secondary suspension damping c_s at each side of each bogie [N.s/m]",
-                coach.secondary_damping
-            ),
-            parameter!(
-                "vehicle.secondaryLateralSemiSpacing",
-                74,
-                "m",
-                "Lateral semi-spacing s of the secondary suspensions, at +s (left) and -s (right) of the centre line [m]",
-                coach.secondary_lateral_semi_spacing
-            ),
-            parameter!(
-                "vehicle.bogieSpacing",
-                67,
-                "m",
-                "Distance L between the bogie centres [m]; the wheelsets sit 0, b, L, L + b behind wheelset 1",
-                coach.bogie_spacing
-            ),
-            parameter!(
-                "vehicle.wheelbase",
-                68,
-                "m",
-                "Bogie wheelbase b, distance between a bogie's two wheelsets [m]; less than vehicle.bogieSpacing",
-                coach.wheelbase
-            ),
-            parameter!(
-                "vehicle.gravity",
-                69,
-                "m/s2",
-                "Gravitational acceleration g [m/s2]: the static wheel loads are g (wheelset.mass/2 + m_b/4 + m_c/8) for the symmetric coach",
-                coach.gravity
-            ),
+        for (k, parameter) in BODY_PARAMETERS.iter().enumerate() {
+            let row = real_row(
+                parameter.name,
+                parameter.value_reference,
+                k,
+                Causality::Parameter,
+                parameter.unit,
+                parameter.description.to_string(),
+            );
+            let access = Access::Parameter {
+                get: |p: &WholeCoachRunParameters, k| Value::Real((BODY_PARAMETERS[k].get)(&p.coach)),
+                set: |p: &mut WholeCoachRunParameters, k, v| (BODY_PARAMETERS[k].set)(&mut p.coach, v.as_f64()),
+            };
+            rows.push(with_access(Variable { start: Some(Value::Real((parameter.get)(&start.coach))), min: Some(0.0), ..row }, access));
+        }
+        let parameters: [(&str, u32, &str, &str, ParameterGet, ParameterSet); 2] = [
             parameter!(
                 "suspension.lateralSemiSpacing",
                 86,

@@ -25,8 +25,10 @@ use crate::fmi::table::{
     indexed_value_reference, leak, real_row, with_access, Access, Causality, EnumItem, EnumType, Row, Unit, Value, VarType, Variability,
     Variable, VariableInfo, Variables,
 };
+use crate::fmus::coach::BODY_PARAMETERS;
 use crate::fmus::wheelrail::{
-    step_error, track_advance_ramped, track_dependencies, track_partial, ENUM_TYPES, TRACK_CAPABILITIES, UNITS, VARIABLES, VEHICLE_UNITS,
+    step_error, track_advance_ramped, track_dependencies, track_partial, ENUM_TYPES, TRACK_CAPABILITIES, UNITS, VARIABLES, VEHICLE_MODEL,
+    VEHICLE_UNITS, VEHICLE_VARIABLES,
 };
 use crate::fmus::wheelrail4::WheelRailN;
 use crate::io::{Inputs, Outputs};
@@ -106,7 +108,106 @@ macro_rules! complete_real {
     };
 }
 
+/// `vehicle.model` of `WheelRail4.fmu` (its row `VEHICLE_VARIABLES[k]`), read and written on the
+/// complete track's rail.
+fn vehicle_model_parameter(k: usize) -> Row<WheelsetTrack> {
+    let access = Access::Parameter {
+        get: |p: &CompleteParameters, k| match VEHICLE_VARIABLES[k].access {
+            Access::Parameter { get, .. } => get(&p.rail, VEHICLE_VARIABLES[k].index),
+            _ => unreachable!("a parameter row"),
+        },
+        set: |p: &mut CompleteParameters, k, v| match VEHICLE_VARIABLES[k].access {
+            Access::Parameter { set, .. } => set(&mut p.rail, VEHICLE_VARIABLES[k].index, v),
+            _ => unreachable!("a parameter row"),
+        },
+    };
+    Variable {
+        index: k,
+        description:
+            "Vehicle above the wheelsets: 1 none (the wheelset[i].left/right.bogie* and .staticLoad inputs drive the suspensions), \
+                      2 car (the whole coach of vehicle.* on the four wheelsets, bounce, pitch and roll, integrated with the track; the \
+                      static loads come from its statics and those inputs are ignored)",
+        ..with_access(VEHICLE_VARIABLES[k].info(), access)
+    }
+}
+
+/// A built-in coach's output row of its own (the rolls): `name`, value reference, unit,
+/// description and the value.
+fn coach_output(
+    name: &'static str,
+    value_reference: u32,
+    unit: &'static str,
+    description: &str,
+    get: fn(&Outputs, usize) -> Value,
+) -> Row<WheelsetTrack> {
+    with_access(real_row(name, value_reference, 0, Causality::Output, unit, description.to_string()), Access::Output { get })
+}
+
 impl WheelsetTrack {
+    /// The built-in whole coach's rows (`vehicle.model` = 2, SPEC §9): `vehicle.model` (60) and
+    /// the body parameters with `Coach.fmu`'s names and numbers (61–69, 72–74), the outputs
+    /// `carBody.*` and `bogie[j].*` of `WheelRail4.fmu` (220–233) and the rolls of `Coach.fmu`
+    /// (`carBody.roll` 223, `carBody.rollAcceleration` 225, `bogie[j].roll` 233 + j).
+    fn coach_rows() -> Vec<Row<WheelsetTrack>> {
+        let model = VEHICLE_VARIABLES.iter().position(|v| v.name == "vehicle.model").expect("WheelRail4's vehicle.model row");
+        let mut rows = vec![vehicle_model_parameter(model)];
+        let start = CompleteParameters::default().coach;
+        for (k, parameter) in BODY_PARAMETERS.iter().enumerate() {
+            let row = real_row(
+                parameter.name,
+                parameter.value_reference,
+                k,
+                Causality::Parameter,
+                parameter.unit,
+                parameter.description.to_string(),
+            );
+            let access = Access::Parameter {
+                get: |p: &CompleteParameters, k| Value::Real((BODY_PARAMETERS[k].get)(&p.coach)),
+                set: |p: &mut CompleteParameters, k, v| (BODY_PARAMETERS[k].set)(&mut p.coach, v.as_f64()),
+            };
+            let row =
+                Variable { start: Some(Value::Real((parameter.get)(&start))), min: Some(0.0), variability: Variability::Fixed, ..row };
+            rows.push(with_access(row, access));
+        }
+        for row in VEHICLE_VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
+            if let Access::Output { get } = row.access {
+                let description =
+                    row.description.replace("(wheels 1 and 2)", "(wheelsets 1 and 2)").replace("(wheels 3 and 4)", "(wheelsets 3 and 4)");
+                rows.push(Variable {
+                    description: leak(description.replace("without a car", "without the coach")),
+                    ..with_access(row.info(), Access::Output { get })
+                });
+            }
+        }
+        rows.extend([
+            coach_output(
+                "carBody.roll",
+                223,
+                "rad",
+                "Car body roll from static equilibrium, positive when the left side goes down [rad] (0 without the coach)",
+                |o, _| Value::Real(o.car_body.roll),
+            ),
+            coach_output("carBody.rollAcceleration", 225, "rad/s2", "Car body roll acceleration [rad/s2] (0 without the coach)", |o, _| {
+                Value::Real(o.car_body.roll_acceleration)
+            }),
+            coach_output(
+                "bogie[1].roll",
+                234,
+                "rad",
+                "Roll of bogie 1's frame, positive when the left side goes down [rad] (0 without the coach)",
+                |o, _| Value::Real(o.bogies[0].roll),
+            ),
+            coach_output(
+                "bogie[2].roll",
+                235,
+                "rad",
+                "Roll of bogie 2's frame, positive when the left side goes down [rad] (0 without the coach)",
+                |o, _| Value::Real(o.bogies[1].roll),
+            ),
+        ]);
+        rows
+    }
+
     /// The complete track's own parameters.
     fn complete_rows() -> Vec<Row<WheelsetTrack>> {
         let d = CompleteParameters::default();
@@ -342,9 +443,16 @@ impl FmuModel for WheelsetTrack {
             rows.extend(self.wheelset_rows(i));
         }
         rows.extend(self.side_rows());
-        let units: Vec<Unit> =
-            UNITS.iter().chain(VEHICLE_UNITS.iter().filter(|u| !UNITS.iter().any(|v| v.name == u.name))).copied().collect();
-        let enum_types: Vec<&EnumType> = ENUM_TYPES.iter().copied().chain([&SLEEPER_TYPE]).collect();
+        if self.wheelsets == crate::params::coach::WHEELSETS {
+            rows.extend(Self::coach_rows());
+        }
+        let units: Vec<Unit> = UNITS
+            .iter()
+            .chain(VEHICLE_UNITS.iter().filter(|u| !UNITS.iter().any(|v| v.name == u.name)))
+            .copied()
+            .chain([Unit { name: "rad/s2", kg: 0, m: 0, s: -2, m_half: false }])
+            .collect();
+        let enum_types: Vec<&EnumType> = ENUM_TYPES.iter().copied().chain([&SLEEPER_TYPE, &VEHICLE_MODEL]).collect();
         // Built once per process (see crate::fmi::fmu::Fmu), like the generated names.
         Variables::new(rows, Box::leak(units.into_boxed_slice()), Box::leak(enum_types.into_boxed_slice()))
     }
