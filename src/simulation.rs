@@ -938,8 +938,14 @@ impl Simulation {
                     self.integrator.shift_one_bay(&work.forces[..n], &at[..n], &back[..n]);
                     shifts += 1;
                 }
+                let paired = self.rails.is_some();
                 for i in 0..n {
-                    work.contacts[i] = self.track.point_vector(self.origins[i] + distance - shifts as f64 * spacing);
+                    // Both wheels of a wheelset stand at the same place along the rails.
+                    work.contacts[i] = if paired && i % 2 == 1 {
+                        work.contacts[i - 1]
+                    } else {
+                        self.track.point_vector(self.origins[i] + distance - shifts as f64 * spacing)
+                    };
                 }
                 self.integrator.set_contacts(&work.contacts[..n]);
             }

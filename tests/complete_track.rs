@@ -402,3 +402,57 @@ fn the_sides_suspension_force_partials_are_exact() {
         }
     }
 }
+
+#[test]
+fn with_the_coach_inside_a_cross_level_step_twists_the_bogie_by_the_closed_form() {
+    // A cross-level step ±e under wheelset 1 only, on a stiff track, the whole coach inside:
+    // the rigid bogie frame 1 rolls part way, its two wheelsets' primary suspensions take the
+    // twist, and the diagonally opposite wheels are unloaded. Closed form (rigid track, roll
+    // only): primary roll stiffness k_p = 2 k_r a² per wheelset, secondary k_s2 = 2 k_s s² per
+    // bogie; the car body at the mean of the bogies' rolls, φ_c = (φ_1 + φ_2)/2;
+    // bogie 2: 2 k_p φ_2 + k_s2 (φ_2 − φ_c) = 0; bogie 1: k_p (φ_1 − θ) + k_p φ_1 + k_s2 (φ_1 − φ_c) = 0,
+    // θ = e/b. Wheelset 1's roll moment k_p (θ − φ_1) moves its left wheel's load by
+    // −k_p (θ − φ_1)/(2b), wheelset 2's k_p (0 − φ_1) by +k_p φ_1/(2b), wheelsets 3 and 4 by
+    // +k_p φ_2/(2b).
+    let e = 1e-3;
+    let mut c = CompleteParameters::with_wheelsets(4);
+    c.rail.vehicle.model = VehicleModel::Car;
+    for site in c.rail.wheels.sites.iter_mut() {
+        site.flat_depth = Some(0.0);
+    }
+    c.rail.pad.stiffness *= 100.0;
+    c.rail.ballast.stiffness *= 100.0;
+    c.rail.contact.hertz_constant *= 100.0;
+    let mut inputs = Inputs { speed: 0.0, ..Inputs::default() };
+    inputs.wheels[0].rail_irregularity = e;
+    inputs.wheels[1].rail_irregularity = -e;
+    let mut run = Simulation::complete(&c, &inputs, Options::default()).unwrap();
+    let q = run.outputs().wheels[7].contact_force;
+    // The roll modes of the car body settle in a few seconds (its roll on the secondary:
+    // 0.75 Hz, 15 % damped).
+    for _ in 0..1500 {
+        run.advance(1e-2, &inputs).unwrap();
+    }
+    let coach = c.whole_coach();
+    let (b, a, s) = (0.75, coach.primary_lateral_semi_spacing, coach.secondary_lateral_semi_spacing);
+    let kp = 2.0 * coach.primary_stiffness * a * a;
+    let ks2 = 2.0 * coach.secondary_stiffness * s * s;
+    let theta = e / b;
+    let ratio2 = (0.5 * ks2) / (2.0 * kp + 0.5 * ks2); // φ_2 / φ_1
+    let phi1 = kp * theta / (2.0 * kp + 0.5 * ks2 * (1.0 - ratio2));
+    let phi2 = ratio2 * phi1;
+    let expected = [-kp * (theta - phi1) / (2.0 * b), kp * phi1 / (2.0 * b), kp * phi2 / (2.0 * b), kp * phi2 / (2.0 * b)];
+    let end = run.outputs();
+    for (i, want) in expected.iter().enumerate() {
+        let left = end.wheels[2 * i].contact_force - q;
+        let right = end.wheels[2 * i + 1].contact_force - q;
+        eprintln!("wheelset {}: ΔF_left {left:.2} N, ΔF_right {right:.2} N, closed form ±{want:.2} N", i + 1);
+        assert!((left - want).abs() <= 0.01 * expected[0].abs(), "wheelset {}: {left} against {want}", i + 1);
+        assert!((right + want).abs() <= 0.01 * expected[0].abs(), "wheelset {}: {right} against {}", i + 1, -want);
+    }
+    let roll = end.car_body.roll;
+    let want = 0.5 * (phi1 + phi2);
+    eprintln!("car body roll {roll:.4e} rad, closed form {want:.4e}; bogie 1 {:.4e} ({phi1:.4e})", end.bogies[0].roll);
+    assert!((roll - want).abs() <= 0.01 * want);
+    assert!((end.bogies[0].roll - phi1).abs() <= 0.01 * phi1);
+}

@@ -446,10 +446,13 @@ const WHEELSET_TRACK: Profile = Profile {
         ("speed", &[0.0, 18.0, 30.0, 150.0, 5.5]),
         (".staticLoad", &[0.0, 61_128.6, 1e5, 1e7, 30_000.0]),
         ("solver.timeStep", &[1e-4, 5e-5, 2e-4]),
-        // The coach's wheelsets: the offsets keep their order and fit the 42-support track.
+        // The coach's wheelsets: the offsets keep their order and fit the 42-support track, and
+        // with vehicle.model = 2 (the built-in coach) they must be its 0, b, L, L + b.
         ("wheelset[2].offset", &[2.5]),
         ("wheelset[3].offset", &[19.0]),
         ("wheelset[4].offset", &[21.5]),
+        ("vehicle.bogieSpacing", &[19.0]),
+        ("vehicle.wheelbase", &[2.5]),
         ("track.supportSpacing", &[0.6, 0.65, 0.75]),
     ],
     // Two rails stand on the FE track: the continuous one is refused.
