@@ -3,7 +3,7 @@
     python examples/cosim.py [--system halfcoach|coach] --host {monolithic,libcosim,ecos,fmpy} [--algorithm fixed|ecco]
         --step H --stop-time T --speed V --spectrum {none,germanLow,germanHigh,fra} --seed N
         [--flat-depth D] [--cross-level on|off] [--moving] [--coupling plain|jacobian] [--input-derivatives]
-        [--master jacobi|gauss-seidel] [--solver-time-step DT] --output FILE.csv
+        [--input-extrapolation] [--master jacobi|gauss-seidel] [--solver-time-step DT] --output FILE.csv
 
 Two systems (`--system`, class System below), each a track FMU under a vehicle FMU, connected name
 to name at the primary suspensions (the ports):
@@ -78,6 +78,18 @@ track's suspension force after such a step comes from the ramps' end, z_b,k + ż
 Vehicle anchors at z_b,k: the master hands Vehicle that force less k_c ż_b,k H + c_c z̈_b,k H, the
 force at the anchor's motion. The suspension force into Vehicle stays held (a ramp from backward
 differences of the track's force destabilises 5 ms steps).
+
+`--input-extrapolation` (halfcoach, every co-simulating host, Jacobi order without input
+derivatives): sets WheelRail4's `coupling.extrapolateInputs` = true (the FMI layer's own Boolean
+parameter; the run copies always carry the run's value, false without the option, replacing the
+system files' true). WheelRail4 then carries its bogie inputs through each step by itself: from
+the bogie motion set at t_k, each internal step moves the bogie points by the bogie frames'
+accelerance (vehicle.bogieMass, vehicle.bogiePitchInertia, vehicle.wheelbase, the same defaults
+as Vehicle's) under the wheels' own suspension forces, and its suspension forces after the step are
+still read at the bogie motion set, the one Vehicle's coupling is anchored at. No host call is
+needed, so libcosim and ecos get it as fmpy does. Measured (3 s, 30 m/s, German high, jacobian):
+0.80 % of Q rms at H = 2 ms, 1.2 % at 5 ms, 1.5 % at 10 ms, in all three hosts bit for bit
+(docs/cosimulation.md).
 
 `--solver-time-step DT` sets `solver.timeStep` on both FMUs (and on the monolithic run); default
 the FMUs' 1e-4 s. The paper's 25 mm flat at 30 m/s needs DT ≤ 69.4 µs (12 steps across it):
@@ -246,7 +258,15 @@ def settings(args: argparse.Namespace, monolithic: bool) -> dict[str, float | in
         values["solver.timeStep"] = float(args.solver_time_step)
     if monolithic:
         values["vehicle.model"] = VEHICLE_MODEL_CAR
+    elif system.monolithic:
+        # The track FMU that can carry the bodies itself (WheelRail4, with vehicle.*) extrapolates
+        # its bogie inputs by them (the layer's Boolean parameter), always written so that the
+        # run's value replaces the system file's.
+        values[EXTRAPOLATE_INPUTS] = bool(getattr(args, "input_extrapolation", False))
     return values
+
+
+EXTRAPOLATE_INPUTS = "coupling.extrapolateInputs"
 
 
 def track_coupling(args, fmus: dict[str, Path], work: Path) -> tuple[list[float], list[float]]:
@@ -872,7 +892,7 @@ def time_series(observer, slave: int, reference: int, name: str, end_ns: int) ->
 def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
     """The run's .ssp in `run_dir`: the system's SystemStructure.ssd with the run's parameter set
     "run" on the track (WheelRail4, WheelsetTrack) and on the vehicle (Vehicle, Coach: its
-    coupling and solver step, replacing the file's binding), resources/<track>.fmu (the host's
+    coupling and solver step), each replacing the file's bindings, resources/<track>.fmu (the host's
     copy) and resources/<vehicle>.fmu, all stored without compression (the FMUs are zip archives
     already)."""
     system = system_of(args)
@@ -893,6 +913,9 @@ def ssp_file(args, fmus: dict[str, Path], run_dir: Path) -> Path:
             continue
         if component.get("name") != system.track:
             continue
+        # The run's set replaces the file's (WheelRail4's extrapolation there is for hand runs).
+        for old in component.findall(f"{{{SSD_NS}}}ParameterBindings"):
+            component.remove(old)
         # Connectors of the parameters the host sees as Integer (see host_copy).
         for connector in component.iter(f"{{{SSD_NS}}}Connector"):
             enum = connector.find(f"{{{SSC_NS}}}Enumeration")
@@ -982,6 +1005,8 @@ def parse(argv) -> argparse.Namespace:
                         help="fmpy host: set WheelRail4's bogie input derivatives from Vehicle's output derivatives before every step")
     parser.add_argument("--master", choices=["jacobi", "gauss-seidel"], default="jacobi",
                         help="fmpy host's order: jacobi (default; every output read before any input is set) or gauss-seidel (Vehicle steps first, then WheelRail4 with its new bogie motion)")
+    parser.add_argument("--input-extrapolation", action="store_true",
+                        help="halfcoach: WheelRail4's coupling.extrapolateInputs = true (its bogie inputs extrapolated through each step by the bogie frames' accelerance; every host)")
     parser.add_argument("--solver-time-step", type=float, help="solver.timeStep of both FMUs [s] (default: the FMUs', 1e-4)")
     parser.add_argument("--output", type=Path, required=True, help="the CSV to write")
     parser.add_argument("--fmu-dir", type=Path, default=default_fmu_dir(), help="where the system's two FMUs are (default target/fmu)")
@@ -1003,6 +1028,12 @@ def parse(argv) -> argparse.Namespace:
         parser.error("--master gauss-seidel needs --host fmpy (libcosim's and ecos's fixed-step masters are Jacobi)")
     if args.master != "jacobi" and args.input_derivatives:
         parser.error("--master gauss-seidel takes no --input-derivatives (WheelRail4 gets Vehicle's motion at the step's end, held)")
+    if args.input_extrapolation and not SYSTEMS[args.system].monolithic:
+        parser.error(f"--input-extrapolation needs --system halfcoach ({SYSTEMS[args.system].track}.fmu has no bogie frames of its own to extrapolate by)")
+    if args.input_extrapolation and args.host == "monolithic":
+        parser.error("--input-extrapolation needs a co-simulating host (the monolithic run carries the bodies inside)")
+    if args.input_extrapolation and (args.master != "jacobi" or args.input_derivatives):
+        parser.error("--input-extrapolation is for Jacobi order without input derivatives (it predicts the bogie motion a Jacobi master holds)")
     if args.solver_time_step is not None and not (args.solver_time_step > 0 and math.isfinite(args.solver_time_step)):
         parser.error("--solver-time-step must be positive")
     if not (args.step > 0 and math.isfinite(args.step)) or not (args.stop_time > 0 and math.isfinite(args.stop_time)):
@@ -1034,6 +1065,7 @@ def main(argv=None) -> int:
     if args.host != "monolithic":
         label += f", {args.coupling} coupling" + (" + input derivatives" if args.input_derivatives else "")
         label += ", Gauss–Seidel" if args.master == "gauss-seidel" else ""
+        label += ", track inputs extrapolated" if args.input_extrapolation else ""
     print(
         f"cosim.py: {label}: wall time {wall:.3f} s for {args.stop_time:g} s simulated, "
         f"{len(recorder.rows)} communication steps (H = {args.step:g} s)",

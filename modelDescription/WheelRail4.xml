@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WheelRail4"
-  guid="{7dca56a9-26d7-c858-479b-315ca6bda3aa}"
+  guid="{7f869907-2221-42c2-6674-6b8a2b52ae74}"
   description="4 wheels on one rail: each on its primary suspension with its own Hertz contact and flat, coupled through the UIC 54 rail on discrete pad-block-ballast supports, the contacts solved together every Newmark step"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -571,6 +571,10 @@
     <!-- 122 -->
     <ScalarVariable name="bogie[2].pitch" valueReference="233" description="Pitch of bogie 2&apos;s frame, positive when the rear goes down [rad] (0 without a car)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="coupling.extrapolateInputs" valueReference="90" description="Extrapolate the bogie inputs through each communication step (vehicle.model = 1 none; co-simulation with Vehicle.fmu): inside the step the bogie point above wheel i starts from wheel[i].bogieDisplacement and wheel[i].bogieVelocity as set and moves as the bogie frames of vehicle.bogieMass, vehicle.bogiePitchInertia and vehicle.wheelbase would under the wheels&apos; own suspension forces (their accelerance, integrated with every internal step), instead of being held; the outputs stay those at the inputs as set. false: held (FMI&apos;s default)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -43,7 +43,22 @@
     <BaseStepSize>0.0001</BaseStepSize>
     <Algorithm>fixedStep</Algorithm>
     <Simulators>
-        <Simulator name="WheelRail4" source="../../target/fmu/WheelRail4.fmu"/>
+        <!--
+          WheelRail4's own extrapolation of its bogie inputs (SPEC §10; the FMI layer's Boolean
+          parameter coupling.extrapolateInputs, false by default): inside each communication step
+          the bogie points above the wheels move from the motion set at its start as the bogie
+          frames (vehicle.bogieMass, vehicle.bogiePitchInertia, vehicle.wheelbase: Vehicle's
+          defaults) would under the wheels' own suspension forces, instead of being held. It needs
+          nothing from the host, so libcosim's fixed step gets it: with Vehicle's coupling below,
+          the contact forces stay within 0.8 % of Q rms of the monolithic run at H = 2 ms, 1.2 % at
+          5 ms, 1.5 % at 10 ms (docs/cosimulation.md). examples/cosim.py writes the run's value
+          (its input-extrapolation option) over this one.
+        -->
+        <Simulator name="WheelRail4" source="../../target/fmu/WheelRail4.fmu">
+            <InitialValues>
+                <InitialValue variable="coupling.extrapolateInputs"><Boolean value="true"/></InitialValue>
+            </InitialValues>
+        </Simulator>
         <!--
           Vehicle's interface Jacobian (SPEC §10): inside each communication step its bogie frames
           feel P = P_n + k_c (z_b - z_b,n) + c_c (v_b - v_b,n) instead of the held suspension force

@@ -201,6 +201,24 @@ pub trait FmuModel: Sized + Send + Sync + 'static {
         0.0
     }
 
+    /// What this model's own extrapolation of its inputs through a step does, if it has one
+    /// ([`FmuModel::advance_extrapolated`]): the description of the layer's Boolean parameter
+    /// [`super::fmu::EXTRAPOLATE_INPUTS`], which the layer then adds to the FMU's variables (off
+    /// by default; None, the default: no such parameter).
+    fn input_extrapolation(&self) -> Option<&'static str> {
+        None
+    }
+
+    /// Advances `simulation` by `step` [s] from `inputs`, the values the host set for t_n,
+    /// extrapolated through the step as the model's own interface model of its partner says
+    /// (only called with [`FmuModel::input_extrapolation`] switched on by the host and no input
+    /// derivatives set for the step). The outputs afterwards are still read at `inputs`, the
+    /// values set: only the step sees the extrapolation. Refused steps change nothing, as for
+    /// [`FmuModel::advance`].
+    fn advance_extrapolated(&self, simulation: &mut Self::Simulation, step: f64, inputs: &Self::Inputs) -> Result<(), StepError> {
+        self.advance(simulation, step, inputs)
+    }
+
     /// A warning about the run as parameterised and driven now (e.g. a time step too coarse
     /// for what the inputs ask), if any. The layer asks after initialization and after every
     /// step until it has logged one, and logs it once (status fmi2Warning, category

@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 use super::adapter::{DependencyKind, FmuModel, Identity};
 use super::instance::{DynInstance, Instance, LogFn};
 use super::model_description;
-use super::table::{Access, Causality, EnumType, Unit, Value, VariableInfo, Variables};
+use super::table::{Access, Causality, EnumType, Unit, Value, VarType, Variability, VariableInfo, Variables};
 
 /// A model adapter registered as an FMU: the adapter, and its identity, table and GUID, each
 /// computed once per process on first use.
@@ -23,6 +23,35 @@ pub struct Fmu<M: FmuModel> {
     info: OnceLock<Vec<VariableInfo>>,
     dependencies: OnceLock<Dependencies>,
     guid: OnceLock<String>,
+}
+
+/// The layer's own parameter of an FMU whose model extrapolates its inputs through a step
+/// ([`FmuModel::input_extrapolation`]): a Boolean, value reference
+/// [`EXTRAPOLATE_INPUTS_VALUE_REFERENCE`], last in `<ModelVariables>` (so no other variable's
+/// index moves), false by default (the inputs held over each step, FMI's default, bit for bit).
+/// Held by the instance, not by the model's parameters; saved with the FMU state and part of
+/// its parameter fingerprint ([`super::fmu_state`]).
+pub const EXTRAPOLATE_INPUTS: &str = "coupling.extrapolateInputs";
+
+/// The value reference of [`EXTRAPOLATE_INPUTS`]; no model's table may use it.
+pub const EXTRAPOLATE_INPUTS_VALUE_REFERENCE: u32 = 90;
+
+/// The row of [`EXTRAPOLATE_INPUTS`], with the model's description.
+pub fn extrapolate_inputs_row(description: &'static str) -> VariableInfo {
+    VariableInfo {
+        name: EXTRAPOLATE_INPUTS,
+        value_reference: EXTRAPOLATE_INPUTS_VALUE_REFERENCE,
+        index: 0,
+        ty: VarType::Boolean,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        start: Some(Value::Boolean(false)),
+        min: None,
+        max: None,
+        description,
+        access: (),
+    }
 }
 
 /// Each row's direct dependencies (by row position, 0-based), resolved from the adapter's
@@ -89,6 +118,33 @@ impl<M: FmuModel> Fmu<M> {
         })
     }
 
+    /// The layer's own rows ([`EXTRAPOLATE_INPUTS`] where the model offers it), after the
+    /// model's in `<ModelVariables>`.
+    ///
+    /// # Panics
+    /// When the model's table uses the layer's name or value reference.
+    pub fn layer_rows(&self) -> Vec<VariableInfo> {
+        let Some(description) = self.model.input_extrapolation() else { return Vec::new() };
+        let table = self.variables();
+        assert!(
+            table.by_name(EXTRAPOLATE_INPUTS).is_none() && table.by_value_reference(EXTRAPOLATE_INPUTS_VALUE_REFERENCE).is_none(),
+            "the model's table uses the layer's {EXTRAPOLATE_INPUTS} (value reference {EXTRAPOLATE_INPUTS_VALUE_REFERENCE})"
+        );
+        vec![extrapolate_inputs_row(description)]
+    }
+
+    /// Whether `value_reference` is [`EXTRAPOLATE_INPUTS`]'s, and this FMU has it.
+    pub fn is_extrapolate_inputs(&self, value_reference: u32) -> bool {
+        value_reference == EXTRAPOLATE_INPUTS_VALUE_REFERENCE && self.model.input_extrapolation().is_some()
+    }
+
+    /// Every row's metadata, the model's then the layer's.
+    fn all_info(&self) -> Vec<VariableInfo> {
+        let mut rows = self.variables().info();
+        rows.extend(self.layer_rows());
+        rows
+    }
+
     /// Whether some output declares a dependency (`providesDirectionalDerivative`).
     pub fn provides_directional_derivative(&self) -> bool {
         self.dependencies().iter().any(|d| !d.is_empty())
@@ -107,7 +163,7 @@ impl<M: FmuModel> Fmu<M> {
 
     fn render(&self, guid: &str) -> String {
         let v = self.variables();
-        model_description::render(self.identity(), v.rows(), self.dependencies(), v.units(), v.enum_types(), guid)
+        model_description::render(self.identity(), &self.all_info(), self.dependencies(), v.units(), v.enum_types(), guid)
     }
 }
 
@@ -156,11 +212,11 @@ impl<M: FmuModel> AnyFmu for Fmu<M> {
     }
 
     fn documentation_html(&self) -> String {
-        model_description::documentation_html(self.identity(), Fmu::variables(self).rows(), self.guid())
+        model_description::documentation_html(self.identity(), &self.all_info(), self.guid())
     }
 
     fn variables(&self) -> &[VariableInfo] {
-        self.info.get_or_init(|| Fmu::variables(self).info())
+        self.info.get_or_init(|| self.all_info())
     }
 
     fn dependencies(&self) -> &Dependencies {
@@ -182,8 +238,13 @@ impl<M: FmuModel> AnyFmu for Fmu<M> {
     fn run_direct(&self, before: &[(&str, Value)], after: &[(&str, Value)], step: f64, steps: usize) -> Result<Vec<Vec<Value>>, String> {
         let table = Fmu::variables(self);
         let (mut parameters, mut inputs) = (table.start_parameters(), table.start_inputs());
+        let layer = !self.layer_rows().is_empty();
+        let extrapolate = layer && before.iter().any(|&(name, value)| name == EXTRAPOLATE_INPUTS && value.as_f64() != 0.0);
+        if after.iter().any(|&(name, _)| layer && name == EXTRAPOLATE_INPUTS) {
+            return Err("`after` sets a parameter: parameters are fixed once the run is built".into());
+        }
         let apply = |settings: &[(&str, Value)], parameters: &mut M::Parameters, inputs: &mut M::Inputs| {
-            for (name, value) in settings {
+            for (name, value) in settings.iter().filter(|&&(name, _)| !(layer && name == EXTRAPOLATE_INPUTS)) {
                 let row = table.by_name(name).ok_or_else(|| format!("no variable {name}"))?;
                 row.write(parameters, inputs, *value)?;
             }
@@ -214,7 +275,12 @@ impl<M: FmuModel> AnyFmu for Fmu<M> {
         let mut rows = Vec::with_capacity(steps + 1);
         rows.push(outputs(&simulation));
         for _ in 0..steps {
-            model.advance(&mut simulation, step, &inputs).map_err(|e| format!("{e:?}"))?;
+            let stepped = if extrapolate {
+                model.advance_extrapolated(&mut simulation, step, &inputs)
+            } else {
+                model.advance(&mut simulation, step, &inputs)
+            };
+            stepped.map_err(|e| format!("{e:?}"))?;
             rows.push(outputs(&simulation));
         }
         debug_assert!(table.rows().iter().filter(|v| v.causality == Causality::Output).count() == rows[0].len());

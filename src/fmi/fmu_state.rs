@@ -6,13 +6,13 @@
 //! the format is the same for every FMU, and the GUID fingerprint keeps the FMUs (and their
 //! builds) apart.
 //!
-//! ## Byte format (version 1), all integers little-endian
+//! ## Byte format (version 2), all integers little-endian
 //! | offset | size | content |
 //! |---|---|---|
 //! | 0 | 8 | magic `WRFMUST\0` |
-//! | 8 | 4 | format version (1) |
+//! | 8 | 4 | format version (2: the payload carries the layer's own parameter) |
 //! | 12 | 16 | FNV-1a-128 of this FMU's GUID (refuses a blob of another FMU or build) |
-//! | 28 | 16 | FNV-1a-128 of the parameter set (refuses a blob saved with other parameters) |
+//! | 28 | 16 | FNV-1a-128 of the parameter set, the layer's own parameter included where the FMU has it (refuses a blob saved with other parameters) |
 //! | 44 | 8 | payload length n |
 //! | 52 | 4 | CRC-32 of bytes 0..52 followed by the payload |
 //! | 56 | n | payload: `bincode` 2 (standard config) of [`FmuState`] through serde |
@@ -44,6 +44,8 @@ pub struct FmuState<M: FmuModel> {
     pub simulation: Option<M::State>,
     /// What logEvents watches, at the last communication point (for event logging).
     pub watched: M::Watched,
+    /// The layer's own parameter [`super::fmu::EXTRAPOLATE_INPUTS`] (false where the FMU has none).
+    pub extrapolate_inputs: bool,
 }
 
 impl<M: FmuModel> Clone for FmuState<M> {
@@ -55,6 +57,7 @@ impl<M: FmuModel> Clone for FmuState<M> {
             start_time: self.start_time,
             simulation: self.simulation.clone(),
             watched: self.watched,
+            extrapolate_inputs: self.extrapolate_inputs,
         }
     }
 }
@@ -84,7 +87,7 @@ impl<M: FmuModel> std::fmt::Debug for FmuState<M> {
 }
 
 pub const MAGIC: [u8; 8] = *b"WRFMUST\0";
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 pub const HEADER_LEN: usize = 56;
 /// Largest payload accepted when reading [bytes] (a track of 2000 supports × 64 elements needs
 /// about 6 MB; this leaves a wide margin and stops a crafted length from exhausting memory).
@@ -115,6 +118,21 @@ pub enum StateBlobError {
 
 /// Fingerprint of a parameter set: every parameter of the table, by name, type and bits.
 pub fn parameter_hash<M: FmuModel>(variables: &Variables<M>, parameters: &M::Parameters) -> u128 {
+    fnv1a_128(&parameter_bytes(variables, parameters))
+}
+
+/// Fingerprint of an instance's parameters: [`parameter_hash`]'s, with the layer's own
+/// parameter appended (by name, type and value) where `fmu` has it.
+pub fn instance_parameter_hash<M: FmuModel>(fmu: &Fmu<M>, parameters: &M::Parameters, extrapolate_inputs: bool) -> u128 {
+    let mut bytes = parameter_bytes(fmu.variables(), parameters);
+    for row in fmu.layer_rows() {
+        bytes.extend_from_slice(row.name.as_bytes());
+        bytes.extend_from_slice(&[0, b'B', u8::from(extrapolate_inputs)]);
+    }
+    fnv1a_128(&bytes)
+}
+
+fn parameter_bytes<M: FmuModel>(variables: &Variables<M>, parameters: &M::Parameters) -> Vec<u8> {
     let mut bytes = Vec::with_capacity(variables.rows().len() * 32);
     for v in variables.rows() {
         if let Access::Parameter { get, .. } = v.access {
@@ -136,7 +154,7 @@ pub fn parameter_hash<M: FmuModel>(variables: &Variables<M>, parameters: &M::Par
             }
         }
     }
-    fnv1a_128(&bytes)
+    bytes
 }
 
 fn guid_hash<M: FmuModel>(fmu: &Fmu<M>) -> u128 {
@@ -154,14 +172,14 @@ fn config() -> impl bincode::config::Config {
     bincode::config::standard().with_limit::<MAX_PAYLOAD>()
 }
 
-/// Serializes a state of an instance of `fmu` to the version-1 byte format.
+/// Serializes a state of an instance of `fmu` to the version-2 byte format.
 pub fn serialize<M: FmuModel>(fmu: &Fmu<M>, state: &FmuState<M>) -> Vec<u8> {
     let payload = bincode::serde::encode_to_vec(state, config()).expect("an FmuState always encodes");
     let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
     out.extend_from_slice(&MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     out.extend_from_slice(&guid_hash(fmu).to_le_bytes());
-    out.extend_from_slice(&parameter_hash(fmu.variables(), &state.parameters).to_le_bytes());
+    out.extend_from_slice(&instance_parameter_hash(fmu, &state.parameters, state.extrapolate_inputs).to_le_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     let checksum = crc(&out[..52], &payload);
     out.extend_from_slice(&checksum.to_le_bytes());
@@ -170,8 +188,13 @@ pub fn serialize<M: FmuModel>(fmu: &Fmu<M>, state: &FmuState<M>) -> Vec<u8> {
 }
 
 /// Reads a state written by [`serialize`], for an instance of `fmu` whose parameters are
-/// `parameters`.
-pub fn deserialize<M: FmuModel>(fmu: &Fmu<M>, bytes: &[u8], parameters: &M::Parameters) -> Result<FmuState<M>, StateBlobError> {
+/// `parameters` (and the layer's own `extrapolate_inputs`).
+pub fn deserialize<M: FmuModel>(
+    fmu: &Fmu<M>,
+    bytes: &[u8],
+    parameters: &M::Parameters,
+    extrapolate_inputs: bool,
+) -> Result<FmuState<M>, StateBlobError> {
     if bytes.len() < HEADER_LEN {
         return Err(StateBlobError::TooShort { len: bytes.len() });
     }
@@ -199,7 +222,7 @@ pub fn deserialize<M: FmuModel>(fmu: &Fmu<M>, bytes: &[u8], parameters: &M::Para
         return Err(StateBlobError::ForeignFmu);
     }
     let parameters_hash = u128_at(28);
-    if parameters_hash != parameter_hash(fmu.variables(), parameters) {
+    if parameters_hash != instance_parameter_hash(fmu, parameters, extrapolate_inputs) {
         return Err(StateBlobError::Parameters);
     }
     if payload.len() > MAX_PAYLOAD {
@@ -210,7 +233,7 @@ pub fn deserialize<M: FmuModel>(fmu: &Fmu<M>, bytes: &[u8], parameters: &M::Para
     if used != payload.len() {
         return Err(StateBlobError::Payload { reason: format!("{} trailing bytes", payload.len() - used) });
     }
-    if parameter_hash(fmu.variables(), &state.parameters) != parameters_hash {
+    if instance_parameter_hash(fmu, &state.parameters, state.extrapolate_inputs) != parameters_hash {
         return Err(StateBlobError::Inconsistent { reason: "parameters do not match the header".into() });
     }
     if state.machine == MachineState::Fatal {
@@ -240,6 +263,7 @@ mod tests {
             start_time: 0.0,
             simulation: None,
             watched: false,
+            extrapolate_inputs: false,
         }
     }
 
@@ -248,7 +272,7 @@ mod tests {
         let s = state();
         let bytes = serialize(&WHEELRAIL, &s);
         assert_eq!(&bytes[0..8], b"WRFMUST\0");
-        assert_eq!(deserialize(&WHEELRAIL, &bytes, &s.parameters).unwrap(), s);
+        assert_eq!(deserialize(&WHEELRAIL, &bytes, &s.parameters, false).unwrap(), s);
     }
 
     #[test]
@@ -256,16 +280,16 @@ mod tests {
         let s = state();
         let bytes = serialize(&WHEELRAIL, &s);
         for n in 0..bytes.len() {
-            assert!(deserialize(&WHEELRAIL, &bytes[..n], &s.parameters).is_err(), "truncated to {n}");
+            assert!(deserialize(&WHEELRAIL, &bytes[..n], &s.parameters, false).is_err(), "truncated to {n}");
         }
         for i in 0..bytes.len() {
             let mut b = bytes.clone();
             b[i] ^= 0x5a;
-            assert!(deserialize(&WHEELRAIL, &b, &s.parameters).is_err(), "byte {i} flipped");
+            assert!(deserialize(&WHEELRAIL, &b, &s.parameters, false).is_err(), "byte {i} flipped");
         }
         let mut longer = bytes.clone();
         longer.push(0);
-        assert!(matches!(deserialize(&WHEELRAIL, &longer, &s.parameters), Err(StateBlobError::Length { .. })));
+        assert!(matches!(deserialize(&WHEELRAIL, &longer, &s.parameters, false), Err(StateBlobError::Length { .. })));
     }
 
     #[test]
@@ -274,7 +298,7 @@ mod tests {
         let bytes = serialize(&WHEELRAIL, &s);
         let mut other = Parameters::default();
         other.wheel.mass = 400.0;
-        assert_eq!(deserialize(&WHEELRAIL, &bytes, &other), Err(StateBlobError::Parameters));
+        assert_eq!(deserialize(&WHEELRAIL, &bytes, &other, false), Err(StateBlobError::Parameters));
         let table = WHEELRAIL.variables();
         assert_ne!(parameter_hash(table, &other), parameter_hash(table, &Parameters::default()));
     }
@@ -287,6 +311,6 @@ mod tests {
         let payload = bytes[HEADER_LEN..].to_vec();
         let checksum = crc(&bytes[..52], &payload);
         bytes[52..56].copy_from_slice(&checksum.to_le_bytes());
-        assert_eq!(deserialize(&WHEELRAIL, &bytes, &s.parameters), Err(StateBlobError::ForeignFmu));
+        assert_eq!(deserialize(&WHEELRAIL, &bytes, &s.parameters, false), Err(StateBlobError::ForeignFmu));
     }
 }

@@ -13,7 +13,7 @@
 use std::any::Any;
 
 use super::adapter::{FmuModel, StepError};
-use super::fmu::Fmu;
+use super::fmu::{Fmu, EXTRAPOLATE_INPUTS};
 use super::fmu_state::{self, FmuState};
 use super::machine::{illegal_call_message, Function, MachineState};
 use super::model_description::LOG_CATEGORIES;
@@ -91,6 +91,9 @@ pub struct Instance<M: FmuModel> {
     /// First derivatives of inputs set by fmi2SetRealInputDerivatives for the next step: (row
     /// position, rate in the input's unit per second). Cleared by every fmi2DoStep.
     input_rates: Vec<(usize, f64)>,
+    /// The layer's parameter [`super::fmu::EXTRAPOLATE_INPUTS`]: the model extrapolates the
+    /// inputs through each step without input derivatives ([`FmuModel::advance_extrapolated`]).
+    extrapolate_inputs: bool,
     /// Whether the model's warning ([`FmuModel::warning`]) has been logged.
     warned: bool,
     /// Whether the warning is to be asked for after the next step: the inputs changed since it
@@ -154,6 +157,7 @@ impl<M: FmuModel> Instance<M> {
             resolved: Resolved::default(),
             outputs: M::Outputs::default(),
             input_rates: Vec::new(),
+            extrapolate_inputs: false,
             warned: false,
             warning_due: true,
         }
@@ -186,6 +190,12 @@ impl<M: FmuModel> Instance<M> {
     /// The inputs as stored (used by the next fmi2DoStep).
     pub fn inputs(&self) -> &M::Inputs {
         &self.inputs
+    }
+
+    /// Whether the model extrapolates its inputs through each step
+    /// ([`super::fmu::EXTRAPOLATE_INPUTS`]).
+    pub fn extrapolates_inputs(&self) -> bool {
+        self.extrapolate_inputs
     }
 
     /// The running simulation (after fmi2ExitInitializationMode).
@@ -379,6 +389,7 @@ impl<M: FmuModel> Instance<M> {
         self.provisional = None;
         self.watched = M::Watched::default();
         self.input_rates.clear();
+        self.extrapolate_inputs = false;
         self.warned = false;
         self.warning_due = true;
         self.transition(MachineState::Instantiated);
@@ -435,6 +446,9 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         self.trace(|| format!("{}(vr={vrs:?})", f.name()));
+        if vrs.iter().any(|&vr| self.fmu.is_extrapolate_inputs(vr)) {
+            return self.get_with_layer(f, family, vrs, out, convert);
+        }
         let table = self.fmu.variables();
         // Whether the list is (now) kept, checked.
         let mut kept = self.resolved.holds(family, vrs);
@@ -476,6 +490,42 @@ impl<M: FmuModel> Instance<M> {
             for (o, &vr) in out.iter_mut().zip(vrs) {
                 *o = convert(value(table.by_value_reference(vr).expect("checked above")));
             }
+        }
+        fmi2OK
+    }
+
+    /// [`Self::get`] of a list holding the layer's own parameter: checked and read one by one
+    /// (never kept: hosts read parameters rarely).
+    fn get_with_layer<T>(&mut self, f: Function, family: Family, vrs: &[u32], out: &mut [T], convert: impl Fn(Value) -> T) -> fmi2Status {
+        let mut needs_outputs = false;
+        for &vr in vrs {
+            if self.fmu.is_extrapolate_inputs(vr) {
+                if family != Family::Boolean {
+                    return self.refuse(f, format!("variable {EXTRAPOLATE_INPUTS} (value reference {vr}) is of type Boolean"));
+                }
+                continue;
+            }
+            match self.lookup(f, vr, family) {
+                Ok(v) => needs_outputs |= matches!(v.access, Access::Output { .. }),
+                Err(s) => return s,
+            }
+        }
+        if needs_outputs {
+            if let Err(s) = self.outputs(f) {
+                return s;
+            }
+        }
+        let table = self.fmu.variables();
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            let value = match table.by_value_reference(vr) {
+                None => Value::Boolean(self.extrapolate_inputs),
+                Some(v) => match v.access {
+                    Access::Parameter { get, .. } => get(&self.parameters, v.index),
+                    Access::Input { get, .. } => Value::Real(get(&self.inputs, v.index)),
+                    Access::Output { get } => get(&self.outputs, v.index),
+                },
+            };
+            *o = convert(value);
         }
         fmi2OK
     }
@@ -537,8 +587,25 @@ impl<M: FmuModel> Instance<M> {
         self.trace(|| format!("{}(vr={vrs:?}, value={values:?})", f.name()));
         let mut parameters = None;
         let mut inputs = None;
+        let mut extrapolate_inputs = None;
         for (&vr, &value) in vrs.iter().zip(values) {
             let value = convert(value);
+            if self.fmu.is_extrapolate_inputs(vr) {
+                if family != Family::Boolean {
+                    return self.refuse(f, format!("variable {EXTRAPOLATE_INPUTS} (value reference {vr}) is of type Boolean"));
+                }
+                if !matches!(self.machine, MachineState::Instantiated | MachineState::InitializationMode) {
+                    return self.refuse(
+                        f,
+                        format!(
+                            "parameter {EXTRAPOLATE_INPUTS} has variability fixed: it can only be set before fmi2ExitInitializationMode (state {})",
+                            self.machine
+                        ),
+                    );
+                }
+                extrapolate_inputs = Some(value.as_f64() != 0.0);
+                continue;
+            }
             let v = match self.lookup(f, vr, family) {
                 Ok(v) => v,
                 Err(s) => return s,
@@ -579,6 +646,9 @@ impl<M: FmuModel> Instance<M> {
         if let Some(parameters) = parameters {
             self.parameters = parameters;
         }
+        if let Some(extrapolate) = extrapolate_inputs {
+            self.extrapolate_inputs = extrapolate;
+        }
         if let Some(inputs) = inputs {
             self.inputs = inputs;
             self.warning_due = true;
@@ -615,7 +685,9 @@ impl<M: FmuModel> Instance<M> {
     /// call, or restore a saved FMU state, and go on). A step whose run became non-finite
     /// (parameters beyond what the arithmetic carries) returns fmi2Error and moves to Error,
     /// dropping the run (no outputs are read from it; a state saved then has none).
-    /// `noSetFMUStatePriorToCurrentPoint` is ignored.
+    /// `noSetFMUStatePriorToCurrentPoint` is ignored. With [`EXTRAPOLATE_INPUTS`] on and no
+    /// input derivatives set for the step, the model extrapolates the inputs through it
+    /// ([`FmuModel::advance_extrapolated`]); the stored inputs stay the values set.
     pub fn do_step(&mut self, current_communication_point: f64, step: f64) -> fmi2Status {
         if let Err(s) = self.enter(Function::DoStep) {
             return s;
@@ -638,6 +710,7 @@ impl<M: FmuModel> Instance<M> {
         };
         let sim = self.simulation.as_mut().expect("StepComplete has a simulation");
         let result = match &end {
+            None if self.extrapolate_inputs => model.advance_extrapolated(sim, step, &self.inputs),
             None => model.advance(sim, step, &self.inputs),
             Some(end) => model.advance_ramped(sim, step, &self.inputs, end),
         };
@@ -922,6 +995,7 @@ impl<M: FmuModel> Instance<M> {
             start_time: self.start_time,
             simulation: self.simulation.as_ref().map(|sim| self.model().save(sim)),
             watched: self.watched,
+            extrapolate_inputs: self.extrapolate_inputs,
         }
     }
 
@@ -959,6 +1033,7 @@ impl<M: FmuModel> Instance<M> {
         self.inputs = state.inputs.clone();
         self.start_time = state.start_time;
         self.watched = state.watched;
+        self.extrapolate_inputs = state.extrapolate_inputs;
         self.input_rates.clear();
         self.warning_due = true;
         self.transition(state.machine);
@@ -972,7 +1047,7 @@ impl<M: FmuModel> Instance<M> {
         let f = Function::DeSerializeFMUstate;
         self.enter(f)?;
         self.trace(|| format!("fmi2DeSerializeFMUstate({} bytes)", bytes.len()));
-        fmu_state::deserialize(self.fmu, bytes, &self.parameters).map_err(|e| self.refuse(f, e))
+        fmu_state::deserialize(self.fmu, bytes, &self.parameters, self.extrapolate_inputs).map_err(|e| self.refuse(f, e))
     }
 
     /// Warns (fmi2Warning, logStatusWarning) without changing anything.

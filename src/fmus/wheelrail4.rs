@@ -11,6 +11,14 @@
 //! `1000·i + k`, k the value reference of the same quantity in `WheelRail.fmu` (so
 //! `wheel[2].contactForce` is 2200; `wheel[i].offset`, which has no single-wheel counterpart,
 //! has k = 50).
+//!
+//! **Input extrapolation** (SPEC §10, four wheels with `vehicle.model` = 1 none): the layer's
+//! Boolean parameter `coupling.extrapolateInputs` (value reference 90, false by default) makes
+//! each communication step carry the bogie points above the wheels through the step as the
+//! bogie frames of `vehicle.*` would move under the wheels' own suspension forces, instead of
+//! holding `wheel[i].bogieDisplacement` and `wheel[i].bogieVelocity` at the values the host set
+//! ([`extrapolated_advance`]). It needs nothing from the host (no input derivatives), so a Jacobi
+//! master (libcosim's and ecos' fixed step) gets it too.
 
 use crate::fmi::adapter::{DefaultExperiment, Dependency, FmuModel, Identity, StepError};
 use crate::fmi::fmu::Fmu;
@@ -19,13 +27,75 @@ use crate::fmi::table::{
     VariableInfo, Variables,
 };
 use crate::fmus::wheelrail::{
-    track_advance_ramped, track_dependencies, track_partial, track_warning, write_suspension_forces, WheelRail, TRACK_CAPABILITIES,
-    WHEELRAIL,
+    step_error, track_advance_ramped, track_dependencies, track_partial, track_warning, write_suspension_forces, WheelRail,
+    TRACK_CAPABILITIES, WHEELRAIL,
 };
 use crate::fmus::wheelrail::{ENUM_TYPES, UNITS, VARIABLES, VEHICLE_MODEL, VEHICLE_UNITS, VEHICLE_VARIABLES};
-use crate::io::{Inputs, Outputs};
-use crate::params::{default_support_count, Parameters, DEFAULT_OFFSETS};
+use crate::io::{Inputs, Outputs, MAX_DISPLACEMENT, MAX_VELOCITY};
+use crate::params::vehicle::VehicleParameters;
+use crate::params::{default_support_count, Parameters, VehicleModel, DEFAULT_OFFSETS};
 use crate::simulation::{Simulation, SimulationState};
+
+/// What `coupling.extrapolateInputs` does (the layer's parameter's description).
+const EXTRAPOLATION: &str = "Extrapolate the bogie inputs through each communication step (vehicle.model = 1 none; co-simulation \
+     with Vehicle.fmu): inside the step the bogie point above wheel i starts from wheel[i].bogieDisplacement and \
+     wheel[i].bogieVelocity as set and moves as the bogie frames of vehicle.bogieMass, vehicle.bogiePitchInertia and \
+     vehicle.wheelbase would under the wheels' own suspension forces (their accelerance, integrated with every internal \
+     step), instead of being held; the outputs stay those at the inputs as set. false: held (FMI's default)";
+
+/// The accelerance of the half coach's bogie points (SPEC §7.3) [1/kg]: `a[i][j]` is the
+/// downward acceleration [m/s²] of the bogie point above wheel i per newton [N] pushed down at
+/// wheel j's: each bogie frame (wheels 1, 2 and 3, 4) free, of mass m and pitch inertia I, its
+/// wheels at ±b/2 (b the wheelbase), so 1/m + (b/2)²/I on the diagonal and 1/m − (b/2)²/I
+/// between a bogie's two wheels. The secondary suspension is left out: over a communication
+/// step (ms) it moves the bogie frames far less than the primary forces do.
+pub fn bogie_accelerance(car: &VehicleParameters) -> [[f64; crate::vehicle::WHEELS]; crate::vehicle::WHEELS] {
+    let half = 0.5 * car.wheelbase;
+    let (same, other) =
+        (1.0 / car.bogie_mass + half * half / car.bogie_pitch_inertia, 1.0 / car.bogie_mass - half * half / car.bogie_pitch_inertia);
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            if i == j {
+                same
+            } else if i / 2 == j / 2 {
+                other
+            } else {
+                0.0
+            }
+        })
+    })
+}
+
+/// One communication step of `step` [s] with the bogie points extrapolated through it: every
+/// internal step Δt (the step split as [`Simulation::substeps`] splits it) first moves the
+/// bogie points by their accelerance A ([`bogie_accelerance`]) under the wheels' suspension
+/// forces P at the step's start, v_b += A (Q − P) Δt, z_b += v_b Δt (symplectic Euler, the new
+/// motion then held over the internal step, as Newmark takes its loads at a step's end), from
+/// the inputs as set at the communication point, kept inside the inputs' ranges. A refused
+/// first internal step changes nothing; a later one cannot be refused for its inputs, and any
+/// other failure (a run gone non-finite) leaves it broken.
+pub fn extrapolated_advance(simulation: &mut Simulation, step: f64, inputs: &Inputs) -> Result<(), StepError> {
+    let (steps, h) = simulation.substeps(step).map_err(step_error)?;
+    let accelerance = bogie_accelerance(&simulation.parameters().vehicle.car);
+    let mut current = *inputs;
+    for k in 0..steps {
+        let forces: [f64; crate::vehicle::WHEELS] = std::array::from_fn(|i| simulation.suspension_force_with(i, &current));
+        for (i, row) in accelerance.iter().enumerate() {
+            let acceleration: f64 = row.iter().zip(&forces).enumerate().map(|(j, (a, p))| a * (current.wheels[j].static_load - p)).sum();
+            // Kept inside the inputs' ranges: a step the host's inputs allow is never refused
+            // for its extrapolation (a diverging coupled run still shows, in its forces).
+            let wheel = &mut current.wheels[i];
+            wheel.bogie_velocity = (wheel.bogie_velocity + acceleration * h).clamp(-MAX_VELOCITY, MAX_VELOCITY);
+            wheel.bogie_displacement = (wheel.bogie_displacement + wheel.bogie_velocity * h).clamp(-MAX_DISPLACEMENT, MAX_DISPLACEMENT);
+        }
+        match simulation.advance(h, &current) {
+            Ok(()) => {}
+            Err(e) if k == 0 => return Err(step_error(e)),
+            Err(e) => return Err(StepError::Broken(format!("with the bogie points extrapolated through the step: {e}"))),
+        }
+    }
+    Ok(())
+}
 
 /// N wheels on one rail as an FMU.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -335,6 +405,21 @@ impl FmuModel for WheelRailN {
         track_advance_ramped(simulation, step, start, end)
     }
 
+    /// Four wheels only: the bogie frames of `vehicle.*` are the half coach's.
+    fn input_extrapolation(&self) -> Option<&'static str> {
+        (self.wheels == crate::vehicle::WHEELS).then_some(EXTRAPOLATION)
+    }
+
+    /// The bogie inputs extrapolated ([`extrapolated_advance`]); with the car inside
+    /// (`vehicle.model` = 2) the bogie inputs are not used and the step is [`FmuModel::advance`].
+    fn advance_extrapolated(&self, simulation: &mut Simulation, step: f64, inputs: &Inputs) -> Result<(), StepError> {
+        if simulation.parameters().vehicle.model != VehicleModel::None {
+            return self.advance(simulation, step, inputs);
+        }
+        self.validate_inputs(inputs).map_err(StepError::Refused)?;
+        extrapolated_advance(simulation, step, inputs)
+    }
+
     fn dependencies(&self, output: &VariableInfo) -> Vec<Dependency> {
         let names = |j: usize, k: u32| {
             let member = match k % 1000 {
@@ -399,6 +484,94 @@ mod tests {
             assert_eq!(fmu.variables().start_parameters(), Parameters::with_wheels(n), "{n} wheels");
             assert_eq!(fmu.variables().start_inputs(), Inputs::default());
         }
+    }
+
+    #[test]
+    fn the_bogie_accelerance_is_the_free_bogie_frames() {
+        let car = VehicleParameters::default();
+        let a = bogie_accelerance(&car);
+        let (m, i, half) = (car.bogie_mass, car.bogie_pitch_inertia, car.wheelbase / 2.0);
+        assert_eq!((m, i, half), (1400.0, 1400.0, 1.25));
+        assert!((a[0][0] - (1.0 / m + half * half / i)).abs() < 1e-18 && (a[0][1] - (1.0 / m - half * half / i)).abs() < 1e-18);
+        // Symmetric, two blocks of one bogie each: a force on bogie 1 does not move bogie 2.
+        for (r, row) in a.iter().enumerate() {
+            for (c, &value) in row.iter().enumerate() {
+                assert_eq!(value, a[c][r]);
+                assert_eq!(value == 0.0, r / 2 != c / 2, "a[{r}][{c}] = {value}");
+            }
+        }
+        // A force pushed down at wheel 1 alone accelerates its point down, pitches the other up.
+        assert!(a[0][0] > 0.0 && a[1][0] < 0.0);
+    }
+
+    /// The layer's parameter: on the four-wheel FMU only, last, Boolean, off by default; set
+    /// before initialization only; at rest nothing moves with it.
+    #[test]
+    fn the_track_extrapolates_its_bogie_inputs_on_request() {
+        use crate::fmi::fmu::{AnyFmu, EXTRAPOLATE_INPUTS, EXTRAPOLATE_INPUTS_VALUE_REFERENCE as VR};
+        use crate::fmi::instance::Instance;
+        use crate::fmi::raw::fmi2Status::{fmi2Error, fmi2OK};
+        let rows = AnyFmu::variables(&WHEELRAIL4);
+        let last = rows.last().unwrap();
+        assert_eq!(
+            (last.name, last.value_reference, last.ty, last.start),
+            (EXTRAPOLATE_INPUTS, VR, VarType::Boolean, Some(Value::Boolean(false)))
+        );
+        assert!(AnyFmu::variables(&WHEELRAIL2).iter().all(|v| v.name != EXTRAPOLATE_INPUTS));
+        assert!(WHEELRAIL4.model_description_xml().contains("name=\"coupling.extrapolateInputs\" valueReference=\"90\""));
+
+        let mut instance = Instance::new(&WHEELRAIL4, "extrapolated", None, false);
+        assert_eq!(instance.set_real(&[VR], &[1.0]), fmi2Error, "a Boolean");
+        assert_eq!(instance.setup_experiment(None, 0.0, None), fmi2OK);
+        assert_eq!(instance.enter_initialization_mode(), fmi2OK);
+        let mut flag = [7];
+        assert_eq!(instance.get_boolean(&[VR], &mut flag), fmi2OK);
+        assert_eq!(flag, [0]);
+        assert_eq!(instance.set_boolean(&[VR], &[1]), fmi2OK);
+        assert!(instance.extrapolates_inputs());
+        // Standing, round wheels, a perfect track.
+        let table = WHEELRAIL4.variables();
+        let vr = |name: &str| table.by_name(name).unwrap().value_reference;
+        assert_eq!(instance.set_real(&[vr("speed"), vr("wheel[1].flat.depth")], &[0.0, 0.0]), fmi2OK);
+        assert_eq!(instance.exit_initialization_mode(), fmi2OK);
+        assert_eq!(instance.set_boolean(&[VR], &[0]), fmi2Error, "fixed after initialization");
+        let forces: Vec<u32> = (1..=4)
+            .map(|i| WHEELRAIL4.variables().by_name(indexed_name("wheel", i - 1, "contactForce")).unwrap().value_reference)
+            .collect();
+        let mut before = [0.0; 4];
+        assert_eq!(instance.get_real(&forces, &mut before), fmi2OK);
+        for k in 0..200 {
+            assert_eq!(instance.do_step(k as f64 * 1e-3, 1e-3), fmi2OK);
+        }
+        let mut after = [0.0; 4];
+        assert_eq!(instance.get_real(&forces, &mut after), fmi2OK);
+        for (b, a) in before.iter().zip(after) {
+            assert!((a - 61_128.6).abs() < 1e-6 * 61_128.6 && (a - b).abs() < 1e-9 * 61_128.6, "{b} -> {a}");
+        }
+        let mut flag = [0];
+        assert_eq!(instance.get_boolean(&[VR], &mut flag), fmi2OK);
+        assert_eq!(flag, [1]);
+        assert_eq!(instance.reset(), fmi2OK);
+        assert!(!instance.extrapolates_inputs());
+    }
+
+    /// A bogie point set moving down at 10 mm/s from static equilibrium: held, it pushes the wheel
+    /// through its damper at that velocity all step long; extrapolated, the suspension force its
+    /// motion raises pushes the bogie frame back up and it slows within the step (c_r over the
+    /// frames' accelerance: a time constant of about 3 ms), so the wheel is pushed down less.
+    #[test]
+    fn an_extrapolated_step_moves_the_bogie_points() {
+        let parameters = Parameters::with_wheels(4);
+        let mut inputs = Inputs::default();
+        let mut held = WheelRail.build(&parameters, &inputs).unwrap();
+        let mut extrapolated = WheelRail.build(&parameters, &inputs).unwrap();
+        inputs.wheels[0].bogie_velocity = 0.01;
+        WHEELRAIL4.model().advance(&mut held, 1e-3, &inputs).unwrap();
+        WHEELRAIL4.model().advance_extrapolated(&mut extrapolated, 1e-3, &inputs).unwrap();
+        let (p_held, p_extrapolated) = (held.suspension_force_with(0, &inputs), extrapolated.suspension_force_with(0, &inputs));
+        assert!(p_held != p_extrapolated, "{p_held} {p_extrapolated}");
+        let down = |run: &Simulation| run.save_state().wheels[0].wheel.displacement;
+        assert!(0.0 < down(&extrapolated) && down(&extrapolated) < down(&held), "{} {}", down(&extrapolated), down(&held));
     }
 
     #[test]

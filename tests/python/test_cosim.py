@@ -25,6 +25,11 @@ only.
   Vehicle in every host's run files; at rest nothing moves with either coupling (and with the
   input derivatives); at H = 10 ms, where plain Jacobi diverges, every host stays bounded and
   near the monolithic run, and libcosim and ecos give the fmpy master's forces.
+- WheelRail4's own extrapolation of its bogie inputs (`--input-extrapolation`,
+  `coupling.extrapolateInputs`; SPEC §10): at rest nothing moves with it in any host; with the
+  Jacobian coupling in Jacobi order (fmpy, libcosim, ecos) the contact forces stay within 1 % of Q
+  rms of the monolithic run at H = 2 ms and 3 % at 5 ms and bounded at 10 ms, where the
+  Jacobian alone misses 1 %; the three hosts agree bit for bit.
 
 The FMUs are built by `cargo run --release -p fmu-build` (scripts/test.sh and CI build them
 before pytest); the tests that run them skip, saying so, only when they are not built.
@@ -114,10 +119,11 @@ def read_csv(path: Path) -> np.ndarray:
 
 def run_cosim(tmp_path: Path, host: str, *, step: float, stop_time: float, speed: float, spectrum: str, seed: int,
               flat_depth: float, algorithm: str = "fixed", run_dir: Path | None = None, timeout: float = 900.0,
-              coupling: str = "plain", input_derivatives: bool = False, expect_failure: bool = False):
+              coupling: str = "plain", input_derivatives: bool = False, input_extrapolation: bool = False,
+              expect_failure: bool = False):
     """examples/cosim.py in its own process; returns (result array, stderr); with `expect_failure`,
     asserts that the run fails and returns (None, stderr)."""
-    label = f"{host}-{algorithm}-{coupling}-{int(input_derivatives)}-{step:g}-{spectrum}-{flat_depth:g}-{stop_time:g}"
+    label = f"{host}-{algorithm}-{coupling}-{int(input_derivatives)}{int(input_extrapolation)}-{step:g}-{spectrum}-{flat_depth:g}-{stop_time:g}"
     output = tmp_path / f"{label}.csv"
     args = [
         sys.executable, str(COSIM), "--host", host, "--algorithm", algorithm, "--step", repr(step),
@@ -126,6 +132,8 @@ def run_cosim(tmp_path: Path, host: str, *, step: float, stop_time: float, speed
     ]
     if input_derivatives:
         args.append("--input-derivatives")
+    if input_extrapolation:
+        args.append("--input-extrapolation")
     if run_dir is not None:
         args += ["--run-dir", str(run_dir)]
     done = subprocess.run(args, capture_output=True, text=True, timeout=timeout)
@@ -273,14 +281,17 @@ def track_primary_suspension() -> tuple[float, float]:
     return tuple(float(variables[name].find("Real").get("start")) for name in ("suspension.stiffness", "suspension.damping"))
 
 
-def ssd_parameters(path: Path, component: str) -> dict[str, float]:
-    """The Real parameters bound inline on `component` in an SSD, by name."""
+def ssd_parameters(path: Path, component: str) -> dict[str, float | int | bool]:
+    """The parameters bound inline on `component` in an SSD, by name (Real as float, Integer as
+    int, Boolean as bool)."""
     ssv = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+    read = {f"{ssv}Real": float, f"{ssv}Integer": int, f"{ssv}Boolean": lambda text: text == "true"}
     found = {}
     for element in ET.parse(path).getroot().iter(f"{SSD_NS}Component"):
         if element.get("name") == component:
             for parameter in element.iter(f"{ssv}Parameter"):
-                found[parameter.get("name")] = float(parameter.find(f"{ssv}Real").get("value"))
+                value = parameter[0]
+                found[parameter.get("name")] = read[value.tag](value.get("value"))
     return found
 
 
@@ -330,6 +341,12 @@ def test_the_run_copies_are_valid(tmp_path):
     for values in (osp_vehicle, ssd_vehicle):
         assert values == {**{f"wheel[{i}].couplingStiffness": k_r for i in range(1, WHEELS + 1)},
                           **{f"wheel[{i}].couplingDamping": c_r for i in range(1, WHEELS + 1)}}
+    # WheelRail4's extrapolation: the run's value (off) replaces the system files' (on).
+    assert initial["coupling.extrapolateInputs"].tag == f"{OSP_NS}Boolean" and initial["coupling.extrapolateInputs"].get("value") == "false"
+    ssv = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+    track = next(c for c in ET.parse(ssp_dir / "SystemStructure.ssd").getroot().iter(f"{SSD_NS}Component") if c.get("name") == "WheelRail4")
+    assert [s.get("name") for s in track.iter(f"{ssv}ParameterSet")] == ["run"]
+    assert ssd_parameters(ssp_dir / "SystemStructure.ssd", "WheelRail4")["coupling.extrapolateInputs"] is False
     # The host's copy differs from the FMU only in the spectrum's declared type.
     original, copy = fmu_variables(TRACK_FMU)[1], fmu_variables(osp_dir / "WheelRail4.fmu")[1]
     assert original.keys() == copy.keys()
@@ -343,23 +360,25 @@ def test_the_run_copies_are_valid(tmp_path):
 
 # --- at rest -------------------------------------------------------------------------------
 
-# (host, algorithm, coupling, input derivatives)
-REST_HOSTS = [("monolithic", "fixed", "plain", False)] + [
-    (host, algorithm, coupling, False)
+# (host, algorithm, coupling, input derivatives, the track's input extrapolation)
+REST_HOSTS = [("monolithic", "fixed", "plain", False, False)] + [
+    (host, algorithm, coupling, False, extrapolation)
     for host, algorithm in (("fmpy", "fixed"), ("libcosim", "fixed"), ("libcosim", "ecco"), ("ecos", "fixed"))
-    for coupling in ("plain", "jacobian")
-] + [("fmpy", "fixed", "jacobian", True)]
+    for coupling, extrapolation in (("plain", False), ("jacobian", False), ("jacobian", True))
+] + [("fmpy", "fixed", "jacobian", True, False)]
 
 
 @needs_fmus
-@pytest.mark.parametrize("host,algorithm,coupling,derivatives", REST_HOSTS,
-                         ids=[f"{h}-{a}" + ("" if h == "monolithic" else f"-{c}") + ("-input-derivatives" if d else "") for h, a, c, d in REST_HOSTS])
-def test_the_coach_at_rest_stays_at_rest(tmp_path, host, algorithm, coupling, derivatives):
+@pytest.mark.parametrize("host,algorithm,coupling,derivatives,extrapolation", REST_HOSTS,
+                         ids=[f"{h}-{a}" + ("" if h == "monolithic" else f"-{c}") + ("-input-derivatives" if d else "")
+                              + ("-input-extrapolation" if x else "") for h, a, c, d, x in REST_HOSTS])
+def test_the_coach_at_rest_stays_at_rest(tmp_path, host, algorithm, coupling, derivatives, extrapolation):
     """Standing on a perfect track with round wheels, 2 s at H = 0.1 ms, with either coupling (and
-    the fmpy master with the input derivatives): every contact force is Q (|F - Q| ≤ 0.05 N <
-    1e-6 Q) and the car body does not move."""
+    the fmpy master with the input derivatives, and every host with the track's input
+    extrapolation): every contact force is Q (|F - Q| ≤ 0.05 N < 1e-6 Q) and the car body does
+    not move."""
     result, stderr = run_cosim(tmp_path, host, algorithm=algorithm, step=1e-4, stop_time=2.0, speed=0.0, spectrum="none", seed=1,
-                               flat_depth=0.0, coupling=coupling, input_derivatives=derivatives)
+                               flat_depth=0.0, coupling=coupling, input_derivatives=derivatives, input_extrapolation=extrapolation)
     if algorithm == "ecco":
         # ECCO's adaptive steps stop at the first communication point at or past the stop time.
         assert 2.0 - 1e-9 <= result["time"][-1] <= 2.0 + 2e-3
@@ -367,7 +386,7 @@ def test_the_coach_at_rest_stays_at_rest(tmp_path, host, algorithm, coupling, de
         assert result["time"][-1] == pytest.approx(2.0, abs=1e-9)
     worst = float(np.max(np.abs(forces(result) - Q)))
     drift = float(np.max(np.abs(forces(result) - forces(result)[0])))
-    print(f"{host} ({algorithm}, {coupling}{' + input derivatives' if derivatives else ''}) at rest: {len(result)} steps, max |F - Q| = {worst:.3e} N, drift {drift:.3e} N, "
+    print(f"{host} ({algorithm}, {coupling}{' + input derivatives' if derivatives else ''}{' + input extrapolation' if extrapolation else ''}) at rest: {len(result)} steps, max |F - Q| = {worst:.3e} N, drift {drift:.3e} N, "
           f"max |z_car| = {np.max(np.abs(result['carBody.displacement'])):.3e} m, "
           f"max |a_car| = {np.max(np.abs(result['carBody.acceleration'])):.3e} m/s2; {stderr.strip().splitlines()[-1]}")
     assert worst <= REST_TOLERANCE < 1e-6 * Q, f"max |F - Q| = {worst} N"
@@ -495,7 +514,21 @@ def test_the_system_files_set_the_track_coupling_on_vehicle():
     vehicle = next(s for s in root.iter(f"{OSP_NS}Simulator") if s.get("name") == "Vehicle")
     assert {v.get("variable"): float(v[0].get("value")) for v in vehicle.iter(f"{OSP_NS}InitialValue")} == expected
     assert ssd_parameters(COSIM_DIR / "SystemStructure.ssd", "Vehicle") == expected
-    assert ssd_parameters(COSIM_DIR / "SystemStructure.ssd", "WheelRail4") == {}
+    # And WheelRail4 its own extrapolation of the bogie inputs (a Boolean).
+    assert ssd_parameters(COSIM_DIR / "SystemStructure.ssd", "WheelRail4") == {"coupling.extrapolateInputs": True}
+    track = next(s for s in root.iter(f"{OSP_NS}Simulator") if s.get("name") == "WheelRail4")
+    assert [(v.get("variable"), v[0].tag, v[0].get("value")) for v in track.iter(f"{OSP_NS}InitialValue")] == [
+        ("coupling.extrapolateInputs", f"{OSP_NS}Boolean", "true")]
+
+
+def test_input_extrapolation_needs_the_half_coach_in_jacobi_order(tmp_path):
+    for options, message in ((["--host", "fmpy", "--system", "coach"], "needs --system halfcoach"),
+                             (["--host", "monolithic"], "needs a co-simulating host"),
+                             (["--host", "fmpy", "--master", "gauss-seidel"], "is for Jacobi order"),
+                             (["--host", "fmpy", "--input-derivatives"], "is for Jacobi order")):
+        done = subprocess.run([sys.executable, str(COSIM), *options, "--input-extrapolation", "--stop-time", "1e-3",
+                               "--output", str(tmp_path / "x.csv")], capture_output=True, text=True, timeout=60)
+        assert done.returncode == 2 and message in done.stderr, done.stderr
 
 
 def test_input_derivatives_need_the_fmpy_host(tmp_path):
@@ -624,3 +657,56 @@ def test_the_hosts_copy_sets_an_enumeration_as_fmpy_does(fmu_path, tmp_path, hos
             for shape in (1, 2)}
     assert np.max(np.abs(runs[1] - runs[2])) > 1e3, "the two flat shapes differ"
     np.testing.assert_allclose(theirs, runs[2], rtol=1e-9, atol=0)
+
+
+# --- the track's own input extrapolation (coupling.extrapolateInputs) -----------------------
+
+# SPEC §10's targets, in Jacobi order with the interface Jacobian: the contact forces within 1 %
+# of Q rms of the monolithic run at H = 2 ms, within 3 % at 5 ms, stable up to 10 ms. Case COARSE
+# (German high, 30 m/s, no flat, 1 s). Measured, fmpy (libcosim and ecos bit for bit the same):
+# with WheelRail4's input extrapolation 0.77 % at 2 ms, 1.14 % at 5 ms, 1.46 % at 10 ms (largest
+# 1.5, 2.4, 3.1 kN); the Jacobian alone 2.25 %, 5.36 %, 7.95 %. The 10 ms bound is the 5 ms target:
+# a run that merely stays bounded would be tens of % off.
+EXTRAPOLATION_TARGETS = {2e-3: 0.01 * Q, 5e-3: 0.03 * Q, 1e-2: 0.03 * Q}
+
+
+@needs_fmus
+@pytest.mark.parametrize("host", ["fmpy", "libcosim", "ecos"])
+@pytest.mark.parametrize("step", sorted(EXTRAPOLATION_TARGETS), ids=lambda h: f"{h * 1e3:g}ms")
+def test_the_track_input_extrapolation_meets_the_targets_in_jacobi_order(coarse_extrapolated, host, step):
+    reference = coarse_extrapolated("monolithic", False, 1e-4)
+    result = coarse_extrapolated(host, True, step)
+    assert len(result) == round(COARSE["stop_time"] / step)
+    rms, worst = coupling_error(reference, result)
+    print(f"{host}, jacobian + the track's input extrapolation, H = {step * 1e3:g} ms: contact force rms {rms:.1f} N "
+          f"({100 * rms / Q:.2f} % of Q), max {worst:.0f} N")
+    assert rms <= EXTRAPOLATION_TARGETS[step], f"{100 * rms / Q:.2f} % of Q rms"
+    if host != "fmpy":
+        mine = coarse_extrapolated("fmpy", True, step)
+        assert float(np.max(np.abs(forces(mine) - forces(result)))) <= 1e-9 * Q, "the fmpy master's forces"
+
+
+@needs_fmus
+def test_without_the_input_extrapolation_jacobi_misses_the_two_millisecond_target(coarse_extrapolated):
+    """The case above is one where the extrapolation matters: the Jacobian alone is over 1 %."""
+    reference = coarse_extrapolated("monolithic", False, 1e-4)
+    rms, _ = coupling_error(reference, coarse_extrapolated("fmpy", False, 2e-3))
+    print(f"fmpy, jacobian alone, H = 2 ms: {100 * rms / Q:.2f} % of Q rms")
+    assert rms > 0.015 * Q
+
+
+@pytest.fixture(scope="module")
+def coarse_extrapolated(tmp_path_factory):
+    """Runs of COARSE with the Jacobian, once each: get(host, input extrapolation, H) = array."""
+    directory = tmp_path_factory.mktemp("extrapolated")
+    cache = {}
+
+    def get(host: str, extrapolation: bool, step: float) -> np.ndarray:
+        key = (host, extrapolation, step)
+        if key not in cache:
+            coupling = "plain" if host == "monolithic" else "jacobian"
+            cache[key], stderr = run_cosim(directory, host, step=step, coupling=coupling, input_extrapolation=extrapolation, **COARSE)
+            print(stderr.strip().splitlines()[-1])
+        return cache[key]
+
+    return get
