@@ -13,9 +13,10 @@ to name at the primary suspensions (the ports):
   four ports `wheel[1…4]`, files in examples/cosim/. What follows names this system's FMUs.
 - `coach`: SPEC §9's whole coach over both rails, WheelsetTrack.fmu (four wheelsets with bounce
   and roll on the complete track) under Coach.fmu (car body and two bogie frames, bounce, pitch
-  and roll), eight ports `wheelset[1…4].left|right`, files in examples/cosim/coach/. Every host
-  but `monolithic` (WheelsetTrack carries no bodies), every coupling and master option alike:
-  read WheelsetTrack for WheelRail4 and Coach for Vehicle below, the port for `wheel[i]`.
+  and roll), eight ports `wheelset[1…4].left|right`, files in examples/cosim/coach/. Every host,
+  every coupling and master option alike (not `--input-extrapolation`, WheelRail4's): read
+  WheelsetTrack for WheelRail4 and Coach for Vehicle below, the port for `wheel[i]`; its
+  `monolithic` run is WheelsetTrack.fmu with the whole coach inside (`vehicle.model` = 2).
   `--flat-depth` goes to wheelset 1's left wheel; `--cross-level` sets
   `irregularity.crossLevel` (default on, the FMU's default).
 
@@ -160,6 +161,7 @@ class System:
     car_body: tuple[str, ...]  # the vehicle's outputs written to the CSV after the contact forces
     monolithic: bool  # the track FMU carries the bodies itself (`vehicle.model` = 2): --host monolithic
     cross_level: bool  # the track FMU has `irregularity.crossLevel`
+    extrapolates: bool  # the track FMU can extrapolate its bogie inputs (`coupling.extrapolateInputs`)
 
     @property
     def osp_file(self) -> Path:
@@ -189,11 +191,12 @@ class System:
 SYSTEMS = {
     # SPEC §7.3's half coach over one rail: WheelRail4.fmu under Vehicle.fmu, four wheels.
     "halfcoach": System("halfcoach", "WheelRail4", "Vehicle", COSIM_DIR, tuple(f"wheel[{i}]" for i in range(1, 5)),
-                        ("carBody.displacement", "carBody.acceleration"), monolithic=True, cross_level=False),
+                        ("carBody.displacement", "carBody.acceleration"), monolithic=True, cross_level=False, extrapolates=True),
     # SPEC §9's whole coach over both rails: WheelsetTrack.fmu under Coach.fmu, four wheelsets, eight wheels.
     "coach": System("coach", "WheelsetTrack", "Coach", COSIM_DIR / "coach",
                     tuple(f"wheelset[{i}].{side}" for i in range(1, 5) for side in ("left", "right")),
-                    ("carBody.displacement", "carBody.acceleration", "carBody.pitch", "carBody.roll"), monolithic=False, cross_level=True),
+                    ("carBody.displacement", "carBody.acceleration", "carBody.pitch", "carBody.roll"), monolithic=True, cross_level=True,
+                    extrapolates=False),
 }
 
 
@@ -258,7 +261,7 @@ def settings(args: argparse.Namespace, monolithic: bool) -> dict[str, float | in
         values["solver.timeStep"] = float(args.solver_time_step)
     if monolithic:
         values["vehicle.model"] = VEHICLE_MODEL_CAR
-    elif system.monolithic:
+    elif system.extrapolates:
         # The track FMU that can carry the bodies itself (WheelRail4, with vehicle.*) extrapolates
         # its bogie inputs by them (the layer's Boolean parameter), always written so that the
         # run's value replaces the system file's.
@@ -1028,7 +1031,7 @@ def parse(argv) -> argparse.Namespace:
         parser.error("--master gauss-seidel needs --host fmpy (libcosim's and ecos's fixed-step masters are Jacobi)")
     if args.master != "jacobi" and args.input_derivatives:
         parser.error("--master gauss-seidel takes no --input-derivatives (WheelRail4 gets Vehicle's motion at the step's end, held)")
-    if args.input_extrapolation and not SYSTEMS[args.system].monolithic:
+    if args.input_extrapolation and not SYSTEMS[args.system].extrapolates:
         parser.error(f"--input-extrapolation needs --system halfcoach ({SYSTEMS[args.system].track}.fmu has no bogie frames of its own to extrapolate by)")
     if args.input_extrapolation and args.host == "monolithic":
         parser.error("--input-extrapolation needs a co-simulating host (the monolithic run carries the bodies inside)")

@@ -217,10 +217,23 @@ def test_the_coach_run_copies_are_valid(tmp_path):
     assert ssd_parameters(ssp_dir / "SystemStructure.ssd", "Coach")["wheelset[4].left.couplingStiffness"] == K_R
 
 
-def test_the_coach_has_no_monolithic_host(tmp_path):
-    done = subprocess.run([sys.executable, str(COSIM), "--system", "coach", "--host", "monolithic", "--stop-time", "1e-3",
-                           "--output", str(tmp_path / "x.csv")], capture_output=True, text=True, timeout=60)
-    assert done.returncode == 2 and "--system coach has no monolithic run" in done.stderr, done.stderr
+@needs_fmus
+def test_the_coach_s_monolithic_run_is_the_coach_inside_wheelset_track(tmp_path):
+    """`--host monolithic` runs WheelsetTrack.fmu with the whole coach inside (`vehicle.model` = 2):
+    over CASE it is the co-simulated pair up to the pair's splitting error at H = 0.1 ms (plain
+    Jacobi, measured: 0.13 % of Q rms over the eight contact forces, the halving with H checked in
+    test_wheelset_track_coach.py), the sides differ and the coach rolls as in the pair."""
+    monolithic, _ = run_cosim(tmp_path, "monolithic", *CASE, label="monolithic")
+    pair, _ = run_cosim(tmp_path, "fmpy", *CASE, "--coupling", "plain", label="against-monolithic")
+    assert len(monolithic) == len(pair) == 3000
+    rms = float(np.sqrt(np.mean((forces(monolithic) - forces(pair)) ** 2)))
+    left, right = monolithic["wheelset[1].left.contactForce"], monolithic["wheelset[1].right.contactForce"]
+    roll, pair_roll = monolithic["carBody.roll"], pair["carBody.roll"]
+    print(f"monolithic coach against the pair (plain, H = 0.1 ms): contact forces {rms:.1f} N rms ({100 * rms / Q:.3f} % of Q); "
+          f"car body roll max {np.max(np.abs(roll)):.3e} rad, off by {np.max(np.abs(roll - pair_roll)):.3e} rad")
+    assert rms < 3e-3 * Q
+    assert np.sqrt(np.mean((left - right) ** 2)) > 0.05 * Q
+    assert np.max(np.abs(roll - pair_roll)) < 0.05 * np.max(np.abs(roll))
 
 
 # --- at rest -------------------------------------------------------------------------------
