@@ -207,11 +207,32 @@ pub(crate) static BODY_PARAMETERS: [BodyParameter; 12] = [
     ),
 ];
 
-impl Coach {
-    fn rows(&self) -> Vec<Row<Coach>> {
-        let mut rows = Vec::new();
-        let start = WholeCoachRunParameters::default();
-        for (k, parameter) in BODY_PARAMETERS.iter().enumerate() {
+/// A parameter set that holds the whole coach's bodies ([`WholeCoachParameters`]): `Coach.fmu`'s
+/// and `WheelsetTrack.fmu`'s (its built-in coach).
+pub(crate) trait WithCoach {
+    fn coach(&self) -> &WholeCoachParameters;
+    fn coach_mut(&mut self) -> &mut WholeCoachParameters;
+}
+
+impl WithCoach for WholeCoachRunParameters {
+    fn coach(&self) -> &WholeCoachParameters {
+        &self.coach
+    }
+    fn coach_mut(&mut self) -> &mut WholeCoachParameters {
+        &mut self.coach
+    }
+}
+
+/// The rows of [`BODY_PARAMETERS`] for the table of `M`, their start values `start`'s (row k is
+/// `BODY_PARAMETERS[k]`, its index k).
+pub(crate) fn body_parameter_rows<M: FmuModel>(start: &WholeCoachParameters) -> Vec<Row<M>>
+where
+    M::Parameters: WithCoach,
+{
+    BODY_PARAMETERS
+        .iter()
+        .enumerate()
+        .map(|(k, parameter)| {
             let row = real_row(
                 parameter.name,
                 parameter.value_reference,
@@ -221,11 +242,19 @@ impl Coach {
                 parameter.description.to_string(),
             );
             let access = Access::Parameter {
-                get: |p: &WholeCoachRunParameters, k| Value::Real((BODY_PARAMETERS[k].get)(&p.coach)),
-                set: |p: &mut WholeCoachRunParameters, k, v| (BODY_PARAMETERS[k].set)(&mut p.coach, v.as_f64()),
+                get: |p: &M::Parameters, k| Value::Real((BODY_PARAMETERS[k].get)(p.coach())),
+                set: |p: &mut M::Parameters, k, v| (BODY_PARAMETERS[k].set)(p.coach_mut(), v.as_f64()),
             };
-            rows.push(with_access(Variable { start: Some(Value::Real((parameter.get)(&start.coach))), min: Some(0.0), ..row }, access));
-        }
+            with_access(Variable { start: Some(Value::Real((parameter.get)(start))), min: Some(0.0), ..row }, access)
+        })
+        .collect()
+}
+
+impl Coach {
+    fn rows(&self) -> Vec<Row<Coach>> {
+        let mut rows = Vec::new();
+        let start = WholeCoachRunParameters::default();
+        rows.extend(body_parameter_rows::<Coach>(&start.coach));
         let parameters: [(&str, u32, &str, &str, ParameterGet, ParameterSet); 2] = [
             parameter!(
                 "suspension.lateralSemiSpacing",

@@ -25,7 +25,7 @@ use crate::fmi::table::{
     indexed_value_reference, leak, real_row, with_access, Access, Causality, EnumItem, EnumType, Row, Unit, Value, VarType, Variability,
     Variable, VariableInfo, Variables,
 };
-use crate::fmus::coach::BODY_PARAMETERS;
+use crate::fmus::coach::{body_parameter_rows, WithCoach};
 use crate::fmus::wheelrail::{
     step_error, track_advance_ramped, track_dependencies, track_partial, ENUM_TYPES, TRACK_CAPABILITIES, UNITS, VARIABLES, VEHICLE_MODEL,
     VEHICLE_UNITS, VEHICLE_VARIABLES,
@@ -108,6 +108,15 @@ macro_rules! complete_real {
     };
 }
 
+impl WithCoach for CompleteParameters {
+    fn coach(&self) -> &crate::params::coach::WholeCoachParameters {
+        &self.coach
+    }
+    fn coach_mut(&mut self) -> &mut crate::params::coach::WholeCoachParameters {
+        &mut self.coach
+    }
+}
+
 /// `vehicle.model` of `WheelRail4.fmu` (its row `VEHICLE_VARIABLES[k]`), read and written on the
 /// complete track's rail.
 fn vehicle_model_parameter(k: usize) -> Row<WheelsetTrack> {
@@ -152,23 +161,9 @@ impl WheelsetTrack {
         let model = VEHICLE_VARIABLES.iter().position(|v| v.name == "vehicle.model").expect("WheelRail4's vehicle.model row");
         let mut rows = vec![vehicle_model_parameter(model)];
         let start = CompleteParameters::default().coach;
-        for (k, parameter) in BODY_PARAMETERS.iter().enumerate() {
-            let row = real_row(
-                parameter.name,
-                parameter.value_reference,
-                k,
-                Causality::Parameter,
-                parameter.unit,
-                parameter.description.to_string(),
-            );
-            let access = Access::Parameter {
-                get: |p: &CompleteParameters, k| Value::Real((BODY_PARAMETERS[k].get)(&p.coach)),
-                set: |p: &mut CompleteParameters, k, v| (BODY_PARAMETERS[k].set)(&mut p.coach, v.as_f64()),
-            };
-            let row =
-                Variable { start: Some(Value::Real((parameter.get)(&start))), min: Some(0.0), variability: Variability::Fixed, ..row };
-            rows.push(with_access(row, access));
-        }
+        rows.extend(
+            body_parameter_rows::<WheelsetTrack>(&start).into_iter().map(|row| Variable { variability: Variability::Fixed, ..row }),
+        );
         for row in VEHICLE_VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
             if let Access::Output { get } = row.access {
                 let description =
