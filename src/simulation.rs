@@ -433,14 +433,14 @@ impl Simulation {
             (VehicleModel::None, _) => None,
             (VehicleModel::Car, None) => {
                 let car_wheels: [Wheel; CAR_WHEELS] = std::array::from_fn(|i| wheels_of(params, i));
-                Some(VehicleOnWheels::Car(CarOnWheels::new(&params.vehicle.car, car_wheels, car_static_loads(params), scheme)?))
+                Some(VehicleOnWheels::Car(Box::new(CarOnWheels::new(&params.vehicle.car, car_wheels, car_static_loads(params), scheme)?)))
             }
             (VehicleModel::Car, Some(rails)) => {
                 let wheelsets = rails.wheelsets.as_slice().try_into().map_err(|_| ModelError::State {
                     reason: format!("the whole coach runs on {CAR_WHEELS} wheelsets; the run has {}", rails.wheelsets.len()),
                 })?;
                 let coach = CoachOnWheelsets::new(&rails.parameters.whole_coach(), wheelsets, rails.parameters.half_gauge(), scheme)?;
-                Some(VehicleOnWheels::Coach(coach))
+                Some(VehicleOnWheels::Coach(Box::new(coach)))
             }
         };
         let placeholder = SimulationState {

@@ -125,9 +125,9 @@ impl CoachOnWheelsets {
 #[derive(Debug, Clone)]
 pub enum VehicleOnWheels {
     /// The half coach on one rail's four wheels.
-    Car(CarOnWheels),
+    Car(Box<CarOnWheels>),
     /// The whole coach on the complete track's four wheelsets (eight wheels).
-    Coach(CoachOnWheelsets),
+    Coach(Box<CoachOnWheelsets>),
 }
 
 /// The saved motion of a [`VehicleOnWheels`].
@@ -388,7 +388,7 @@ mod tests {
     #[test]
     fn at_rest_every_suspension_carries_its_static_load() {
         let (p, w) = coach();
-        let mut v = VehicleOnWheels::Coach(CoachOnWheelsets::new(&p, w, 0.75, AVERAGE_ACCELERATION).unwrap());
+        let mut v = VehicleOnWheels::Coach(Box::new(CoachOnWheelsets::new(&p, w, 0.75, AVERAGE_ACCELERATION).unwrap()));
         let z: [f64; COACH_WHEELS] = std::array::from_fn(|k| 1e-3 + 1e-5 * k as f64);
         v.place(&z, &z);
         v.prepare(1e-4).unwrap();
@@ -407,7 +407,7 @@ mod tests {
     #[test]
     fn a_one_sided_push_rolls_the_coach_and_the_flexibility_is_symmetric() {
         let (p, w) = coach();
-        let mut v = VehicleOnWheels::Coach(CoachOnWheelsets::new(&p, w, 0.75, AVERAGE_ACCELERATION).unwrap());
+        let mut v = VehicleOnWheels::Coach(Box::new(CoachOnWheelsets::new(&p, w, 0.75, AVERAGE_ACCELERATION).unwrap()));
         let z = [0.0; COACH_WHEELS];
         v.place(&z, &z);
         v.prepare(1e-4).unwrap();
