@@ -16,16 +16,18 @@ every host (fmpy, libcosim fixed step, ecos) with the coupling `plain` (Jacobi, 
 force held) and `jacobian` (Vehicle's interface Jacobian read from the track's directional
 derivatives), fmpy also `jacobian` with the bogie input derivatives (`--input-derivatives`) and
 `jacobian` in Gauss–Seidel order (`--master gauss-seidel`: Vehicle first, then the track with
-its new bogie motion), at every H; and libcosim's ECCO (jacobian) from the --ecco steps. Each
+its new bogie motion), every host also `jacobian` with WheelRail4's own input extrapolation
+(`--input-extrapolation`: coupling.extrapolateInputs, the bogie points carried through each step
+by the free bogie frames' accelerance), at every H; and libcosim's ECCO (jacobian) from the --ecco steps. Each
 run is compared with the reference at its own communication points (ECCO's points interpolated in it): rms over the four
 contact forces [% of Q], the largest error [N], bounded or not (a failed run, or forces beyond
 20 Q, is unstable), and the run's wall time (cosim.py's, start-up included; runs one at a time).
-The default, 3 s, took 259 s on a loaded 2-core machine.
+The default, 3 s, took 264 s on a 2-core machine at load average 4.6–5.2.
 
 Writes results/cosim-study.csv, the table as Markdown on stdout, and docs/cosim.png: the rms
-error against H (log–log), one line per host and coupling, case A and case B; and wheel 1's
-contact force at H = 2 ms, plain against jacobian against the monolithic run, around the flat's
-second impact (case B). Needs the FMUs (`cargo run --release -p fmu-build`), fmpy, libcosimpy,
+error against H (log–log), one line per host and coupling (dashed: with the input extrapolation;
+dotted: ECCO), case A and case B; and wheel 1's contact force at H = 2 ms, every fmpy variant
+against the monolithic run, around the flat's second impact (case B). Needs the FMUs (`cargo run --release -p fmu-build`), fmpy, libcosimpy,
 ecospy, numpy and matplotlib (the venv of scripts/venv.sh).
 """
 
@@ -52,23 +54,27 @@ CASES = {
 }
 UNSTABLE = 20.0 * Q
 WINDOW = (0.080, 0.125)  # the flat's second impact on wheel 1 at 30 m/s (a wheel revolution after the first) [s]
-# (host, algorithm, coupling, input derivatives); algorithm "gauss-seidel" is the fmpy master's --master gauss-seidel
-VARIANTS = [("fmpy", "fixed", "plain", False), ("fmpy", "fixed", "jacobian", False), ("fmpy", "fixed", "jacobian", True),
-            ("fmpy", "gauss-seidel", "jacobian", False),
-            ("libcosim", "fixed", "plain", False), ("libcosim", "fixed", "jacobian", False),
-            ("ecos", "fixed", "plain", False), ("ecos", "fixed", "jacobian", False)]
+# (host, algorithm, coupling, input derivatives, input extrapolation); algorithm "gauss-seidel" is the fmpy
+# master's --master gauss-seidel; input extrapolation is WheelRail4's coupling.extrapolateInputs (--input-extrapolation)
+VARIANTS = [("fmpy", "fixed", "plain", False, False), ("fmpy", "fixed", "jacobian", False, False),
+            ("fmpy", "fixed", "jacobian", True, False), ("fmpy", "gauss-seidel", "jacobian", False, False),
+            ("fmpy", "fixed", "jacobian", False, True),
+            ("libcosim", "fixed", "plain", False, False), ("libcosim", "fixed", "jacobian", False, False),
+            ("libcosim", "fixed", "jacobian", False, True),
+            ("ecos", "fixed", "plain", False, False), ("ecos", "fixed", "jacobian", False, False),
+            ("ecos", "fixed", "jacobian", False, True)]
 
 
-def variant_name(host: str, algorithm: str, coupling: str, derivatives: bool) -> str:
+def variant_name(host: str, algorithm: str, coupling: str, derivatives: bool, extrapolation: bool = False) -> str:
     name = host + {"ecco": " ECCO", "gauss-seidel": " Gauss–Seidel"}.get(algorithm, "") + " " + coupling
-    return name + (" + input derivatives" if derivatives else "")
+    return name + (" + input derivatives" if derivatives else "") + (" + input extrapolation" if extrapolation else "")
 
 
-def run(case: str, host: str, algorithm: str, coupling: str, derivatives: bool, step: float, stop_time: float,
-        work: Path, fmu_dir: str | None) -> tuple[np.ndarray | None, float, str]:
+def run(case: str, host: str, algorithm: str, coupling: str, derivatives: bool, extrapolation: bool, step: float,
+        stop_time: float, work: Path, fmu_dir: str | None) -> tuple[np.ndarray | None, float, str]:
     """One run of cosim.py: (result or None when it failed, wall time [s], the last stderr line)."""
     c = CASES[case]
-    output = work / f"{case}-{host}-{algorithm}-{coupling}-{int(derivatives)}-{step:g}.csv"
+    output = work / f"{case}-{host}-{algorithm}-{coupling}-{int(derivatives)}{int(extrapolation)}-{step:g}.csv"
     order = ["--master", "gauss-seidel"] if algorithm == "gauss-seidel" else ["--algorithm", algorithm]
     args = [sys.executable, str(COSIM), "--host", host, *order, "--coupling", coupling, "--step", repr(step),
             "--stop-time", repr(stop_time), "--speed", repr(COMMON["speed"]), "--spectrum", COMMON["spectrum"],
@@ -76,6 +82,8 @@ def run(case: str, host: str, algorithm: str, coupling: str, derivatives: bool, 
             "--solver-time-step", repr(c["solver_time_step"]), "--output", str(output)]
     if derivatives:
         args.append("--input-derivatives")
+    if extrapolation:
+        args.append("--input-extrapolation")
     if fmu_dir:
         args += ["--fmu-dir", fmu_dir]
     start = time.perf_counter()
@@ -111,7 +119,7 @@ def main(argv=None) -> int:
     steps = [float(s) for s in args.steps.split(",") if s]
     hosts = [h for h in args.hosts.split(",") if h]
     cases = [c for c in args.cases.split(",") if c]
-    rows = []  # case, name, host, algorithm, coupling, derivatives, H, rms, worst, bounded, wall
+    rows = []  # case, name, host, algorithm, coupling, derivatives, H, rms, worst, bounded, wall, extrapolation
     runs = {}
     references = {}
     began = time.perf_counter()
@@ -119,36 +127,38 @@ def main(argv=None) -> int:
         work = Path(args.keep_csv) if args.keep_csv else Path(tmp)
         work.mkdir(parents=True, exist_ok=True)
         for case in cases:
-            reference, wall, last = run(case, "monolithic", "fixed", "plain", False, 1e-4, args.stop_time, work, args.fmu_dir)
+            reference, wall, last = run(case, "monolithic", "fixed", "plain", False, False, 1e-4, args.stop_time, work, args.fmu_dir)
             if reference is None:
                 sys.exit(f"cosim_study.py: the monolithic run of case {case} failed: {last}")
             references[case] = reference
-            rows.append((case, "monolithic", "monolithic", "fixed", "-", False, 1e-4, 0.0, 0.0, "reference", wall))
+            rows.append((case, "monolithic", "monolithic", "fixed", "-", False, 1e-4, 0.0, 0.0, "reference", wall, False))
             plan = [(v, s) for v in VARIANTS if v[0] in hosts for s in steps]
-            plan += [(("libcosim", "ecco", "jacobian", False), float(s)) for s in args.ecco.split(",") if s and "libcosim" in hosts]
-            for (host, algorithm, coupling, derivatives), step in plan:
-                result, wall, last = run(case, host, algorithm, coupling, derivatives, step, args.stop_time, work, args.fmu_dir)
-                name = variant_name(host, algorithm, coupling, derivatives)
+            plan += [(("libcosim", "ecco", "jacobian", False, False), float(s)) for s in args.ecco.split(",") if s and "libcosim" in hosts]
+            for (host, algorithm, coupling, derivatives, extrapolation), step in plan:
+                result, wall, last = run(case, host, algorithm, coupling, derivatives, extrapolation, step, args.stop_time, work,
+                                         args.fmu_dir)
+                name = variant_name(host, algorithm, coupling, derivatives, extrapolation)
                 bounded = result is not None and len(result) > 0 and bool(np.all(np.isfinite(result[:, 1:5])))
                 bounded = bounded and float(np.max(np.abs(result[:, 1:5]))) < UNSTABLE
                 if not bounded:
                     why = "no (run failed)" if result is None else "no (forces beyond 20 Q)"
-                    rows.append((case, name, host, algorithm, coupling, derivatives, step, float("nan"), float("nan"), why, wall))
+                    rows.append((case, name, host, algorithm, coupling, derivatives, step, float("nan"), float("nan"), why, wall,
+                                 extrapolation))
                     print(f"case {case}: {name} H = {step * 1e3:g} ms: unstable; {last[-120:]}", file=sys.stderr)
                     continue
                 rms, worst = errors(reference, result)
-                rows.append((case, name, host, algorithm, coupling, derivatives, step, rms, worst, "yes", wall))
+                rows.append((case, name, host, algorithm, coupling, derivatives, step, rms, worst, "yes", wall, extrapolation))
                 runs[(case, name, step)] = result
                 print(f"case {case}: {name} H = {step * 1e3:g} ms: {100 * rms / Q:.3f} % of Q rms, wall {wall:.2f} s", file=sys.stderr)
         table = Path(args.table)
         table.parent.mkdir(parents=True, exist_ok=True)
         with open(table, "w", newline="") as f:
             w = csv.writer(f)
-            w.writerow(["case", "host", "algorithm", "coupling", "input_derivatives", "H_s", "force_rms_N", "force_rms_percent_Q",
-                        "force_max_N", "bounded", "wall_s"])
-            for case, name, host, algorithm, coupling, derivatives, step, rms, worst, ok, wall in rows:
-                w.writerow([case, host, algorithm, coupling, int(derivatives), f"{step:g}", f"{rms:.3f}", f"{100 * rms / Q:.4f}",
-                            f"{worst:.2f}", ok, f"{wall:.2f}"])
+            w.writerow(["case", "host", "algorithm", "coupling", "input_derivatives", "input_extrapolation", "H_s", "force_rms_N",
+                        "force_rms_percent_Q", "force_max_N", "bounded", "wall_s"])
+            for case, name, host, algorithm, coupling, derivatives, step, rms, worst, ok, wall, extrapolation in rows:
+                w.writerow([case, host, algorithm, coupling, int(derivatives), int(extrapolation), f"{step:g}", f"{rms:.3f}",
+                            f"{100 * rms / Q:.4f}", f"{worst:.2f}", ok, f"{wall:.2f}"])
         print(f"# {args.stop_time:g} s at {COMMON['speed']:g} m/s, {COMMON['spectrum']} seed {COMMON['seed']}; "
               f"error at each run's communication points against the monolithic run, % of Q = {Q:g} N rms over the four wheels (largest in kN)")
         for case in cases:
@@ -193,7 +203,8 @@ def figure(references, runs, rows, cases, out: Path, stop_time: float) -> None:
     fig = plt.figure(figsize=(12, 9), constrained_layout=True)
     grid = fig.add_gridspec(2, 2)
     styles = {"fmpy": ("o", 9), "libcosim": ("s", 6), "ecos": ("^", 4), "libcosim ECCO": ("D", 5)}
-    colours = {"plain": "tab:red", "jacobian": "tab:blue", "jacobian + input derivatives": "tab:green", "Gauss–Seidel jacobian": "tab:purple"}
+    colours = {"plain": "tab:red", "jacobian": "tab:blue", "jacobian + input derivatives": "tab:green", "Gauss–Seidel jacobian": "tab:purple",
+               "jacobian + input extrapolation": "tab:orange"}
     for k, case in enumerate(cases[:2]):
         ax = fig.add_subplot(grid[0, k])
         for name in dict.fromkeys(r[1] for r in rows if r[0] == case and r[1] != "monolithic"):
@@ -206,7 +217,7 @@ def figure(references, runs, rows, cases, out: Path, stop_time: float) -> None:
             if pts:
                 xs, ys = zip(*pts)
                 ax.loglog(np.array(xs) * 1e3, 100 * np.array(ys) / Q, marker=marker, ms=size, mfc="none", color=colour,
-                          ls=":" if "ECCO" in name else "-", lw=1.0, label=name)
+                          ls=":" if "ECCO" in name else "--" if "extrapolation" in name else "-", lw=1.0, label=name)
             if bad:
                 ax.scatter(np.array(bad) * 1e3, [150.0] * len(bad), marker="x", color=colour, s=30)
         ax.axhline(150.0, color="0.6", lw=0.5)
@@ -223,7 +234,7 @@ def figure(references, runs, rows, cases, out: Path, stop_time: float) -> None:
     window = (t >= WINDOW[0]) & (t <= WINDOW[1])
     ax.plot(t[window] * 1e3, reference[window, 1] * 1e-3, color="k", lw=1.6, label="monolithic (every 0.1 ms)")
     for name, colour in (("fmpy plain", "tab:red"), ("fmpy jacobian", "tab:blue"), ("fmpy jacobian + input derivatives", "tab:green"),
-                         ("fmpy Gauss–Seidel jacobian", "tab:purple")):
+                         ("fmpy Gauss–Seidel jacobian", "tab:purple"), ("fmpy jacobian + input extrapolation", "tab:orange")):
         result = runs.get((case, name, 2e-3))
         if result is None:
             continue
