@@ -233,7 +233,7 @@ def test_the_coach_s_monolithic_run_is_the_coach_inside_wheelset_track(tmp_path)
           f"car body roll max {np.max(np.abs(roll)):.3e} rad, off by {np.max(np.abs(roll - pair_roll)):.3e} rad")
     assert rms < 3e-3 * Q
     assert np.sqrt(np.mean((left - right) ** 2)) > 0.05 * Q
-    assert np.max(np.abs(roll - pair_roll)) < 0.05 * np.max(np.abs(roll))
+    assert np.max(np.abs(roll - pair_roll)) < 0.01 * np.max(np.abs(roll))  # measured 6.6e-4 of it
 
 
 # --- at rest -------------------------------------------------------------------------------
