@@ -1100,13 +1100,14 @@ impl Simulation {
     /// Every output of SPEC §5 (per wheel, §7.1) for the current state.
     pub fn outputs(&self) -> Outputs {
         let mut outputs = Outputs::default();
-        self.outputs_with(true, &mut outputs);
+        self.write_outputs(&mut outputs);
         outputs
     }
 
     /// [`Self::outputs`] written over `out` (the wheels beyond N are left as they are).
     pub fn write_outputs(&self, out: &mut Outputs) {
         self.outputs_with(true, out);
+        self.suspension_forces_into(&self.suspensions, out);
     }
 
     /// The outputs without each wheel's block displacement and ballast force (left at 0), for
@@ -1115,20 +1116,32 @@ impl Simulation {
     /// (measured, the library's step, best of 15 rounds of 1 s).
     pub fn contact_outputs(&self) -> Outputs {
         let mut outputs = Outputs::default();
-        self.outputs_with(false, &mut outputs);
+        self.write_contact_outputs(&mut outputs);
         outputs
     }
 
     /// [`Self::contact_outputs`] written over `out` (the wheels beyond N are left as they are).
     pub fn write_contact_outputs(&self, out: &mut Outputs) {
         self.outputs_with(false, out);
+        self.suspension_forces_into(&self.suspensions, out);
     }
 
+    /// [`Self::write_contact_outputs`] with the suspension forces of the inputs `inputs` set
+    /// now ([`Self::write_suspension_forces`]), each computed once: what `WheelsetTrack.fmu`
+    /// reports. Measured (four moving wheelsets, fmi2GetReal of the FMU's 77 Real outputs
+    /// after a step, 50 calls a step for 2000 steps, five alternating runs each): 1.13–1.80 µs
+    /// a call computing each wheelset's forces twice per wheel and then again with the inputs,
+    /// 0.81–1.31 µs computing them once.
+    pub fn write_contact_outputs_with(&self, inputs: &Inputs, out: &mut Outputs) {
+        self.outputs_with(false, out);
+        self.write_suspension_forces(inputs, out);
+    }
+
+    /// Every output but the suspension forces (left as they are).
     fn outputs_with(&self, blocks: bool, outputs: &mut Outputs) {
         let s = &self.state;
         outputs.distance = s.distance;
         outputs.ground_force = self.ground_force();
-        let car_suspension_forces = self.car.as_ref().map(VehicleOnWheels::suspension_forces);
         (outputs.car_body, outputs.bogies) = self.car.as_ref().map(VehicleOnWheels::body_outputs).unwrap_or_default();
         for (i, (run, out)) in s.wheels.iter().zip(outputs.wheels.iter_mut()).enumerate() {
             let (block_displacement, block_velocity) = if blocks { self.block_motion(i) } else { (0.0, 0.0) };
@@ -1137,10 +1150,6 @@ impl Simulation {
             out.rail_displacement = self.integrator.rail_displacement(i);
             out.contact_deflection = run.contact_deflection;
             out.wheel_velocity = run.wheel.velocity;
-            out.suspension_force = match &car_suspension_forces {
-                Some(forces) => forces[i],
-                None => self.suspension_force_of(i, &self.suspensions),
-            };
             out.block_displacement = block_displacement;
             out.ballast_force = if blocks { self.ballast_force(i, (block_displacement, block_velocity)) } else { 0.0 };
             out.irregularity = run.irregularity;
@@ -1180,11 +1189,8 @@ impl Simulation {
     /// called one by one compared the inputs 64 times and computed every wheelset twice).
     pub fn write_suspension_forces(&self, inputs: &Inputs, out: &mut Outputs) {
         let n = self.count;
-        if let Some(car) = &self.car {
-            for (o, force) in out.wheels.iter_mut().zip(car.suspension_forces()).take(n) {
-                o.suspension_force = force;
-            }
-            return;
+        if self.car.is_some() {
+            return self.suspension_forces_into(&self.suspensions, out);
         }
         let same = |a: &WheelInputs, b: &WheelInputs| {
             a.static_load == b.static_load && a.bogie_displacement == b.bogie_displacement && a.bogie_velocity == b.bogie_velocity
@@ -1194,6 +1200,20 @@ impl Simulation {
             for (j, suspension) in fresh.iter_mut().enumerate().take(n) {
                 *suspension = self.suspension_input(j, inputs);
             }
+        }
+        self.suspension_forces_into(&fresh, out);
+    }
+
+    /// Every wheel's suspension force with the wheels where they are and the suspension inputs
+    /// `fresh` into `out` (the car's, which ignores them, with the car): each wheelset's two
+    /// sides computed together.
+    fn suspension_forces_into(&self, fresh: &[SuspensionInput; MAX_WHEELS], out: &mut Outputs) {
+        let n = self.count;
+        if let Some(car) = &self.car {
+            for (o, force) in out.wheels.iter_mut().zip(car.suspension_forces()).take(n) {
+                o.suspension_force = force;
+            }
+            return;
         }
         let wheels = &self.state.wheels;
         match &self.rails {

@@ -84,7 +84,7 @@ pub struct Instance<M: FmuModel> {
     /// What logEvents watches, at the last communication point (e.g. contact lost).
     watched: M::Watched,
     /// The value references of the last fmi2Get call, checked, and their rows.
-    resolved: Resolved,
+    resolved: Resolved<M>,
     /// The outputs an fmi2Get call reads, computed once per call (only the variables read
     /// are current).
     outputs: M::Outputs,
@@ -109,11 +109,21 @@ pub struct Instance<M: FmuModel> {
 /// Real outputs through the exported functions, as `examples/fmu_timing.rs` does, best of 6
 /// runs of 8 rounds of 1 s each): 2.23 µs a step checking every call, 2.07 µs with the list
 /// kept.
-struct Resolved {
+///
+/// A kept list is read in the order of its rows' access functions, each value written to its
+/// place in the caller's array: the rows of one member of every wheel share one function, so
+/// that the indirect calls repeat their target and are predicted. The functions are copied
+/// here, so that the read does not visit the table's rows. Measured (WheelsetTrack.fmu moving,
+/// fmi2GetReal of its 77 Real outputs after a step, 50 calls a step for 2000 steps, five
+/// alternating runs each): 1.13–1.80 µs a call in the caller's order through the rows,
+/// 1.08–1.15 µs in this order through the rows, 0.89–1.01 µs in this order from the copies.
+struct Resolved<M: FmuModel> {
     family: Option<Family>,
     len: usize,
     value_references: [u32; RESOLVED],
-    positions: [u32; RESOLVED],
+    /// The rows' access functions and indices with each one's place in the caller's list, in
+    /// the order they are read (room for [`RESOLVED`] reserved at instantiation).
+    order: Vec<(Access<M>, usize, usize)>,
     /// Whether one of them is an output.
     outputs: bool,
 }
@@ -121,15 +131,24 @@ struct Resolved {
 /// The longest list [`Resolved`] keeps: every output of the eight-wheel variant, twice over.
 const RESOLVED: usize = 128;
 
-impl Default for Resolved {
+impl<M: FmuModel> Default for Resolved<M> {
     fn default() -> Self {
-        Resolved { family: None, len: 0, value_references: [0; RESOLVED], positions: [0; RESOLVED], outputs: false }
+        Resolved { family: None, len: 0, value_references: [0; RESOLVED], order: Vec::with_capacity(RESOLVED), outputs: false }
     }
 }
 
-impl Resolved {
+impl<M: FmuModel> Resolved<M> {
     fn holds(&self, family: Family, value_references: &[u32]) -> bool {
         self.family == Some(family) && self.value_references[..self.len] == *value_references
+    }
+}
+
+/// The address of an access function (the key [`Resolved`] orders a list by).
+fn access_key<M: FmuModel>(access: &Access<M>) -> usize {
+    match *access {
+        Access::Parameter { get, .. } => get as usize,
+        Access::Input { get, .. } => get as usize,
+        Access::Output { get } => get as usize,
     }
 }
 
@@ -463,10 +482,13 @@ impl<M: FmuModel> Instance<M> {
             }
             if vrs.len() <= RESOLVED {
                 let r = &mut self.resolved;
+                r.order.clear();
                 for (i, &vr) in vrs.iter().enumerate() {
                     r.value_references[i] = vr;
-                    r.positions[i] = table.position(vr).expect("checked above") as u32 - 1;
+                    let row = table.by_value_reference(vr).expect("checked above");
+                    r.order.push((row.access, row.index, i));
                 }
+                r.order.sort_by_key(|(access, index, _)| (access_key(access), *index));
                 (r.family, r.len, r.outputs) = (Some(family), vrs.len(), needs_outputs);
                 kept = true;
             }
@@ -476,19 +498,19 @@ impl<M: FmuModel> Instance<M> {
                 return s;
             }
         }
-        let rows = table.rows();
-        let value = |v: &Row<M>| match v.access {
-            Access::Parameter { get, .. } => get(&self.parameters, v.index),
-            Access::Input { get, .. } => Value::Real(get(&self.inputs, v.index)),
-            Access::Output { get } => get(&self.outputs, v.index),
+        let value = |access: Access<M>, index: usize| match access {
+            Access::Parameter { get, .. } => get(&self.parameters, index),
+            Access::Input { get, .. } => Value::Real(get(&self.inputs, index)),
+            Access::Output { get } => get(&self.outputs, index),
         };
         if kept {
-            for (o, &position) in out.iter_mut().zip(&self.resolved.positions[..vrs.len()]) {
-                *o = convert(value(&rows[position as usize]));
+            for &(access, index, i) in &self.resolved.order {
+                out[i] = convert(value(access, index));
             }
         } else {
             for (o, &vr) in out.iter_mut().zip(vrs) {
-                *o = convert(value(table.by_value_reference(vr).expect("checked above")));
+                let row = table.by_value_reference(vr).expect("checked above");
+                *o = convert(value(row.access, row.index));
             }
         }
         fmi2OK

@@ -523,8 +523,7 @@ impl FmuModel for WheelsetTrack {
     }
 
     fn outputs(&self, simulation: &Simulation, inputs: &Inputs, out: &mut Outputs) {
-        simulation.write_contact_outputs(out);
-        simulation.write_suspension_forces(inputs, out);
+        simulation.write_contact_outputs_with(inputs, out);
     }
 
     fn watched(&self, simulation: &Simulation) -> u8 {

@@ -137,7 +137,8 @@ struct ModeBlock {
     y: [Lanes; 2],
     /// p_k = Σ_i F_i π_ik of the last step's forces (see `p_current`).
     p: [Lanes; 2],
-    /// z_k = λ_k y_k + β_k p_k, the step's free state.
+    /// z_k = λ_k y_k + β_k p_k, the step's free state: formed by the predict, or already by
+    /// the correction before it (see `z_current`).
     z: [Lanes; 2],
 }
 
@@ -261,6 +262,14 @@ pub struct TruncatedModal {
     /// next predict then starts from it instead of summing it again (the same sum, so the same
     /// bits). A window shift, a restored state or a static start clear it.
     p_current: bool,
+    /// Whether the blocks' `z` is already the next step's free state λy + βp of the current
+    /// y, p and step size, as [`TrackIntegrator::correct`] leaves it (it forms z in its pass
+    /// over the modes, where y and p are in registers). The next predict, when p is current
+    /// too, then reads z alone instead of λ, β, y and p: the same sums, so the same bits.
+    /// Everything that changes y, p or the step size clears it. Measured
+    /// (`examples/fmu_timing.rs`, four moving wheelsets on the complete track through the FMU):
+    /// see [`Predict`].
+    z_current: bool,
     /// Contact forces of the last step [N] and the rail displacement under each contact [m].
     forces: Vec<f64>,
     rail: Vec<f64>,
@@ -571,6 +580,7 @@ impl TruncatedModal {
             element_at: vec![usize::MAX; width],
             contact_elements: vec![0; count],
             p_current: false,
+            z_current: false,
             forces: vec![0.0; count],
             rail: vec![0.0; count],
             free: vec![0.0; count],
@@ -1045,11 +1055,22 @@ type Moving<'a> = (&'a [PointVector], &'a [usize], &'a [NarrowBlock], &'a [WideB
 /// 10 alternating runs of the best of 4 rounds of 1 s): 1.920 µs a step projecting in this
 /// separate pass, 1.948 µs projecting inside the pass over the modes (which then holds 16
 /// weights and 8 sums in registers).
+///
+/// When the correction has already formed z (`z_ready`, see `TruncatedModal::z_current`), the
+/// pass reads z alone, and the moving contacts are projected inside it: it then holds no λ, β,
+/// y or p, and π is written once and read by the correction only. The passes are bound by the
+/// bytes they stream from the L2 cache: reading the element columns in double precision (twice
+/// the bytes, no conversion) made the step slower, 7.21 against 6.40 µs (four moving wheelsets
+/// on the complete track, the library's step, best of 6 alternating runs of 2 s). Measured the
+/// same way (best of 15 runs of 1 s, then of 40 runs of 0.3 s, on a loaded machine): 5.78 and
+/// 8.22 µs a step forming z in the predict, 5.75 and 8.03 µs forming it ahead.
 struct Predict<'a> {
     blocks: &'a mut [ModeBlock],
     projections: &'a mut [ProjectionBlock],
     /// The last step's forces, when p must be summed again.
     previous: Option<&'a [f64]>,
+    /// Whether the blocks' z is already this step's free state.
+    z_ready: bool,
     moving: Option<Moving<'a>>,
     free: &'a mut [f64],
 }
@@ -1062,10 +1083,24 @@ impl Kernel for Predict<'_> {
     }
 }
 
+/// z = λy + βp (complex) over SIMD vector j of a block: the one expression of the predict and
+/// of the correction that forms it ahead (the same bits).
+#[inline(always)]
+fn free_state<S: pulp::Simd>(simd: S, lambda: [S::f64s; 2], beta: [S::f64s; 2], y: [S::f64s; 2], p: [S::f64s; 2]) -> [S::f64s; 2] {
+    let ([lr, li], [br, bi], [yr, yi], [pr, pi]) = (lambda, beta, y, p);
+    let re = simd.mul_add_e_f64s(lr, yr, simd.mul_f64s(br, pr));
+    let re_minus = simd.mul_add_e_f64s(li, yi, simd.mul_f64s(bi, pi));
+    let im = simd.mul_add_e_f64s(lr, yi, simd.mul_f64s(li, yr));
+    [simd.sub_f64s(re, re_minus), simd.mul_add_e_f64s(br, pi, simd.mul_add_e_f64s(bi, pr, im))]
+}
+
 impl Predict<'_> {
     /// The pass for C contacts (a constant, so that the loops over them unroll).
     #[inline(always)]
     fn pass<S: pulp::Simd, const C: usize>(self, simd: S) {
+        if self.z_ready && self.previous.is_none() {
+            return self.pass_on_z::<S, C>(simd);
+        }
         let count = self.blocks.len();
         if let Some(forces) = self.previous {
             accumulate_simd::<S, C>(simd, self.blocks, forces, self.projections);
@@ -1088,15 +1123,8 @@ impl Predict<'_> {
         let projections = per_contact::<C>(self.projections, count);
         for (k, block) in self.blocks.iter_mut().enumerate() {
             for j in 0..per_block::<S>() {
-                let v = |x: &Lanes| lanes::<S>(x)[j];
-                let (lr, li, br, bi) = (v(&block.lambda[0]), v(&block.lambda[1]), v(&block.beta[0]), v(&block.beta[1]));
-                let (yr, yi, pr, pi) = (v(&block.y[0]), v(&block.y[1]), v(&block.p[0]), v(&block.p[1]));
-                // z = λy + βp (complex).
-                let re = simd.mul_add_e_f64s(lr, yr, simd.mul_f64s(br, pr));
-                let re_minus = simd.mul_add_e_f64s(li, yi, simd.mul_f64s(bi, pi));
-                let z_re = simd.sub_f64s(re, re_minus);
-                let im = simd.mul_add_e_f64s(lr, yi, simd.mul_f64s(li, yr));
-                let z_im = simd.mul_add_e_f64s(br, pi, simd.mul_add_e_f64s(bi, pr, im));
+                let v = |x: &[Lanes; 2]| [lanes::<S>(&x[0])[j], lanes::<S>(&x[1])[j]];
+                let [z_re, z_im] = free_state(simd, v(&block.lambda), v(&block.beta), v(&block.y), v(&block.p));
                 lanes_mut::<S>(&mut block.z[0])[j] = z_re;
                 lanes_mut::<S>(&mut block.z[1])[j] = z_im;
                 // Re(π z) = π_re z_re − π_im z_im, for every contact.
@@ -1111,9 +1139,82 @@ impl Predict<'_> {
             self.free[i] = simd.reduce_sum_f64s(simd.sub_f64s(sums[i], sums_im[i]));
         }
     }
+
+    /// The pass when z is formed already: w_free,i = Σ_k Re(π_ik z_k), the moving contacts'
+    /// new projections formed inside it (the same sums in the same order as [`Self::pass`]).
+    #[inline(always)]
+    fn pass_on_z<S: pulp::Simd, const C: usize>(self, simd: S) {
+        match self.moving {
+            #[cfg(target_arch = "x86_64")]
+            Some((points, first, narrow, _)) if !narrow.is_empty() => {
+                if let Some(&v4) = (&simd as &dyn std::any::Any).downcast_ref::<pulp::x86::V4>() {
+                    return sum_projecting::<_, Narrow, C>(v4, self.blocks, Some((points, first, narrow)), self.projections, self.free);
+                }
+                unreachable!("single-precision element columns are gathered on AVX-512 only")
+            }
+            Some((points, first, _, wide)) => {
+                sum_projecting::<S, Wide, C>(simd, self.blocks, Some((points, first, wide)), self.projections, self.free)
+            }
+            None => sum_projecting::<S, Wide, C>(simd, self.blocks, None, self.projections, self.free),
+        }
+    }
 }
 
-/// p = Σ_i F_i π_i, y = z + βp.
+/// The moving contacts' points, where each one's element starts among the gathered element
+/// columns, and those.
+type Gathered<'a, B> = (&'a [PointVector], &'a [usize], &'a [B]);
+
+/// w_free,i = Σ_k Re(π_ik z_k) over the blocks' z, projecting the moving contacts (their points,
+/// where each one's element starts among `elements`, and those) into `projections` on the way.
+#[inline(always)]
+fn sum_projecting<S: pulp::Simd, E: Elements<S>, const C: usize>(
+    simd: S,
+    blocks: &[ModeBlock],
+    moving: Option<Gathered<'_, E::Block>>,
+    projections: &mut [ProjectionBlock],
+    free: &mut [f64],
+) {
+    let count = blocks.len();
+    let zero = simd.splat_f64s(0.0);
+    let (mut sums, mut sums_im) = ([zero; C], [zero; C]);
+    match moving {
+        Some((points, first, elements)) => {
+            let w: [[S::f64s; 4]; C] = std::array::from_fn(|i| points[i].entries.map(|(_, w)| simd.splat_f64s(w)));
+            for (k, block) in blocks.iter().enumerate() {
+                for j in 0..per_block::<S>() {
+                    let (z_re, z_im) = (lanes::<S>(&block.z[0])[j], lanes::<S>(&block.z[1])[j]);
+                    for i in 0..C {
+                        let [q_re, q_im] = E::project(simd, &elements[first[i] + k], j, &w[i]);
+                        let out = &mut projections[i * count + k].0;
+                        lanes_mut::<S>(&mut out[0])[j] = q_re;
+                        lanes_mut::<S>(&mut out[1])[j] = q_im;
+                        sums[i] = simd.mul_add_e_f64s(q_re, z_re, sums[i]);
+                        sums_im[i] = simd.mul_add_e_f64s(q_im, z_im, sums_im[i]);
+                    }
+                }
+            }
+        }
+        None => {
+            let projections = per_contact::<C>(projections, count);
+            for (k, block) in blocks.iter().enumerate() {
+                for j in 0..per_block::<S>() {
+                    let (z_re, z_im) = (lanes::<S>(&block.z[0])[j], lanes::<S>(&block.z[1])[j]);
+                    for i in 0..C {
+                        let q = &projections[i][k].0;
+                        sums[i] = simd.mul_add_e_f64s(lanes::<S>(&q[0])[j], z_re, sums[i]);
+                        sums_im[i] = simd.mul_add_e_f64s(lanes::<S>(&q[1])[j], z_im, sums_im[i]);
+                    }
+                }
+            }
+        }
+    }
+    for i in 0..C {
+        free[i] = simd.reduce_sum_f64s(simd.sub_f64s(sums[i], sums_im[i]));
+    }
+}
+
+/// p = Σ_i F_i π_i, y = z + βp, then the next step's free state z = λy + βp (see
+/// `TruncatedModal::z_current`).
 struct Correct<'a> {
     blocks: &'a mut [ModeBlock],
     forces: &'a [f64],
@@ -1139,13 +1240,21 @@ impl Correct<'_> {
         let projections = per_contact::<C>(self.projections, self.blocks.len());
         for (k, block) in self.blocks.iter_mut().enumerate() {
             for j in 0..per_block::<S>() {
-                let [p_re, p_im] = modal_load(simd, &forces, &projections, k, j);
+                let p = modal_load(simd, &forces, &projections, k, j);
+                let [p_re, p_im] = p;
                 lanes_mut::<S>(&mut block.p[0])[j] = p_re;
                 lanes_mut::<S>(&mut block.p[1])[j] = p_im;
-                let v = |x: &Lanes| lanes::<S>(x)[j];
-                let (br, bi, zr, zi) = (v(&block.beta[0]), v(&block.beta[1]), v(&block.z[0]), v(&block.z[1]));
-                lanes_mut::<S>(&mut block.y[0])[j] = simd.mul_add_e_f64s(br, p_re, simd.sub_f64s(zr, simd.mul_f64s(bi, p_im)));
-                lanes_mut::<S>(&mut block.y[1])[j] = simd.mul_add_e_f64s(br, p_im, simd.mul_add_e_f64s(bi, p_re, zi));
+                let v = |x: &[Lanes; 2]| [lanes::<S>(&x[0])[j], lanes::<S>(&x[1])[j]];
+                let ([br, bi], [zr, zi]) = (v(&block.beta), v(&block.z));
+                let y = [
+                    simd.mul_add_e_f64s(br, p_re, simd.sub_f64s(zr, simd.mul_f64s(bi, p_im))),
+                    simd.mul_add_e_f64s(br, p_im, simd.mul_add_e_f64s(bi, p_re, zi)),
+                ];
+                lanes_mut::<S>(&mut block.y[0])[j] = y[0];
+                lanes_mut::<S>(&mut block.y[1])[j] = y[1];
+                let [z_re, z_im] = free_state(simd, v(&block.lambda), [br, bi], y, p);
+                lanes_mut::<S>(&mut block.z[0])[j] = z_re;
+                lanes_mut::<S>(&mut block.z[1])[j] = z_im;
             }
         }
     }
@@ -1348,6 +1457,7 @@ impl TrackIntegrator for TruncatedModal {
         if changed {
             self.flexibility_valid = false;
             self.block_step = usize::MAX;
+            self.z_current = false;
             self.load_coefficients();
         }
         Ok(())
@@ -1367,6 +1477,7 @@ impl TrackIntegrator for TruncatedModal {
             blocks: modal,
             projections,
             previous: (!p_current).then_some(&previous[..count]),
+            z_ready: p_current && self.z_current,
             moving: fresh.then_some((&contacts[..], &contact_elements[..], &narrow_elements[..], &wide_elements[..])),
             free: &mut free[..count],
         }));
@@ -1386,6 +1497,7 @@ impl TrackIntegrator for TruncatedModal {
         arch.dispatch(Simd(Correct { blocks: modal, forces, projections }));
         self.forces.copy_from_slice(forces);
         self.p_current = true;
+        self.z_current = true;
         for i in 0..count {
             let coupled: f64 = (0..count).map(|j| self.flexibility[i * count + j] * forces[j]).sum();
             self.rail[i] = self.free[i] + coupled;
@@ -1406,6 +1518,7 @@ impl TrackIntegrator for TruncatedModal {
         }
         self.forces.copy_from_slice(loads);
         self.p_current = false;
+        self.z_current = false;
         let f0 = self.window_form(&self.static_window);
         let count = loads.len();
         for i in 0..count {
@@ -1473,6 +1586,7 @@ impl TrackIntegrator for TruncatedModal {
         self.contacts.copy_from_slice(back);
         self.stale = true;
         self.p_current = false;
+        self.z_current = false;
         self.shift = Some(shift);
     }
 
@@ -1503,6 +1617,7 @@ impl TrackIntegrator for TruncatedModal {
         self.forces.copy_from_slice(&state.forces);
         self.rail.copy_from_slice(&state.rail);
         self.p_current = false;
+        self.z_current = false;
         Ok(())
     }
 
@@ -1539,8 +1654,25 @@ mod tests {
             let mut blocks = vec![ModeBlock::default(); mp / LANES];
             let mut free = [0.0];
             let moving = Some((contacts, &[0][..], narrow, &wide_element[..]));
-            arch.dispatch(Simd(Predict { blocks: &mut blocks, projections: &mut projection, previous: None, moving, free: &mut free }));
+            arch.dispatch(Simd(Predict {
+                blocks: &mut blocks,
+                projections: &mut projection,
+                previous: None,
+                z_ready: false,
+                moving,
+                free: &mut free,
+            }));
             out.push((format!("{name}, gathered"), flat(&projection)));
+            let mut fused = vec![ProjectionBlock::default(); mp / LANES];
+            arch.dispatch(Simd(Predict {
+                blocks: &mut blocks,
+                projections: &mut fused,
+                previous: None,
+                z_ready: true,
+                moving,
+                free: &mut free,
+            }));
+            out.push((format!("{name}, gathered in the pass on z"), flat(&fused)));
         };
         #[cfg(target_arch = "x86_64")]
         {
