@@ -1058,12 +1058,13 @@ type Moving<'a> = (&'a [PointVector], &'a [usize], &'a [NarrowBlock], &'a [WideB
 ///
 /// When the correction has already formed z (`z_ready`, see `TruncatedModal::z_current`), the
 /// pass reads z alone, and the moving contacts are projected inside it: it then holds no λ, β,
-/// y or p, and π is written once and read by the correction only. The passes are bound by the
-/// bytes they stream from the L2 cache: reading the element columns in double precision (twice
-/// the bytes, no conversion) made the step slower, 7.21 against 6.40 µs (four moving wheelsets
-/// on the complete track, the library's step, best of 6 alternating runs of 2 s). Measured the
-/// same way (best of 15 runs of 1 s, then of 40 runs of 0.3 s, on a loaded machine): 5.78 and
-/// 8.22 µs a step forming z in the predict, 5.75 and 8.03 µs forming it ahead.
+/// y or p, and π is written once and read by the correction only. Measured (four moving
+/// wheelsets on the complete track, the library's step with the contact outputs, 16 alternating
+/// runs of 1 s each, thread CPU time, twice): best 4.72 and 4.49 µs a step forming z in the
+/// predict, 4.33 and 4.26 µs forming it ahead; medians 5.23 and 4.80 against 4.81 and 4.48 µs.
+/// The passes stream their vectors from the L2 cache: reading the element columns in double
+/// precision (twice the bytes, no conversion) made the step slower, 7.21 against 6.40 µs (best
+/// of 6 alternating runs of 2 s, a loaded machine).
 struct Predict<'a> {
     blocks: &'a mut [ModeBlock],
     projections: &'a mut [ProjectionBlock],
