@@ -104,8 +104,8 @@ pub struct Instance<M: FmuModel> {
 /// The value references of the last fmi2Get call, once checked, with their rows' positions in
 /// the table: a host asks for the same list at every communication point, and the list is then
 /// compared, not looked up and checked again. Lists of up to [`RESOLVED`] references are kept,
-/// in place (an instance's size does not change with the calls it serves); longer ones are
-/// checked at every call. Measured (WheelRail4.fmu moving, fmi2DoStep and fmi2GetReal of its 36
+/// in room reserved at instantiation (no call allocates); longer ones are checked at every
+/// call. Measured (WheelRail4.fmu moving, fmi2DoStep and fmi2GetReal of its 36
 /// Real outputs through the exported functions, as `examples/fmu_timing.rs` does, best of 6
 /// runs of 8 rounds of 1 s each): 2.23 µs a step checking every call, 2.07 µs with the list
 /// kept.
