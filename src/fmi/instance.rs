@@ -101,8 +101,8 @@ pub struct Instance<M: FmuModel> {
     warning_due: bool,
 }
 
-/// The value references of the last fmi2Get call, once checked, with their rows' positions in
-/// the table: a host asks for the same list at every communication point, and the list is then
+/// The value references of the last fmi2Get call, once checked, with their rows' access
+/// functions: a host asks for the same list at every communication point, and the list is then
 /// compared, not looked up and checked again. Lists of up to [`RESOLVED`] references are kept,
 /// in room reserved at instantiation (no call allocates); longer ones are checked at every
 /// call. Measured (WheelRail4.fmu moving, fmi2DoStep and fmi2GetReal of its 36
