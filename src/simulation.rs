@@ -1127,8 +1127,8 @@ impl Simulation {
     }
 
     /// [`Self::write_contact_outputs`] with the suspension forces of the inputs `inputs` set
-    /// now ([`Self::write_suspension_forces`]), each computed once: what `WheelsetTrack.fmu`
-    /// reports. Measured (four moving wheelsets, fmi2GetReal of the FMU's 77 Real outputs
+    /// now ([`Self::write_suspension_forces`]), each computed once: what `WheelRail4.fmu` and
+    /// `WheelsetTrack.fmu` report. Measured (four moving wheelsets, fmi2GetReal of the FMU's 77 Real outputs
     /// after a step, 50 calls a step for 2000 steps, five alternating runs each): 1.13–1.80 µs
     /// a call computing each wheelset's forces twice per wheel and then again with the inputs,
     /// 0.81–1.31 µs computing them once.

@@ -91,14 +91,6 @@ pub(crate) fn track_partial(simulation: &Simulation, inputs: &Inputs, output: &V
     }
 }
 
-/// Writes every wheel's suspension force with the inputs set now (a direct feedthrough: see
-/// [`Simulation::suspension_force_with`]) over the outputs of the last step.
-pub(crate) fn write_suspension_forces(simulation: &Simulation, inputs: &Inputs, out: &mut Outputs) {
-    for i in 0..simulation.wheel_count() {
-        out.wheels[i].suspension_force = simulation.suspension_force_with(i, inputs);
-    }
-}
-
 /// The track FMUs' warning (SPEC §10): a wheel flat spanning fewer than
 /// [`crate::flat::MIN_STEPS_ACROSS_FLAT`] internal steps at the current speed, with the step
 /// that would fit.
@@ -192,7 +184,7 @@ impl FmuModel for WheelRail {
 
     fn outputs(&self, simulation: &Simulation, inputs: &Inputs, out: &mut Outputs) {
         simulation.write_outputs(out);
-        write_suspension_forces(simulation, inputs, out);
+        simulation.write_suspension_forces(inputs, out);
     }
 
     fn watched(&self, simulation: &Simulation) -> bool {

@@ -27,8 +27,7 @@ use crate::fmi::table::{
     VariableInfo, Variables,
 };
 use crate::fmus::wheelrail::{
-    step_error, track_advance_ramped, track_dependencies, track_partial, track_warning, write_suspension_forces, WheelRail,
-    TRACK_CAPABILITIES, WHEELRAIL,
+    step_error, track_advance_ramped, track_dependencies, track_partial, track_warning, WheelRail, TRACK_CAPABILITIES, WHEELRAIL,
 };
 use crate::fmus::wheelrail::{ENUM_TYPES, UNITS, VARIABLES, VEHICLE_MODEL, VEHICLE_UNITS, VEHICLE_VARIABLES};
 use crate::io::{Inputs, Outputs, MAX_DISPLACEMENT, MAX_VELOCITY};
@@ -446,8 +445,7 @@ impl FmuModel for WheelRailN {
 
     fn outputs(&self, simulation: &Simulation, inputs: &Inputs, out: &mut Outputs) {
         // (This FMU reports no block displacement or ballast force.)
-        simulation.write_contact_outputs(out);
-        write_suspension_forces(simulation, inputs, out);
+        simulation.write_contact_outputs_with(inputs, out);
     }
 
     fn watched(&self, simulation: &Simulation) -> u8 {

@@ -135,7 +135,8 @@ struct ModeBlock {
     beta: [Lanes; 2],
     /// The modal coordinates y_k.
     y: [Lanes; 2],
-    /// p_k = Σ_i F_i π_ik of the last step's forces (see `p_current`).
+    /// p_k = Σ_i F_i π_ik of the last step's forces, where the predict sums it (when z is not
+    /// formed ahead, see `z_current`; the correction forms it in registers only).
     p: [Lanes; 2],
     /// z_k = λ_k y_k + β_k p_k, the step's free state: formed by the predict, or already by
     /// the correction before it (see `z_current`).
@@ -257,18 +258,13 @@ pub struct TruncatedModal {
     element_at: Vec<usize>,
     /// Where each contact's element's first block is among the element columns.
     contact_elements: Vec<usize>,
-    /// Whether p = Σ_i F_i π_i of the last step's forces where they act (the previous
-    /// projections) is still in the blocks' `p`, as [`TrackIntegrator::correct`] leaves it: the
-    /// next predict then starts from it instead of summing it again (the same sum, so the same
-    /// bits). A window shift, a restored state or a static start clear it.
-    p_current: bool,
-    /// Whether the blocks' `z` is already the next step's free state λy + βp of the current
-    /// y, p and step size, as [`TrackIntegrator::correct`] leaves it (it forms z in its pass
-    /// over the modes, where y and p are in registers). The next predict, when p is current
-    /// too, then reads z alone instead of λ, β, y and p: the same sums, so the same bits.
-    /// Everything that changes y, p or the step size clears it. Measured
-    /// (`examples/fmu_timing.rs`, four moving wheelsets on the complete track through the FMU):
-    /// see [`Predict`].
+    /// Whether the blocks' `z` is already the next step's free state λy + βp of the current y,
+    /// the step size and p = Σ_i F_i π_i of `forces` where they act (the previous projections),
+    /// as [`TrackIntegrator::correct`] leaves it: it forms z in its pass over the modes, where
+    /// y and p are in registers. The next predict with those forces then reads z alone instead
+    /// of λ, β, y and p (the same sums, so the same bits; measured: see [`Predict`]); otherwise
+    /// it sums p again from the previous projections and forms z (the same sums again). A
+    /// change of the step size, a window shift, a restored state or a static start clear it.
     z_current: bool,
     /// Contact forces of the last step [N] and the rail displacement under each contact [m].
     forces: Vec<f64>,
@@ -579,7 +575,6 @@ impl TruncatedModal {
             gathered: Vec::new(),
             element_at: vec![usize::MAX; width],
             contact_elements: vec![0; count],
-            p_current: false,
             z_current: false,
             forces: vec![0.0; count],
             rail: vec![0.0; count],
@@ -1215,7 +1210,7 @@ fn sum_projecting<S: pulp::Simd, E: Elements<S>, const C: usize>(
 }
 
 /// p = Σ_i F_i π_i, y = z + βp, then the next step's free state z = λy + βp (see
-/// `TruncatedModal::z_current`).
+/// `TruncatedModal::z_current`; p is not stored: a predict that needs it sums it again).
 struct Correct<'a> {
     blocks: &'a mut [ModeBlock],
     forces: &'a [f64],
@@ -1243,8 +1238,6 @@ impl Correct<'_> {
             for j in 0..per_block::<S>() {
                 let p = modal_load(simd, &forces, &projections, k, j);
                 let [p_re, p_im] = p;
-                lanes_mut::<S>(&mut block.p[0])[j] = p_re;
-                lanes_mut::<S>(&mut block.p[1])[j] = p_im;
                 let v = |x: &[Lanes; 2]| [lanes::<S>(&x[0])[j], lanes::<S>(&x[1])[j]];
                 let ([br, bi], [zr, zi]) = (v(&block.beta), v(&block.z));
                 let y = [
@@ -1471,14 +1464,14 @@ impl TrackIntegrator for TruncatedModal {
         if fresh {
             self.find_elements();
         }
-        let p_current = self.p_current && previous[..count] == self.forces[..count];
+        let ahead = self.z_current && previous[..count] == self.forces[..count];
         let arch = self.arch;
         let Self { modal, projections, narrow_elements, wide_elements, contacts, contact_elements, .. } = self;
         arch.dispatch(Simd(Predict {
             blocks: modal,
             projections,
-            previous: (!p_current).then_some(&previous[..count]),
-            z_ready: p_current && self.z_current,
+            previous: (!ahead).then_some(&previous[..count]),
+            z_ready: ahead,
             moving: fresh.then_some((&contacts[..], &contact_elements[..], &narrow_elements[..], &wide_elements[..])),
             free: &mut free[..count],
         }));
@@ -1497,7 +1490,6 @@ impl TrackIntegrator for TruncatedModal {
         let Self { modal, projections, .. } = self;
         arch.dispatch(Simd(Correct { blocks: modal, forces, projections }));
         self.forces.copy_from_slice(forces);
-        self.p_current = true;
         self.z_current = true;
         for i in 0..count {
             let coupled: f64 = (0..count).map(|j| self.flexibility[i * count + j] * forces[j]).sum();
@@ -1518,7 +1510,6 @@ impl TrackIntegrator for TruncatedModal {
             self.set_y(k, y);
         }
         self.forces.copy_from_slice(loads);
-        self.p_current = false;
         self.z_current = false;
         let f0 = self.window_form(&self.static_window);
         let count = loads.len();
@@ -1586,7 +1577,6 @@ impl TrackIntegrator for TruncatedModal {
         shift.projection = projection;
         self.contacts.copy_from_slice(back);
         self.stale = true;
-        self.p_current = false;
         self.z_current = false;
         self.shift = Some(shift);
     }
@@ -1617,7 +1607,6 @@ impl TrackIntegrator for TruncatedModal {
         }
         self.forces.copy_from_slice(&state.forces);
         self.rail.copy_from_slice(&state.rail);
-        self.p_current = false;
         self.z_current = false;
         Ok(())
     }
