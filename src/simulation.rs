@@ -1128,10 +1128,11 @@ impl Simulation {
 
     /// [`Self::write_contact_outputs`] with the suspension forces of the inputs `inputs` set
     /// now ([`Self::write_suspension_forces`]), each computed once: what `WheelRail4.fmu` and
-    /// `WheelsetTrack.fmu` report. Measured (four moving wheelsets, fmi2GetReal of the FMU's 77 Real outputs
-    /// after a step, 50 calls a step for 2000 steps, five alternating runs each): 1.13–1.80 µs
-    /// a call computing each wheelset's forces twice per wheel and then again with the inputs,
-    /// 0.81–1.31 µs computing them once.
+    /// `WheelsetTrack.fmu` report. Measured (four moving wheelsets, fmi2GetReal of the FMU's
+    /// 77 Real outputs after a step, 50 calls a step for 2000 steps, five alternating runs
+    /// each), together with the FMI layer's sorted read (`fmi::instance`'s `Resolved`, about
+    /// 0.2 µs of it alone): 1.13–1.80 µs a call computing each wheelset's forces twice per wheel
+    /// and then again with the inputs, 0.81–1.31 µs computing them once.
     pub fn write_contact_outputs_with(&self, inputs: &Inputs, out: &mut Outputs) {
         self.outputs_with(false, out);
         self.write_suspension_forces(inputs, out);

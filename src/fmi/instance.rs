@@ -114,9 +114,11 @@ pub struct Instance<M: FmuModel> {
 /// place in the caller's array: the rows of one member of every wheel share one function, so
 /// that the indirect calls repeat their target and are predicted. The functions are copied
 /// here, so that the read does not visit the table's rows. Measured (WheelsetTrack.fmu moving,
-/// fmi2GetReal of its 77 Real outputs after a step, 50 calls a step for 2000 steps, five
-/// alternating runs each): 1.13–1.80 µs a call in the caller's order through the rows,
-/// 1.08–1.15 µs in this order through the rows, 0.89–1.01 µs in this order from the copies.
+/// fmi2GetReal of its 77 Real outputs after a step): the order alone, 1.33–1.51 µs a call in
+/// the caller's order against 1.12–1.28 µs sorted (300 calls a step for 3000 steps, three runs
+/// each); the copies, 1.08–1.15 µs through the rows against 0.89–1.01 µs from the copies (50
+/// calls a step for 2000 steps, five alternating runs each, the suspension forces of
+/// `Simulation::write_contact_outputs_with` computed once in both).
 struct Resolved<M: FmuModel> {
     family: Option<Family>,
     len: usize,
